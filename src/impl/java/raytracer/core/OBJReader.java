@@ -1,0 +1,78 @@
+package raytracer.core;
+
+import java.io.BufferedInputStream;
+import java.io.FileInputStream;
+import java.io.FileNotFoundException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+
+import raytracer.core.def.Accelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.geom.GeomFactory;
+import raytracer.math.Point;
+import raytracer.math.Vec3;
+import raytracer.mesh.ObjParser;
+import raytracer.mesh.ObjSyntaxException;
+import raytracer.mesh.TriangleMesh;
+
+/**
+ * Reads the triangles of an OBJ file into an accelerator, each as a {@link StandardObj} with the
+ * given shader. Vertex v is placed at v·scale + translate. The file is read completely first: if it
+ * is broken, an {@link ObjSyntaxException} names the file (or "stream") and line, and nothing is
+ * added to the accelerator.
+ */
+public class OBJReader {
+
+    public OBJReader() {
+    }
+
+    public static void read(final String filename, final Accelerator accelerator, final Shader shader,
+            final float scale, final Vec3 translate) throws FileNotFoundException {
+        if (filename == null || filename.isEmpty())
+            throw new IllegalArgumentException("the OBJ file name is " + (filename == null ? "null" : "empty"));
+        checkArguments(accelerator, shader, scale, translate);
+        try (InputStream in = new BufferedInputStream(new FileInputStream(filename), 1 << 16)) {
+            addAll(ObjParser.parse(in, filename, scale, translate.x(), translate.y(), translate.z()), accelerator,
+                    shader);
+        } catch (final FileNotFoundException e) {
+            throw e;
+        } catch (final IOException e) {
+            throw new UncheckedIOException(filename + ": cannot be closed: " + e.getMessage(), e);
+        }
+    }
+
+    public static void read(final InputStream in, final Accelerator accelerator, final Shader shader,
+            final float scale, final Vec3 translate) throws FileNotFoundException {
+        if (in == null)
+            throw new IllegalArgumentException("the OBJ input stream is null");
+        checkArguments(accelerator, shader, scale, translate);
+        addAll(ObjParser.parse(in, "stream", scale, translate.x(), translate.y(), translate.z()), accelerator,
+                shader);
+    }
+
+    private static void checkArguments(final Accelerator accelerator, final Shader shader, final float scale,
+            final Vec3 translate) {
+        if (accelerator == null)
+            throw new IllegalArgumentException("the accelerator to read the OBJ into is null");
+        if (shader == null)
+            throw new IllegalArgumentException("the shader for the OBJ's triangles is null");
+        if (translate == null)
+            throw new IllegalArgumentException("the OBJ translation is null");
+        if (!translate.isFinite())
+            throw new IllegalArgumentException("the OBJ translation " + translate + " is not finite");
+        if (!Float.isFinite(scale))
+            throw new IllegalArgumentException("the OBJ scale " + scale + " is not a finite number");
+    }
+
+    private static void addAll(final TriangleMesh mesh, final Accelerator accelerator, final Shader shader) {
+        final Point[] points = new Point[mesh.vertexCount()];
+        for (int v = 0; v < points.length; v++)
+            points[v] = new Point(mesh.coordinate(v, 0), mesh.coordinate(v, 1), mesh.coordinate(v, 2));
+        for (int t = 0; t < mesh.triangleCount(); t++)
+            accelerator.add(new StandardObj(
+                    GeomFactory.createTriangle(points[mesh.corner(t, 0)], points[mesh.corner(t, 1)],
+                            points[mesh.corner(t, 2)]),
+                    shader));
+    }
+}

@@ -1,0 +1,100 @@
+package raytracer.geom;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.kernel.PlaneKernel;
+import raytracer.math.Constants;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec2;
+import raytracer.math.Vec3;
+
+/**
+ * An infinite plane in Hesse normal form: unit normal n and distance d = n·supp from the origin.
+ * Hits report n itself, whichever side the ray comes from.
+ */
+class Plane extends BBoxedPrimitive {
+
+    private final Vec3 n;
+    private final Point supp;
+    private final float d;
+
+    /** @param n the unit normal */
+    Plane(final Vec3 n, final Point supp) {
+        this.n = n;
+        this.supp = supp;
+        this.d = n.dot(supp);
+    }
+
+    @Override
+    public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        final Point o = ray.base();
+        final Vec3 dir = ray.dir();
+        final float t = PlaneKernel.intersect(o.x(), o.y(), o.z(), dir.x(), dir.y(), dir.z(), supp.x(),
+                supp.y(), supp.z(), n.x(), n.y(), n.z(), tmin, tmax);
+        return Float.isNaN(t) ? Hit.No.get() : new PlaneHit(ray, obj, t);
+    }
+
+    private final class PlaneHit implements Hit {
+        private final Ray ray;
+        private final Obj obj;
+        private final float t;
+
+        PlaneHit(final Ray ray, final Obj obj, final float t) {
+            this.ray = ray;
+            this.obj = obj;
+            this.t = t;
+        }
+
+        @Override
+        public boolean hits() {
+            return true;
+        }
+
+        @Override
+        public float getParameter() {
+            return t;
+        }
+
+        /** The ray's point projected onto the plane, which removes the rounding error of its height. */
+        @Override
+        public Point getPoint() {
+            final Point p = ray.eval(t);
+            return p.combine(-n.dot(p.sub(supp)), n);
+        }
+
+        @Override
+        public Vec3 getNormal() {
+            return n;
+        }
+
+        @Override
+        public Vec2 getUV() {
+            return Util.computePlaneUV(n, supp, getPoint());
+        }
+
+        @Override
+        public Obj get() {
+            return obj;
+        }
+    }
+
+    /** Planes are equal when their Hesse forms are, however they were constructed. */
+    @Override
+    public int hashCode() {
+        return 31 * n.hashCode() + Float.floatToIntBits(d == 0 ? 0 : d);
+    }
+
+    @Override
+    public boolean equals(final Object obj) {
+        if (!(obj instanceof Plane))
+            return false;
+        final Plane o = (Plane) obj;
+        return n.equals(o.n) && Constants.isEqual(d, o.d);
+    }
+
+    @Override
+    public String toString() {
+        return "Plane[n=" + n + ", d=" + d + "]";
+    }
+}

@@ -1,0 +1,96 @@
+package raytracer.geom;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.kernel.SphereKernel;
+import raytracer.math.Constants;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec2;
+import raytracer.math.Vec3;
+
+/** A sphere; a ray sees only its nearer intersection, so a ray starting inside sees nothing. */
+class Sphere extends BBoxedPrimitive {
+
+    private final Point c;
+    private final float r;
+
+    Sphere(final Point c, final float r) {
+        super(BBox.create(c.sub(new Vec3(r, r, r)), c.add(new Vec3(r, r, r))));
+        this.c = c;
+        this.r = r;
+    }
+
+    @Override
+    public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        final Point o = ray.base();
+        final Vec3 d = ray.dir();
+        final float t = SphereKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.x(), c.y(), c.z(), r,
+                tmin, tmax);
+        return Float.isNaN(t) ? Hit.No.get() : new SphereHit(ray, obj, t);
+    }
+
+    private final class SphereHit implements Hit {
+        private final Ray ray;
+        private final Obj obj;
+        private final float t;
+        private Vec3 normal;
+
+        SphereHit(final Ray ray, final Obj obj, final float t) {
+            this.ray = ray;
+            this.obj = obj;
+            this.t = t;
+        }
+
+        @Override
+        public boolean hits() {
+            return true;
+        }
+
+        @Override
+        public float getParameter() {
+            return t;
+        }
+
+        /** The point on the surface in the normal's direction, accurate to the centre's magnitude. */
+        @Override
+        public Point getPoint() {
+            return c.combine(r, getNormal());
+        }
+
+        @Override
+        public Vec3 getNormal() {
+            if (normal == null)
+                normal = ray.eval(t).sub(c).normalized();
+            return normal;
+        }
+
+        @Override
+        public Vec2 getUV() {
+            return Util.computeSphereUV(getNormal());
+        }
+
+        @Override
+        public Obj get() {
+            return obj;
+        }
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * c.hashCode() + Float.floatToIntBits(r);
+    }
+
+    @Override
+    public boolean equals(final Object obj) {
+        if (!(obj instanceof Sphere))
+            return false;
+        final Sphere o = (Sphere) obj;
+        return c.equals(o.c) && Constants.isEqual(r, o.r);
+    }
+
+    @Override
+    public String toString() {
+        return "Sphere[c=" + c + ", r=" + r + "]";
+    }
+}

@@ -1,0 +1,33 @@
+package raytracer.shade;
+
+import raytracer.core.Hit;
+import raytracer.core.Shader;
+import raytracer.core.Trace;
+import raytracer.math.Color;
+import raytracer.math.Vec2;
+
+/** Alternates two shaders in squares of side scale over the hit's texture coordinates. */
+class CheckerBoard implements Shader {
+
+    private final Shader a, b;
+    private final float scale;
+
+    CheckerBoard(final Shader a, final Shader b, final float scale) {
+        this.a = a;
+        this.b = b;
+        this.scale = scale;
+    }
+
+    /** a where ⌊u/scale⌋ + ⌊v/scale⌋ is even, b where it is odd. */
+    @Override
+    public Color shade(final Hit hit, final Trace trace) {
+        final Vec2 uv = hit.getUV();
+        final long square = (long) Math.floor(uv.x() / scale) + (long) Math.floor(uv.y() / scale);
+        return ((square & 1) == 0 ? a : b).shade(hit, trace);
+    }
+
+    @Override
+    public String toString() {
+        return "CheckerBoard[" + a + ", " + b + ", scale " + scale + "]";
+    }
+}

@@ -1,0 +1,91 @@
+package raytracer.app;
+
+import java.awt.GraphicsEnvironment;
+import java.io.FileNotFoundException;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.util.Locale;
+
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.ImageIcon;
+import javax.swing.SwingUtilities;
+import javax.swing.WindowConstants;
+
+import raytracer.core.Renderer;
+import raytracer.image.Png;
+import raytracer.render.RenderException;
+import raytracer.render.TileRenderer;
+import raytracer.scene.CourseScene;
+
+/** Renders the course scene as the command line asks and reports what it did and how long it took. */
+public final class RenderCommand {
+
+    public static final int OK = 0, FAILED = 1, USAGE = 2;
+
+    private RenderCommand() {
+    }
+
+    /** Runs the command; returns the exit code. */
+    public static int run(final String[] args, final PrintStream out, final PrintStream err) {
+        final RenderOptions o;
+        try {
+            o = RenderOptions.parse(args);
+        } catch (final UsageException e) {
+            err.println("raytracer: " + e.getMessage());
+            return USAGE;
+        }
+        if (o.help) {
+            out.println(RenderOptions.HELP);
+            return OK;
+        }
+        final CourseScene scene;
+        try {
+            scene = CourseScene.build(o.model, o.width, o.height);
+        } catch (final FileNotFoundException e) {
+            err.println("raytracer: cannot read the model: " + e.getMessage());
+            return USAGE;
+        } catch (final IllegalArgumentException e) {
+            err.println("raytracer: " + e.getMessage());
+            return USAGE;
+        }
+        final int[] pixels;
+        final long t0 = System.nanoTime();
+        try {
+            pixels = TileRenderer.render(new Renderer(scene.scene(), o.width, o.height, o.superSample), o.width,
+                    o.height, o.threads);
+        } catch (final RenderException e) {
+            err.println("raytracer: " + e.getMessage());
+            return FAILED;
+        }
+        final long renderNanos = System.nanoTime() - t0;
+        try {
+            Png.writeAtomically(pixels, o.width, o.height, o.output);
+        } catch (final IOException e) {
+            err.println("raytracer: cannot write '" + o.output + "': " + e.getMessage());
+            return FAILED;
+        }
+        out.printf(Locale.ROOT, "rendered %s: course scene with %s (%d triangles), %dx%d, supersample %d, %d threads%n",
+                o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
+                scene.modelTriangles(), o.width, o.height, o.superSample, o.threads);
+        out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms%n", scene.loadNanos() / 1e6,
+                scene.buildNanos() / 1e6, renderNanos / 1e6);
+        if (o.window)
+            show(pixels, o, err);
+        return OK;
+    }
+
+    private static void show(final int[] pixels, final RenderOptions o, final PrintStream err) {
+        if (GraphicsEnvironment.isHeadless()) {
+            err.println("raytracer: no display, so no window; the picture is in " + o.output);
+            return;
+        }
+        SwingUtilities.invokeLater(() -> {
+            final JFrame frame = new JFrame("raytracer: " + o.output);
+            frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
+            frame.add(new JLabel(new ImageIcon(Png.toImage(pixels, o.width, o.height))));
+            frame.pack();
+            frame.setVisible(true);
+        });
+    }
+}

@@ -1,0 +1,89 @@
+package raytracer.core;
+
+import raytracer.math.Point;
+import raytracer.math.Vec2;
+import raytracer.math.Vec3;
+
+/** The result of intersecting a ray with something. */
+public interface Hit {
+
+    /**
+     * A hit that only says whether something was hit; it has no geometry, so every getter other
+     * than {@link #hits()} throws {@link UnsupportedOperationException}.
+     */
+    class Default implements Hit {
+        private final boolean hits;
+
+        protected Default(final boolean hits) {
+            this.hits = hits;
+        }
+
+        @Override
+        public final boolean hits() {
+            return hits;
+        }
+
+        @Override
+        public final float getParameter() {
+            throw new UnsupportedOperationException("a " + this + " has no distance");
+        }
+
+        @Override
+        public final Point getPoint() {
+            throw new UnsupportedOperationException("a " + this + " has no point");
+        }
+
+        @Override
+        public final Vec3 getNormal() {
+            throw new UnsupportedOperationException("a " + this + " has no normal");
+        }
+
+        @Override
+        public final Vec2 getUV() {
+            throw new UnsupportedOperationException("a " + this + " has no texture coordinates");
+        }
+
+        @Override
+        public final Obj get() {
+            throw new UnsupportedOperationException("a " + this + " has no object");
+        }
+
+        @Override
+        public String toString() {
+            return hits ? "Hit.Yes" : "Hit.No";
+        }
+    }
+
+    /** The shared hit that says "something was hit". */
+    final class Yes {
+        private static final Hit YES = new Default(true);
+
+        public static final Hit get() {
+            return YES;
+        }
+    }
+
+    /** The shared hit that says "nothing was hit". */
+    final class No {
+        private static final Hit NO = new Default(false);
+
+        public static final Hit get() {
+            return NO;
+        }
+    }
+
+    boolean hits();
+
+    /** The distance along the (unit) ray to the hit. */
+    float getParameter();
+
+    Point getPoint();
+
+    /** The unit surface normal at the hit. */
+    Vec3 getNormal();
+
+    Vec2 getUV();
+
+    /** The object that was hit. */
+    Obj get();
+}

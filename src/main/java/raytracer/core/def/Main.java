@@ -1,0 +1,20 @@
+package raytracer.core.def;
+
+import raytracer.app.RenderCommand;
+
+/**
+ * Renders the course's reference scene to a PNG (the course opened a window; {@code --window} still
+ * does). Run with {@code --help} for the options.
+ */
+public class Main {
+
+    public Main() {
+    }
+
+    public static void main(final String[] args) {
+        final int code = RenderCommand.run(args, System.out, System.err);
+        // Exiting only on failure lets an open --window keep the program alive.
+        if (code != RenderCommand.OK)
+            System.exit(code);
+    }
+}

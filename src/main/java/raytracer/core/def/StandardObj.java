@@ -1,0 +1,55 @@
+package raytracer.core.def;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.core.Shader;
+import raytracer.core.Trace;
+import raytracer.geom.BBox;
+import raytracer.geom.Primitive;
+import raytracer.math.Color;
+import raytracer.math.Ray;
+
+/** A primitive with a shader; its hits report this object. Equal when the primitives are equal. */
+public class StandardObj implements Obj {
+
+    private final Primitive primitive;
+    private final Shader shader;
+
+    public StandardObj(final Primitive primitive, final Shader shader) {
+        if (primitive == null || shader == null)
+            throw new IllegalArgumentException("a StandardObj needs a primitive and a shader, got "
+                    + primitive + " and " + shader);
+        this.primitive = primitive;
+        this.shader = shader;
+    }
+
+    @Override
+    public Color shade(final Hit hit, final Trace trace) {
+        return shader.shade(hit, trace);
+    }
+
+    @Override
+    public BBox bbox() {
+        return primitive.bbox();
+    }
+
+    @Override
+    public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        return primitive.hit(ray, this, tmin, tmax);
+    }
+
+    @Override
+    public int hashCode() {
+        return primitive.hashCode();
+    }
+
+    @Override
+    public boolean equals(final Object obj) {
+        return obj instanceof StandardObj && ((StandardObj) obj).primitive.equals(primitive);
+    }
+
+    @Override
+    public String toString() {
+        return "StandardObj[" + primitive + ", " + shader + "]";
+    }
+}

@@ -1,0 +1,85 @@
+package raytracer.geom;
+
+import raytracer.core.Hit;
+import raytracer.kernel.BoxKernel;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+
+/** An immutable axis-aligned bounding box, given by its minimum and maximum corners. */
+public class BBox {
+
+    /** The box containing everything. */
+    public static final BBox INF = new BBox(Point.ORIGIN.sub(Vec3.INF), Point.ORIGIN.add(Vec3.INF));
+
+    /** The box containing nothing: min +∞, max −∞, so that surrounding it with a box gives that box. */
+    public static final BBox EMPTY = new BBox(Point.ORIGIN.add(Vec3.INF), Point.ORIGIN.sub(Vec3.INF));
+
+    public static final int MIN = 0;
+    public static final int MAX = 1;
+
+    private final Point min, max;
+
+    private BBox(final Point min, final Point max) {
+        this.min = min;
+        this.max = max;
+    }
+
+    /** The smallest box containing the two points (any two opposite corners). */
+    public static BBox create(final Point a, final Point b) {
+        return new BBox(a.min(b), a.max(b));
+    }
+
+    /** The smallest box containing both boxes. */
+    public static BBox surround(final BBox a, final BBox b) {
+        return new BBox(a.min.min(b.min), a.max.max(b.max));
+    }
+
+    /** Whether the boxes overlap; boxes that touch, and flat boxes within another, count. */
+    public final boolean intersects(final BBox b) {
+        for (int i = 0; i < 3; i++)
+            if (!(min.get(i) <= b.max.get(i) && b.min.get(i) <= max.get(i)))
+                return false;
+        return true;
+    }
+
+    public final Point getMin() {
+        return min;
+    }
+
+    public final Point getMax() {
+        return max;
+    }
+
+
+    /**
+     * Whether the ray passes through the box for some distance in [tmin, tmax]. The test is
+     * conservative (see {@link BoxKernel}): it may report a box a hair too often, never too rarely.
+     *
+     * @return {@link Hit.Yes#get()} or {@link Hit.No#get()}
+     */
+    public Hit hit(final Ray ray, final float tmin, final float tmax) {
+        final Point o = ray.base();
+        final Vec3 inv = ray.invDir();
+        return BoxKernel.hits(min.x(), min.y(), min.z(), max.x(), max.y(), max.z(), o.x(), o.y(), o.z(),
+                inv.x(), inv.y(), inv.z(), tmin, tmax) ? Hit.Yes.get() : Hit.No.get();
+    }
+
+    @Override
+    public final int hashCode() {
+        return 31 * min.hashCode() + max.hashCode();
+    }
+
+    @Override
+    public final boolean equals(final Object obj) {
+        if (!(obj instanceof BBox))
+            return false;
+        final BBox o = (BBox) obj;
+        return min.equals(o.min) && max.equals(o.max);
+    }
+
+    @Override
+    public String toString() {
+        return "BBox[" + min + " .. " + max + "]";
+    }
+}

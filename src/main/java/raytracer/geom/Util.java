@@ -1,0 +1,30 @@
+package raytracer.geom;
+
+import raytracer.math.ONB;
+import raytracer.math.Point;
+import raytracer.math.Vec2;
+import raytracer.math.Vec3;
+
+/** Texture coordinates of the course's shapes. */
+public final class Util {
+
+    private Util() {
+    }
+
+    /** The coordinates of p − supp along the u and v axes of {@code ONB.fromW(n)}. */
+    public static Vec2 computePlaneUV(final Vec3 n, final Point supp, final Point p) {
+        final Vec3 d = p.sub(supp);
+        final ONB basis = ONB.fromW(n);
+        return new Vec2(d.dot(basis.u()), d.dot(basis.v()));
+    }
+
+    /**
+     * Spherical coordinates of the unit vector from a sphere's centre: φ = acos(z), θ = atan2(y, x),
+     * u = φ / 2π, v = (π − θ) / π.
+     */
+    public static Vec2 computeSphereUV(final Vec3 radial) {
+        final double phi = Math.acos(radial.z());
+        final double theta = Math.atan2(radial.y(), radial.x());
+        return new Vec2((float) (phi / (2 * Math.PI)), (float) ((Math.PI - theta) / Math.PI));
+    }
+}

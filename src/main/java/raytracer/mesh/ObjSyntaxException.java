@@ -1,0 +1,26 @@
+package raytracer.mesh;
+
+/** An OBJ input that cannot be read, with where (input name and line) and what was found there. */
+public final class ObjSyntaxException extends IllegalArgumentException {
+
+    private static final long serialVersionUID = 1L;
+
+    private final String source;
+    private final int line;
+
+    public ObjSyntaxException(final String source, final int line, final String problem, final String text) {
+        super(source + ":" + line + ": " + problem + " in \"" + text + "\"");
+        this.source = source;
+        this.line = line;
+    }
+
+    /** The file name, or "stream". */
+    public String source() {
+        return source;
+    }
+
+    /** The 1-based line number. */
+    public int line() {
+        return line;
+    }
+}
