@@ -1,13 +1,13 @@
 package raytracer.kernel;
 
-import static raytracer.math.FloatError.gamma;
-
 /**
  * The watertight ray–triangle test of Woop, Benthin and Wald ("Watertight Ray/Triangle
  * Intersection", JCGT 2013), in the form pbrt-v4 uses: the triangle is moved into a space where the
  * ray runs along +z from the origin, and the signs of three 2D edge functions decide the hit. Edges
  * shared by two triangles are evaluated identically for both, so a ray through an edge or vertex
  * hits at least one of them; an edge function that rounds to exactly zero is recomputed in double.
+ * The distance of a hit comes from the triangle's plane equation in double, so it agrees with the
+ * conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
  */
 public final class TriangleKernel {
 
@@ -26,19 +26,19 @@ public final class TriangleKernel {
      * v[i+6..i+8].
      *
      * @param out receives the distance and the barycentric weights of the second and third vertex
-     * @return whether the triangle is hit at a distance in [tmin, tmax] that is provably positive
+     * @return whether the triangle is hit at a positive distance in [tmin, tmax]
      */
     public static boolean intersect(final float ox, final float oy, final float oz, final float dx,
             final float dy, final float dz, final float[] v, final int i, final float tmin,
             final float tmax, final float[] out) {
         // Permute so that the dominant direction axis becomes z (kz), keeping the winding (kx, ky).
-        final float ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
-        final int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+        final float adx = Math.abs(dx), ady = Math.abs(dy), adz = Math.abs(dz);
+        final int kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2);
         final int kx = kz == 2 ? 0 : kz + 1;
         final int ky = kx == 2 ? 0 : kx + 1;
         final float o0 = pick(ox, oy, oz, kx), o1 = pick(ox, oy, oz, ky), o2 = pick(ox, oy, oz, kz);
         final float d0 = pick(dx, dy, dz, kx), d1 = pick(dx, dy, dz, ky), d2 = pick(dx, dy, dz, kz);
-        final float sx = -d0 / d2, sy = -d1 / d2, sz = 1 / d2;
+        final float sx = -d0 / d2, sy = -d1 / d2;
 
         // Vertices relative to the origin, permuted.
         final float p0z = v[i + kz] - o2, p1z = v[i + 3 + kz] - o2, p2z = v[i + 6 + kz] - o2;
@@ -60,47 +60,26 @@ public final class TriangleKernel {
         if (det == 0)
             return false;
 
-        // The distance, still scaled by det; compared before dividing to reject early.
-        final float q0 = sz * p0z, q1 = sz * p1z, q2 = sz * p2z;
-        final float tScaled = e0 * q0 + e1 * q1 + e2 * q2;
-        if (det < 0 ? (tScaled >= 0 || tScaled < tmax * det) : (tScaled <= 0 || tScaled > tmax * det))
+        // The line meets the triangle. Its distance is the ray–plane distance in double: differences
+        // of float coordinates and their products are exact there, so the result is correctly
+        // rounded for all practical purposes, and its sign says reliably whether the hit is ahead.
+        final double ax0 = v[i], ay0 = v[i + 1], az0 = v[i + 2];
+        final double ux = v[i + 3] - ax0, uy = v[i + 4] - ay0, uz = v[i + 5] - az0;
+        final double wx = v[i + 6] - ax0, wy = v[i + 7] - ay0, wz = v[i + 8] - az0;
+        final double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+        final double t = (nx * (ax0 - ox) + ny * (ay0 - oy) + nz * (az0 - oz)) / (nx * dx + ny * dy + nz * dz);
+        final float tf = (float) t;
+        // Written so that NaN and infinity (from a zero or non-finite direction) are misses.
+        if (!(t > 0 && tf < Float.POSITIVE_INFINITY && tf >= tmin && tf <= tmax))
             return false;
-
         final float invDet = 1 / det;
-        final float t = tScaled * invDet;
-        final float error = distanceError(p0x, p1x, p2x, p0y, p1y, p2y, q0, q1, q2, e0, e1, e2, invDet);
-        // Written so that a NaN (from a zero or non-finite direction) is a miss.
-        if (!(t > error && t >= tmin && t <= tmax))
-            return false;
-        out[T] = t;
+        out[T] = tf;
         out[U] = e1 * invDet;
         out[V] = e2 * invDet;
         return true;
     }
 
-    /**
-     * A conservative bound on the rounding error of t (pbrt-v4, section 6.8.4). A hit closer than
-     * this may lie behind the origin, so it is not reported.
-     */
-    private static float distanceError(final float p0x, final float p1x, final float p2x,
-            final float p0y, final float p1y, final float p2y, final float q0, final float q1,
-            final float q2, final float e0, final float e1, final float e2, final float invDet) {
-        final float maxZ = max(Math.abs(q0), Math.abs(q1), Math.abs(q2));
-        final float maxX = max(Math.abs(p0x), Math.abs(p1x), Math.abs(p2x));
-        final float maxY = max(Math.abs(p0y), Math.abs(p1y), Math.abs(p2y));
-        final float deltaZ = gamma(3) * maxZ;
-        final float deltaX = gamma(5) * (maxX + maxZ);
-        final float deltaY = gamma(5) * (maxY + maxZ);
-        final float deltaE = 2 * (gamma(2) * maxX * maxY + deltaY * maxX + deltaX * maxY);
-        final float maxE = max(Math.abs(e0), Math.abs(e1), Math.abs(e2));
-        return 3 * (gamma(3) * maxE * maxZ + deltaE * maxZ + deltaZ * maxE) * Math.abs(invDet);
-    }
-
     private static float pick(final float x, final float y, final float z, final int k) {
         return k == 0 ? x : k == 1 ? y : z;
-    }
-
-    private static float max(final float a, final float b, final float c) {
-        return Math.max(a, Math.max(b, c));
     }
 }

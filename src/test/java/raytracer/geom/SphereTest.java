@@ -1,0 +1,108 @@
+package raytracer.geom;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+import raytracer.core.Hit;
+import raytracer.core.def.StandardObj;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+import raytracer.shade.SingleColor;
+
+class SphereTest {
+
+    private static final float INF = Float.POSITIVE_INFINITY;
+
+    private static Hit hit(final Primitive p, final Ray r, final float tmin, final float tmax) {
+        return p.hit(r, new StandardObj(p, new SingleColor(Color.GRAY)), tmin, tmax);
+    }
+
+    @Test
+    void hit_rayAtCentre_hitsNearSide() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 42), 10);
+
+        final Hit h = hit(s, new Ray(Point.ORIGIN, Vec3.Z), 0, INF);
+
+        assertTrue(h.hits());
+        assertEquals(32, h.getParameter(), 1e-5);
+        assertEquals(new Vec3(0, 0, -1), h.getNormal());
+        assertEquals(new Point(0, 0, 32), h.getPoint());
+    }
+
+    @Test
+    void hit_rayStartingInside_misses() {
+        final Primitive s = GeomFactory.createSphere(Point.ORIGIN, 2);
+
+        assertFalse(hit(s, new Ray(Point.ORIGIN, Vec3.X), 0, INF).hits());
+    }
+
+    @Test
+    void hit_nearRootBeforeTmin_missesEvenIfFarRootFits() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+
+        assertFalse(hit(s, new Ray(Point.ORIGIN, Vec3.Z), 9, INF).hits());
+    }
+
+    @Test
+    void hit_nearRootBeyondTmax_misses() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+
+        assertFalse(hit(s, new Ray(Point.ORIGIN, Vec3.Z), 0, 7.9f).hits());
+        assertTrue(hit(s, new Ray(Point.ORIGIN, Vec3.Z), 0, 8.1f).hits());
+    }
+
+    @Test
+    void hit_rayPassingBeside_misses() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+
+        assertFalse(hit(s, new Ray(new Point(2.01f, 0, 0), Vec3.Z), 0, INF).hits());
+    }
+
+    @Test
+    void hit_sphereBehind_misses() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, -10), 2);
+
+        assertFalse(hit(s, new Ray(Point.ORIGIN, Vec3.Z), 0, INF).hits());
+    }
+
+    @Test
+    void hit_offCentre_normalIsOutwardUnit() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+
+        final Hit h = hit(s, new Ray(new Point(1, 0, 0), Vec3.Z), 0, INF);
+
+        assertEquals(10 - (float) Math.sqrt(3), h.getParameter(), 1e-5);
+        assertEquals(new Vec3(0.5f, 0, -(float) Math.sqrt(3) / 2), h.getNormal());
+    }
+
+    @Test
+    void hit_uv_followsComputeSphereUV() {
+        final Primitive s = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+
+        final Hit h = hit(s, new Ray(new Point(1, 0, 0), Vec3.Z), 0, INF);
+
+        assertEquals(Util.computeSphereUV(h.getNormal()), h.getUV());
+    }
+
+    @Test
+    void bbox_isCentrePlusMinusRadius() {
+        assertEquals(BBox.create(new Point(-3, -2, -1), new Point(5, 6, 7)),
+                GeomFactory.createSphere(new Point(1, 2, 3), 4).bbox());
+    }
+
+    @Test
+    void equalsHashCode_sameCentreAndRadius() {
+        final Primitive a = GeomFactory.createSphere(new Point(1, 2, 3), 42.2f);
+        final Primitive b = GeomFactory.createSphere(new Point(1, 2, 3), 42.2f);
+
+        assertEquals(a, b);
+        assertEquals(a.hashCode(), b.hashCode());
+        assertNotEquals(a, GeomFactory.createSphere(new Point(1, 2, 3), 42));
+    }
+}
