@@ -1,0 +1,113 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.image.Png;
+
+class RenderCommandTest {
+
+    @TempDir
+    Path dir;
+
+    private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+
+    private int run(final String... args) {
+        return RenderCommand.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+    }
+
+    private String errors() {
+        return err.toString(StandardCharsets.UTF_8);
+    }
+
+    @Test
+    void run_smallImage_writesPngAndReportsTimings() throws Exception {
+        final Path png = dir.resolve("small.png");
+
+        final int code = run("-o", png.toString(), "--width", "64", "--height", "48", "-s", "1", "-t", "1");
+
+        assertEquals(RenderCommand.OK, code, errors());
+        final int[] size = new int[2];
+        Png.read(png, size);
+        assertArrayEquals(new int[] { 64, 48 }, size);
+        final String report = out.toString(StandardCharsets.UTF_8);
+        assertTrue(report.contains("load") && report.contains("build") && report.contains("render"), report);
+        assertTrue(report.contains("pebble"), report);
+    }
+
+    @Test
+    void run_unknownOption_exitsTwoWithOneLine() {
+        final int code = run("--frobnicate");
+
+        assertEquals(RenderCommand.USAGE, code);
+        assertEquals(1, errors().lines().count(), errors());
+        assertTrue(errors().contains("--frobnicate"), errors());
+    }
+
+    @Test
+    void run_badNumbers_exitTwoNamingTheOption() {
+        assertEquals(RenderCommand.USAGE, run("--width", "abc"));
+        assertTrue(errors().contains("--width"), errors());
+        assertEquals(RenderCommand.USAGE, run("-s", "0"));
+        assertEquals(RenderCommand.USAGE, run("--height", "-5"));
+        assertEquals(RenderCommand.USAGE, run("--threads"));
+    }
+
+    @Test
+    void run_absurdSize_isRejectedBeforeWork() {
+        assertEquals(RenderCommand.USAGE, run("--width", "30000", "--height", "30000", "-s", "8"));
+        assertTrue(errors().contains("samples"), errors());
+    }
+
+    @Test
+    void run_missingModel_exitsTwoAndWritesNothing() {
+        final Path png = dir.resolve("never.png");
+
+        final int code = run("--model", dir.resolve("missing.obj").toString(), "-o", png.toString());
+
+        assertEquals(RenderCommand.USAGE, code);
+        assertTrue(errors().contains("missing.obj"), errors());
+        assertFalse(Files.exists(png));
+    }
+
+    @Test
+    void run_brokenModel_exitsTwoNamingTheLineAndKeepsThePreviousImage() throws Exception {
+        final Path model = dir.resolve("broken.obj");
+        Files.writeString(model, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+        final Path png = dir.resolve("previous.png");
+        Files.writeString(png, "the previous picture");
+
+        final int code = run("--model", model.toString(), "-o", png.toString());
+
+        assertEquals(RenderCommand.USAGE, code);
+        assertTrue(errors().contains("broken.obj:4"), errors());
+        assertEquals("the previous picture", Files.readString(png));
+        try (var files = Files.list(dir)) {
+            assertEquals(2, files.count(), "no temporary file is left behind");
+        }
+    }
+
+    @Test
+    void run_outputInMissingDirectory_exitsTwo() {
+        assertEquals(RenderCommand.USAGE, run("-o", dir.resolve("no/such/dir/x.png").toString()));
+        assertTrue(errors().contains("does not exist"), errors());
+    }
+
+    @Test
+    void run_help_printsUsageAndExitsZero() {
+        assertEquals(RenderCommand.OK, run("--help"));
+        assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));
+    }
+}

@@ -1,0 +1,62 @@
+package raytracer.core.def;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import org.junit.jupiter.api.Test;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.geom.BBox;
+import raytracer.geom.GeomFactory;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+import raytracer.shade.SingleColor;
+
+class SimpleAcceleratorTest {
+
+    private static Obj sphereAt(final float z) {
+        return new StandardObj(GeomFactory.createSphere(new Point(0, 0, z), 1), new SingleColor(Color.WHITE));
+    }
+
+    @Test
+    void hit_severalInLine_returnsTheNearest() {
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        final Obj far = sphereAt(20), near = sphereAt(5), middle = sphereAt(10);
+        accel.add(far);
+        accel.add(near);
+        accel.add(middle);
+
+        final Hit h = accel.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, Float.POSITIVE_INFINITY);
+
+        assertSame(near, h.get());
+        assertEquals(4, h.getParameter(), 1e-6);
+    }
+
+    @Test
+    void hit_nothingInRange_misses() {
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(sphereAt(20));
+
+        assertFalse(accel.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, 10).hits());
+    }
+
+    @Test
+    void bbox_isInfinite() {
+        assertEquals(BBox.INF, new SimpleAccelerator().bbox());
+    }
+
+    @Test
+    void shade_accelerator_throwsIllegalState() {
+        assertThrows(IllegalStateException.class, () -> new SimpleAccelerator().shade(Hit.Yes.get(), null));
+    }
+
+    @Test
+    void add_null_throws() {
+        assertThrows(IllegalArgumentException.class, () -> new SimpleAccelerator().add(null));
+    }
+}
