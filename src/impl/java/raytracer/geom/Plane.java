@@ -4,6 +4,7 @@ import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.PlaneKernel;
 import raytracer.math.Constants;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -39,6 +40,7 @@ class Plane extends BBoxedPrimitive {
         private final Ray ray;
         private final Obj obj;
         private final float t;
+        private Point point;
 
         PlaneHit(final Ray ray, final Obj obj, final float t) {
             this.ray = ray;
@@ -56,11 +58,27 @@ class Plane extends BBoxedPrimitive {
             return t;
         }
 
-        /** The ray's point projected onto the plane, which removes the rounding error of its height. */
+        /**
+         * The ray's point at the hit distance, as the course computes it, projected onto the plane in
+         * double, which removes the error of its height. Keeping the ray's rounding within the plane
+         * keeps the checkerboard edges of the course's picture where the course put them.
+         */
         @Override
         public Point getPoint() {
-            final Point p = ray.eval(t);
-            return p.combine(-n.dot(p.sub(supp)), n);
+            if (point == null) {
+                final Point p = ray.eval(t);
+                final double h = n.x() * ((double) p.x() - supp.x()) + n.y() * ((double) p.y() - supp.y())
+                        + n.z() * ((double) p.z() - supp.z());
+                point = new Point((float) (p.x() - h * n.x()), (float) (p.y() - h * n.y()), (float) (p.z() - h * n.z()));
+            }
+            return point;
+        }
+
+        @Override
+        public Vec3 getPointError() {
+            final Point p = getPoint();
+            return FloatError.roundedFromDouble(p, Math.abs(p.x()) + Math.abs(supp.x()) + Math.abs(d),
+                    Math.abs(p.y()) + Math.abs(supp.y()) + Math.abs(d), Math.abs(p.z()) + Math.abs(supp.z()) + Math.abs(d));
         }
 
         @Override

@@ -4,6 +4,7 @@ import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.SphereKernel;
 import raytracer.math.Constants;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -35,6 +36,7 @@ class Sphere extends BBoxedPrimitive {
         private final Obj obj;
         private final float t;
         private Vec3 normal;
+        private Point point;
 
         SphereHit(final Ray ray, final Obj obj, final float t) {
             this.ray = ray;
@@ -52,10 +54,24 @@ class Sphere extends BBoxedPrimitive {
             return t;
         }
 
-        /** The point on the surface in the normal's direction, accurate to the centre's magnitude. */
+        /** The ray's point projected onto the sphere in double: c + r·(p − c)/|p − c|. */
         @Override
         public Point getPoint() {
-            return c.combine(r, getNormal());
+            if (point == null) {
+                final Point o = ray.base();
+                final Vec3 d = ray.dir();
+                final double x = o.x() + (double) t * d.x() - c.x(), y = o.y() + (double) t * d.y() - c.y(),
+                        z = o.z() + (double) t * d.z() - c.z();
+                final double scale = r / Math.sqrt(x * x + y * y + z * z);
+                point = new Point((float) (c.x() + x * scale), (float) (c.y() + y * scale), (float) (c.z() + z * scale));
+            }
+            return point;
+        }
+
+        @Override
+        public Vec3 getPointError() {
+            return FloatError.roundedFromDouble(getPoint(), Math.abs(c.x()) + r, Math.abs(c.y()) + r,
+                    Math.abs(c.z()) + r);
         }
 
         @Override

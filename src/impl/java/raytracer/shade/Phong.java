@@ -35,13 +35,14 @@ class Phong implements Shader {
         final Color base = inner.shade(hit, trace);
         final Point p = hit.getPoint();
         final Vec3 n = hit.getNormal();
+        final Vec3 error = hit.getPointError();
         final Vec3 r = trace.getRay().dir().reflect(n);
         Color c = ambient;
         for (final LightSource light : trace.getScene().getLightSources()) {
             final Vec3 toLight = light.getLocation().sub(p);
             final Vec3 l = toLight.normalized();
             final float cos = n.dot(l);
-            if (!(cos > 0) || blocked(trace, p, n, light.getLocation(), l))
+            if (!(cos > 0) || blocked(trace, FloatError.offsetOrigin(p, error, n, l), light.getLocation(), l))
                 continue;
             final Color lc = light.getColor();
             final float highlight = (float) Math.pow(Math.max(0, r.dot(l)), shininess);
@@ -50,10 +51,8 @@ class Phong implements Shader {
         return c;
     }
 
-    /** Whether something lies between the surface and the light. */
-    private static boolean blocked(final Trace trace, final Point p, final Vec3 n, final Point light,
-            final Vec3 l) {
-        final Point origin = FloatError.offsetOrigin(p, n, l);
+    /** Whether something lies between the shadow ray's origin, just off the surface, and the light. */
+    private static boolean blocked(final Trace trace, final Point origin, final Point light, final Vec3 l) {
         final Hit h = trace.getScene().hit(new Ray(origin, l));
         return h.hits() && h.getParameter() < light.sub(origin).norm();
     }

@@ -1,5 +1,6 @@
 package raytracer.core;
 
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Vec2;
 import raytracer.math.Vec3;
@@ -86,4 +87,14 @@ public interface Hit {
 
     /** The object that was hit. */
     Obj get();
+
+    /**
+     * A bound, per coordinate, on how far {@link #getPoint()} may lie from the exact surface point;
+     * rays leaving the surface start just beyond it ({@link FloatError#offsetOrigin}). The project's
+     * primitives derive it from how they compute the point; for other hits it is assumed to be a few
+     * hundred roundings of the point's coordinates.
+     */
+    default Vec3 getPointError() {
+        return FloatError.assumedError(getPoint());
+    }
 }

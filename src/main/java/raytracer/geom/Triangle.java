@@ -3,6 +3,7 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.TriangleKernel;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -44,6 +45,7 @@ class Triangle extends BBoxedPrimitive {
     private final class TriangleHit implements Hit {
         private final Obj obj;
         private final float t, s, r;
+        private Point point;
 
         TriangleHit(final Obj obj, final float t, final float s, final float r) {
             this.obj = obj;
@@ -62,9 +64,27 @@ class Triangle extends BBoxedPrimitive {
             return t;
         }
 
+        /** The barycentric combination of the vertices, in double, so it lies on the triangle's plane. */
         @Override
         public Point getPoint() {
-            return a.add(u.scale(s).combine(r, v));
+            if (point == null) {
+                final double w = 1.0 - s - r;
+                point = new Point(combine(w, 0), combine(w, 1), combine(w, 2));
+            }
+            return point;
+        }
+
+        private float combine(final double w, final int k) {
+            return (float) (w * vertices[k] + s * (double) vertices[3 + k] + r * (double) vertices[6 + k]);
+        }
+
+        @Override
+        public Vec3 getPointError() {
+            return FloatError.roundedFromDouble(getPoint(), magnitude(0), magnitude(1), magnitude(2));
+        }
+
+        private double magnitude(final int k) {
+            return Math.abs(vertices[k]) + Math.abs(vertices[3 + k]) + Math.abs(vertices[6 + k]);
         }
 
         @Override

@@ -1,19 +1,20 @@
 package raytracer.math;
 
 /**
- * The project's single policy for floating-point error in geometry.
+ * The project's single policy for floating-point error in geometry, after pbrt (Pharr, Jakob and
+ * Humphreys, "Physically Based Rendering", 4th ed., section 6.8).
  *
  * <p>Intersection kernels never accept or reject a hit with a tuned epsilon. Instead:
  * <ul>
- * <li>kernels bound their rounding error with {@link #gamma(int)} (the classic bound
- * γ<sub>n</sub> = n·u / (1 − n·u) on n successive float operations, u = 2<sup>−24</sup>, as in pbrt)
- * where a decision depends on it: box tests widen their far distance, the triangle test requires
- * the distance to be provably positive;</li>
- * <li>hit points are reconstructed from the surface (barycentric interpolation, projection onto the
- * sphere or plane), so their error is a few ulps of their own magnitude, not of the ray's length;</li>
- * <li>a ray that leaves a surface starts from {@link #offsetOrigin}, which moves the point along the
- * geometric normal by far more than that error (Wächter and Binder, "A Fast and Robust Method for
- * Avoiding Self-Intersection", Ray Tracing Gems, 2019).</li>
+ * <li>kernels bound their rounding error with {@link #gamma(int)}, the bound
+ * γ<sub>n</sub> = n·u / (1 − n·u) on n chained float operations (u = 2<sup>−24</sup>), where a
+ * decision depends on it (box tests widen their interval by it), or compute in double where float
+ * would cancel (sphere and plane distances, triangle distances);</li>
+ * <li>every hit point comes with a per-coordinate bound on its error
+ * ({@code Hit.getPointError()}), derived from how the point was reconstructed on the surface;</li>
+ * <li>a ray that leaves a surface starts from {@link #offsetOrigin}: the hit point moved along the
+ * geometric normal just past that error bound, so it lies on the side the ray leaves to and the
+ * ray cannot hit the surface it starts from; no fixed distance is involved at any scale.</li>
  * </ul>
  * {@link Constants#EPS} remains what the course uses it for: tolerant equality in user-facing
  * comparisons.
@@ -24,17 +25,10 @@ public final class FloatError {
     public static final float UNIT_ROUNDOFF = 0x1p-24f;
 
     /**
-     * Ulps the origin moves per unit of normal component. A reconstructed hit point is within a few
-     * ulps of the surface; 256 leaves a wide margin and still moves the point by only ~1.5e-5 of its
-     * magnitude.
+     * The relative error assumed for a hit point of unknown origin (a user's own primitive), about
+     * 256 float roundings of its coordinates: generous for a point computed as base + t·dir.
      */
-    private static final int OFFSET_ULPS = 256;
-
-    /** Near the origin ulps get tiny (and denormal); below this magnitude a fixed offset applies. */
-    private static final float NEAR_ORIGIN = 1.0f / 32;
-
-    /** The fixed offset near the origin, per unit of normal component. */
-    private static final float NEAR_ORIGIN_OFFSET = 1.0f / 65536;
+    private static final float ASSUMED_RELATIVE_ERROR = 256 * UNIT_ROUNDOFF;
 
     private FloatError() {
     }
@@ -46,27 +40,50 @@ public final class FloatError {
     }
 
     /**
-     * Moves a surface point off its surface to the side that {@code dir} points to, so that a ray
-     * from the result towards {@code dir} cannot hit that surface again at the start.
-     *
-     * @param p   a point on the surface, accurate to a few ulps of its own magnitude
-     * @param n   the surface's geometric normal (any orientation; unit length is not required)
-     * @param dir the direction the new ray will take
+     * Generous bound on the relative error of a short double computation (32 roundings): negligible
+     * beside float rounding except where the result is far smaller than its inputs.
      */
-    public static Point offsetOrigin(final Point p, final Vec3 n, final Vec3 dir) {
-        final float side = n.dot(dir) < 0 ? -1 : 1;
-        return new Point(offset(p.x(), side * n.x()), offset(p.y(), side * n.y()),
-                offset(p.z(), side * n.z()));
+    private static final double DOUBLE_RELATIVE_ERROR = 0x1p-48;
+
+    /**
+     * The error bound of a point computed on the surface in double and rounded to float: half an ulp
+     * of each coordinate, plus the double computation's error relative to the magnitudes m of its
+     * inputs (per coordinate).
+     */
+    public static Vec3 roundedFromDouble(final Point p, final double mx, final double my, final double mz) {
+        return new Vec3(bound(p.x(), mx), bound(p.y(), my), bound(p.z(), mz));
     }
 
-    /** Moves the coordinate c along the normal component nc, in ulps or, near zero, absolutely. */
-    static float offset(final float c, final float nc) {
-        if (Math.abs(c) < NEAR_ORIGIN)
-            return c + NEAR_ORIGIN_OFFSET * nc;
-        final int ulps = (int) (OFFSET_ULPS * nc);
-        // Adding to the bit pattern moves a positive value up and a negative one down, so the
-        // sign of the step must follow the sign of c for the point to move along +nc.
-        final int bits = Float.floatToRawIntBits(c) + (c < 0 ? -ulps : ulps);
-        return Float.intBitsToFloat(bits);
+    private static float bound(final float c, final double m) {
+        return (float) (gamma(1) * (double) Math.abs(c) + DOUBLE_RELATIVE_ERROR * m) + Float.MIN_VALUE;
+    }
+
+    /** The error bound assumed for a hit point whose computation is unknown. */
+    public static Vec3 assumedError(final Point p) {
+        final float e = ASSUMED_RELATIVE_ERROR;
+        return new Vec3(e * Math.abs(p.x()) + Float.MIN_NORMAL, e * Math.abs(p.y()) + Float.MIN_NORMAL,
+                e * Math.abs(p.z()) + Float.MIN_NORMAL);
+    }
+
+    /**
+     * The origin for a ray leaving a surface at p in direction dir: p moved along the normal n (to the
+     * side dir points to) by the error bound's extent along n, then rounded one more ulp outwards.
+     *
+     * @param p     a point on the surface
+     * @param error per-coordinate bound on the distance of p from the exact surface point
+     * @param n     the geometric normal (any orientation)
+     * @param dir   the direction the new ray will take
+     */
+    public static Point offsetOrigin(final Point p, final Vec3 error, final Vec3 n, final Vec3 dir) {
+        float d = Math.abs(n.x()) * error.x() + Math.abs(n.y()) * error.y() + Math.abs(n.z()) * error.z();
+        if (n.dot(dir) < 0)
+            d = -d;
+        return new Point(away(p.x() + d * n.x(), d * n.x()), away(p.y() + d * n.y(), d * n.y()),
+                away(p.z() + d * n.z(), d * n.z()));
+    }
+
+    /** Rounds c one ulp further in the direction of the offset, so the rounding of the sum cannot undo it. */
+    private static float away(final float c, final float offset) {
+        return offset > 0 ? Math.nextUp(c) : offset < 0 ? Math.nextDown(c) : c;
     }
 }
