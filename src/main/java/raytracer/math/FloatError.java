@@ -75,15 +75,18 @@ public final class FloatError {
      * @param dir   the direction the new ray will take
      */
     public static Point offsetOrigin(final Point p, final Vec3 error, final Vec3 n, final Vec3 dir) {
-        float d = Math.abs(n.x()) * error.x() + Math.abs(n.y()) * error.y() + Math.abs(n.z()) * error.z();
-        if (n.dot(dir) < 0)
-            d = -d;
-        return new Point(away(p.x() + d * n.x(), d * n.x()), away(p.y() + d * n.y(), d * n.y()),
-                away(p.z() + d * n.z(), d * n.z()));
+        final float side = n.dot(dir) < 0 ? -1 : 1;
+        final float d = side
+                * (Math.abs(n.x()) * error.x() + Math.abs(n.y()) * error.y() + Math.abs(n.z()) * error.z());
+        return new Point(away(p.x() + d * n.x(), side * n.x()), away(p.y() + d * n.y(), side * n.y()),
+                away(p.z() + d * n.z(), side * n.z()));
     }
 
-    /** Rounds c one ulp further in the direction of the offset, so the rounding of the sum cannot undo it. */
-    private static float away(final float c, final float offset) {
-        return offset > 0 ? Math.nextUp(c) : offset < 0 ? Math.nextDown(c) : c;
+    /**
+     * Rounds c one ulp further in the direction the origin moves along this axis, so that neither the
+     * rounding of the sum nor a zero error bound leaves it on the surface.
+     */
+    private static float away(final float c, final float direction) {
+        return direction > 0 ? Math.nextUp(c) : direction < 0 ? Math.nextDown(c) : c;
     }
 }
