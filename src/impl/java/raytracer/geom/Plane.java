@@ -40,7 +40,7 @@ class Plane extends BBoxedPrimitive {
         private final Ray ray;
         private final Obj obj;
         private final float t;
-        private Point point;
+        private Point fromSupport, point;
 
         PlaneHit(final Ray ray, final Obj obj, final float t) {
             this.ray = ray;
@@ -59,26 +59,34 @@ class Plane extends BBoxedPrimitive {
         }
 
         /**
-         * The ray's point at the hit distance, as the course computes it, projected onto the plane in
-         * double, which removes the error of its height. Keeping the ray's rounding within the plane
-         * keeps the checkerboard edges of the course's picture where the course put them.
+         * The ray's point at the hit distance, as the course computes it (base + t·dir, in float), but
+         * relative to the support point: far from the world origin, world coordinates would round the
+         * checkerboard's edges by whole ulps of the offset. For a plane through the origin, as in the
+         * course's scene, this is exactly the course's point.
          */
+        private Point pointFromSupport() {
+            if (fromSupport == null)
+                fromSupport = Point.ORIGIN.add(ray.base().sub(supp)).combine(t, ray.dir());
+            return fromSupport;
+        }
+
+        /** The point projected onto the plane in double, which removes the error of its height. */
         @Override
         public Point getPoint() {
             if (point == null) {
-                final Point p = ray.eval(t);
-                final double h = n.x() * ((double) p.x() - supp.x()) + n.y() * ((double) p.y() - supp.y())
-                        + n.z() * ((double) p.z() - supp.z());
-                point = new Point((float) (p.x() - h * n.x()), (float) (p.y() - h * n.y()), (float) (p.z() - h * n.z()));
+                final Point q = pointFromSupport();
+                final double h = n.x() * (double) q.x() + n.y() * (double) q.y() + n.z() * (double) q.z();
+                point = new Point((float) (supp.x() + (q.x() - h * n.x())), (float) (supp.y() + (q.y() - h * n.y())),
+                        (float) (supp.z() + (q.z() - h * n.z())));
             }
             return point;
         }
 
         @Override
         public Vec3 getPointError() {
-            final Point p = getPoint();
-            return FloatError.roundedFromDouble(p, Math.abs(p.x()) + Math.abs(supp.x()) + Math.abs(d),
-                    Math.abs(p.y()) + Math.abs(supp.y()) + Math.abs(d), Math.abs(p.z()) + Math.abs(supp.z()) + Math.abs(d));
+            final Point q = pointFromSupport();
+            return FloatError.roundedFromDouble(getPoint(), Math.abs(supp.x()) + Math.abs(q.x()),
+                    Math.abs(supp.y()) + Math.abs(q.y()), Math.abs(supp.z()) + Math.abs(q.z()));
         }
 
         @Override
@@ -88,7 +96,7 @@ class Plane extends BBoxedPrimitive {
 
         @Override
         public Vec2 getUV() {
-            return Util.computePlaneUV(n, supp, getPoint());
+            return Util.computePlaneUV(n, Point.ORIGIN, pointFromSupport());
         }
 
         @Override

@@ -54,16 +54,23 @@ class Sphere extends BBoxedPrimitive {
             return t;
         }
 
-        /** The ray's point projected onto the sphere in double: c + r·(p − c)/|p − c|. */
+        /** The ray's point relative to the centre, in double, and its length. */
+        private double[] radial() {
+            final Point o = ray.base();
+            final Vec3 d = ray.dir();
+            final double x = (double) o.x() - c.x() + (double) t * d.x(), y = (double) o.y() - c.y() + (double) t * d.y(),
+                    z = (double) o.z() - c.z() + (double) t * d.z();
+            return new double[] { x, y, z, Math.sqrt(x * x + y * y + z * z) };
+        }
+
+        /** The ray's point projected onto the sphere: c + r·(p − c)/|p − c|. */
         @Override
         public Point getPoint() {
             if (point == null) {
-                final Point o = ray.base();
-                final Vec3 d = ray.dir();
-                final double x = o.x() + (double) t * d.x() - c.x(), y = o.y() + (double) t * d.y() - c.y(),
-                        z = o.z() + (double) t * d.z() - c.z();
-                final double scale = r / Math.sqrt(x * x + y * y + z * z);
-                point = new Point((float) (c.x() + x * scale), (float) (c.y() + y * scale), (float) (c.z() + z * scale));
+                final double[] v = radial();
+                final double scale = r / v[3];
+                point = new Point((float) (c.x() + v[0] * scale), (float) (c.y() + v[1] * scale),
+                        (float) (c.z() + v[2] * scale));
             }
             return point;
         }
@@ -76,8 +83,10 @@ class Sphere extends BBoxedPrimitive {
 
         @Override
         public Vec3 getNormal() {
-            if (normal == null)
-                normal = ray.eval(t).sub(c).normalized();
+            if (normal == null) {
+                final double[] v = radial();
+                normal = new Vec3((float) (v[0] / v[3]), (float) (v[1] / v[3]), (float) (v[2] / v[3]));
+            }
             return normal;
         }
 

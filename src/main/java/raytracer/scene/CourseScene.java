@@ -58,41 +58,53 @@ public final class CourseScene {
      */
     public static CourseScene build(final String modelFile, final int width, final int height)
             throws FileNotFoundException {
+        return build(modelFile, width, height, Vec3.ZERO);
+    }
+
+    /** The same scene with everything in it, camera and light included, moved by offset. */
+    public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset)
+            throws FileNotFoundException {
         final Color ambient = Color.WHITE.scale(0.05f);
         final Accelerator accel = new SimpleAccelerator();
-        accel.add(new StandardObj(GeomFactory.createTriangle(new Point(-3, .5f, -1.5f), new Point(-1, 2.5f, -1.5f),
-                new Point(1, .5f, -1.5f)), new SingleColor(Color.YELLOW)));
-        accel.add(new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), ShaderFactory
+        accel.add(new StandardObj(GeomFactory.createTriangle(at(-3, .5f, -1.5f, offset), at(-1, 2.5f, -1.5f, offset),
+                at(1, .5f, -1.5f, offset)), new SingleColor(Color.YELLOW)));
+        accel.add(new StandardObj(GeomFactory.createPlane(Vec3.Y, at(0, 0, 0, offset)), ShaderFactory
                 .createCheckerBoard(new SingleColor(Color.BLACK), new SingleColor(Color.WHITE), 2f)));
-        accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 1, 0), 1),
+        accel.add(new StandardObj(GeomFactory.createSphere(at(0, 1, 0, offset), 1),
                 ShaderFactory.createPhong(new SingleColor(Color.BLUE), ambient, 0.4f, 1.0f, 15)));
-        accel.add(new StandardObj(GeomFactory.createSphere(new Point(1, 1.3f, 0), 1),
+        accel.add(new StandardObj(GeomFactory.createSphere(at(1, 1.3f, 0, offset), 1),
                 ShaderFactory.createPhong(new SingleColor(Color.RED), ambient, 0.4f, 1.0f, 15)));
 
         final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1, 0.5f, 50);
         final BVH bvh = new BVH();
         final long t0 = System.nanoTime();
+        final Vec3 translate = MODEL_TRANSLATE.add(offset);
         if (modelFile == null)
-            readBundled(bvh, green);
+            readBundled(bvh, green, translate);
         else
-            OBJReader.read(modelFile, bvh, green, MODEL_SCALE, MODEL_TRANSLATE);
+            OBJReader.read(modelFile, bvh, green, MODEL_SCALE, translate);
         final long t1 = System.nanoTime();
         final int triangles = bvh.getObjects().size();
         bvh.buildBVH();
         final long t2 = System.nanoTime();
         accel.add(bvh);
 
-        final List<LightSource> lights = List.of(new PointLightSource(new Point(-10, 10, -10), Color.WHITE));
-        final Camera camera = new PerspectiveCamera(new Point(0, 4, -10), Point.ORIGIN, new Vec3(0, 5, 0), 3, 4,
+        final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
+        final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
         return new CourseScene(new StandardScene(camera, lights, accel), bvh, triangles, t1 - t0, t2 - t1);
     }
 
-    private static void readBundled(final BVH bvh, final Shader shader) throws FileNotFoundException {
+    private static Point at(final float x, final float y, final float z, final Vec3 offset) {
+        return new Point(x, y, z).add(offset);
+    }
+
+    private static void readBundled(final BVH bvh, final Shader shader, final Vec3 translate)
+            throws FileNotFoundException {
         final InputStream in = CourseScene.class.getResourceAsStream("/" + BUNDLED_MODEL);
         if (in == null)
             throw new FileNotFoundException("the bundled model " + BUNDLED_MODEL + " is missing from the class path");
-        OBJReader.read(in, bvh, shader, MODEL_SCALE, MODEL_TRANSLATE);
+        OBJReader.read(in, bvh, shader, MODEL_SCALE, translate);
     }
 
     public Scene scene() {
