@@ -5,6 +5,7 @@ import raytracer.core.Obj;
 import raytracer.kernel.PlaneKernel;
 import raytracer.math.Constants;
 import raytracer.math.FloatError;
+import raytracer.math.ONB;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -14,17 +15,20 @@ import raytracer.math.Vec3;
  * An infinite plane in Hesse normal form: unit normal n and distance d = n·supp from the origin.
  * Hits report n itself, whichever side the ray comes from.
  */
-class Plane extends BBoxedPrimitive {
+class Plane extends BBoxedPrimitive implements FlatPrimitive {
 
     private final Vec3 n;
     private final Point supp;
     private final float d;
+    /** The texture axes, {@code ONB.fromW(n)}. */
+    private final ONB basis;
 
     /** @param n the unit normal */
     Plane(final Vec3 n, final Point supp) {
         this.n = n;
         this.supp = supp;
         this.d = n.dot(supp);
+        this.basis = ONB.fromW(n);
     }
 
     @Override
@@ -34,6 +38,16 @@ class Plane extends BBoxedPrimitive {
         final float t = PlaneKernel.intersect(o.x(), o.y(), o.z(), dir.x(), dir.y(), dir.z(), supp.x(),
                 supp.y(), supp.z(), n.x(), n.y(), n.z(), tmin, tmax);
         return Float.isNaN(t) ? Hit.No.get() : new PlaneHit(ray, obj, t);
+    }
+
+    @Override
+    public void flatten(final GeometrySink sink) {
+        sink.plane(supp.x(), supp.y(), supp.z(), n.x(), n.y(), n.z());
+    }
+
+    @Override
+    public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
+        return new PlaneHit(ray, obj, t);
     }
 
     private final class PlaneHit implements Hit {
@@ -96,7 +110,7 @@ class Plane extends BBoxedPrimitive {
 
         @Override
         public Vec2 getUV() {
-            return Util.computePlaneUV(n, Point.ORIGIN, pointFromSupport());
+            return Util.planeUV(basis, Point.ORIGIN, pointFromSupport());
         }
 
         @Override

@@ -11,7 +11,7 @@ import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
 /** A sphere; a ray sees only its nearer intersection, so a ray starting inside sees nothing. */
-class Sphere extends BBoxedPrimitive {
+class Sphere extends BBoxedPrimitive implements FlatPrimitive {
 
     private final Point c;
     private final float r;
@@ -29,6 +29,16 @@ class Sphere extends BBoxedPrimitive {
         final float t = SphereKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.x(), c.y(), c.z(), r,
                 tmin, tmax);
         return Float.isNaN(t) ? Hit.No.get() : new SphereHit(ray, obj, t);
+    }
+
+    @Override
+    public void flatten(final GeometrySink sink) {
+        sink.sphere(c.x(), c.y(), c.z(), r);
+    }
+
+    @Override
+    public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
+        return new SphereHit(ray, obj, t);
     }
 
     private final class SphereHit implements Hit {

@@ -2,6 +2,7 @@ package raytracer.shade;
 
 import raytracer.core.Hit;
 import raytracer.core.LightSource;
+import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.Trace;
 import raytracer.math.Color;
@@ -32,29 +33,30 @@ class Phong implements Shader {
 
     @Override
     public Color shade(final Hit hit, final Trace trace) {
+        Color c = ambient;
+        // Without diffuse and specular terms the lights cannot change the colour: no shadow rays.
+        if (diffuse == 0 && specular == 0)
+            return c;
         final Color base = inner.shade(hit, trace);
         final Point p = hit.getPoint();
         final Vec3 n = hit.getNormal();
         final Vec3 error = hit.getPointError();
         final Vec3 r = trace.getRay().dir().reflect(n);
-        Color c = ambient;
-        for (final LightSource light : trace.getScene().getLightSources()) {
-            final Vec3 toLight = light.getLocation().sub(p);
-            final Vec3 l = toLight.normalized();
+        final Scene scene = trace.getScene();
+        for (final LightSource light : scene.getLightSources()) {
+            final Vec3 l = light.getLocation().sub(p).normalized();
             final float cos = n.dot(l);
-            if (!(cos > 0) || blocked(trace, FloatError.offsetOrigin(p, error, n, l), light.getLocation(), l))
+            if (!(cos > 0))
+                continue;
+            final Point origin = FloatError.offsetOrigin(p, error, n, l);
+            if (scene.occluded(new Ray(origin, l), light.getLocation().sub(origin).norm()))
                 continue;
             final Color lc = light.getColor();
-            final float highlight = (float) Math.pow(Math.max(0, r.dot(l)), shininess);
-            c = c.add(lc.mul(base).scale(diffuse * cos)).add(lc.scale(specular * highlight));
+            c = c.add(lc.mul(base).scale(diffuse * cos));
+            if (specular != 0)
+                c = c.add(lc.scale(specular * (float) Math.pow(Math.max(0, r.dot(l)), shininess)));
         }
         return c;
-    }
-
-    /** Whether something lies between the shadow ray's origin, just off the surface, and the light. */
-    private static boolean blocked(final Trace trace, final Point origin, final Point light, final Vec3 l) {
-        final Hit h = trace.getScene().hit(new Ray(origin, l));
-        return h.hits() && h.getParameter() < light.sub(origin).norm();
     }
 
     @Override

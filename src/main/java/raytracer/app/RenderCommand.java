@@ -14,6 +14,9 @@ import javax.swing.WindowConstants;
 
 import raytracer.core.Renderer;
 import raytracer.image.Png;
+import raytracer.engine.CompiledScene;
+import raytracer.math.Vec3;
+import raytracer.render.CountingScene;
 import raytracer.render.RenderException;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
@@ -41,7 +44,8 @@ public final class RenderCommand {
         }
         final CourseScene scene;
         try {
-            scene = CourseScene.build(o.model, o.width, o.height);
+            scene = CourseScene.build(o.model, o.width, o.height, Vec3.ZERO,
+                    o.courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH);
         } catch (final FileNotFoundException e) {
             err.println("raytracer: cannot read the model: " + e.getMessage());
             return USAGE;
@@ -51,25 +55,36 @@ public final class RenderCommand {
         }
         final int[] pixels;
         final long t0 = System.nanoTime();
+        final CountingScene counted = new CountingScene(
+                o.courseEngine ? scene.scene() : CompiledScene.compile(scene.scene()));
+        final long t1 = System.nanoTime();
+        final ProgressBar bar = ProgressBar.forTerminal(!o.quiet, err, counted, t1);
         try {
-            pixels = TileRenderer.render(new Renderer(scene.scene(), o.width, o.height, o.superSample), o.width,
-                    o.height, o.threads);
+            // The scene is compiled above (or not, for the course engine): the renderer traces it as given.
+            pixels = TileRenderer.render(new Renderer(counted, o.width, o.height, o.superSample, Renderer.Engine.COURSE),
+                    o.width, o.height, o.threads, bar);
         } catch (final RenderException e) {
+            bar.finish();
             err.println("raytracer: " + e.getMessage());
             return FAILED;
         }
-        final long renderNanos = System.nanoTime() - t0;
+        bar.finish();
+        final long compileNanos = t1 - t0, renderNanos = System.nanoTime() - t1;
         try {
             Png.writeAtomically(pixels, o.width, o.height, o.output);
         } catch (final IOException e) {
             err.println("raytracer: cannot write '" + o.output + "': " + e.getMessage());
             return FAILED;
         }
-        out.printf(Locale.ROOT, "rendered %s: course scene with %s (%d triangles), %dx%d, supersample %d, %d threads%n",
+        out.printf(Locale.ROOT,
+                "rendered %s: course scene with %s (%d triangles), %dx%d, supersample %d, %d threads, %s engine%n",
                 o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
-                scene.modelTriangles(), o.width, o.height, o.superSample, o.threads);
-        out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms%n", scene.loadNanos() / 1e6,
-                scene.buildNanos() / 1e6, renderNanos / 1e6);
+                scene.modelTriangles(), o.width, o.height, o.superSample, o.threads,
+                o.courseEngine ? "course" : "compiled");
+        final long rays = counted.hitQueries() + counted.occlusionQueries();
+        out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
+                scene.loadNanos() / 1e6, (scene.buildNanos() + compileNanos) / 1e6, renderNanos / 1e6, rays,
+                rays / (renderNanos / 1e3));
         if (o.window)
             show(pixels, o, err);
         return OK;

@@ -7,7 +7,8 @@ import java.nio.file.Path;
 public final class RenderOptions {
 
     static final String USAGE = "usage: java -jar raytracer.jar [--model FILE] [-o|--output FILE] [--width N]"
-            + " [--height N] [-s|--supersample N] [-t|--threads N] [--window] [--help]";
+            + " [--height N] [-s|--supersample N] [-t|--threads N] [--engine compiled|course] [--quiet] [--window]"
+            + " [--help]";
 
     static final String HELP = USAGE + "\n\n"
             + "Renders the course's reference scene to a PNG.\n\n"
@@ -17,6 +18,9 @@ public final class RenderOptions {
             + "  --height N            image height in pixels (default: 480)\n"
             + "  -s, --supersample N   N x N samples per pixel (default: 2)\n"
             + "  -t, --threads N       render threads (default: all cores)\n"
+            + "  --engine E            compiled (default): the scene compiled into flat arrays, the model as one\n"
+            + "                        mesh; course: the course's object graph and BVH, traced object by object\n"
+            + "  --quiet               no progress bar (it only appears on a terminal anyway)\n"
             + "  --window              also show the picture in a window, when a display exists\n"
             + "  --help                show this help\n\n"
             + "Exit codes: 0 done, 1 rendering failed, 2 bad command line or input.";
@@ -29,7 +33,8 @@ public final class RenderOptions {
     Path output = Path.of("render.png");
     int width = 640, height = 480, superSample = 2;
     int threads = Runtime.getRuntime().availableProcessors();
-    boolean window, help;
+    boolean window, help, quiet;
+    boolean courseEngine;
 
     private RenderOptions() {
     }
@@ -62,6 +67,15 @@ public final class RenderOptions {
                     break;
                 case "--window":
                     o.window = true;
+                    break;
+                case "--quiet":
+                    o.quiet = true;
+                    break;
+                case "--engine":
+                    final String engine = value(args, ++i, arg);
+                    if (!engine.equals("compiled") && !engine.equals("course"))
+                        throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
+                    o.courseEngine = engine.equals("course");
                     break;
                 case "-h":
                 case "--help":

@@ -44,9 +44,12 @@ public class PerspectiveCamera implements Camera {
         this.down = basis.v().scale(height);
     }
 
+    /** corner + x·across + y·down − pos, normalised: the course's operations, in the same order. */
     @Override
     public Ray cast(final float x, final float y) {
-        final Point pixel = centredCorner.combine(x, across).combine(y, down);
-        return new Ray(pos, pixel.sub(centredPos).normalized());
+        final float px = centredCorner.x() + x * across.x() + y * down.x() - centredPos.x();
+        final float py = centredCorner.y() + x * across.y() + y * down.y() - centredPos.y();
+        final float pz = centredCorner.z() + x * across.z() + y * down.z() - centredPos.z();
+        return new Ray(pos, new Vec3(px, py, pz).normalized());
     }
 }

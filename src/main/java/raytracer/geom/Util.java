@@ -13,8 +13,12 @@ public final class Util {
 
     /** The coordinates of p − supp along the u and v axes of {@code ONB.fromW(n)}. */
     public static Vec2 computePlaneUV(final Vec3 n, final Point supp, final Point p) {
+        return planeUV(ONB.fromW(n), supp, p);
+    }
+
+    /** {@link #computePlaneUV} with the basis computed once by the caller. */
+    static Vec2 planeUV(final ONB basis, final Point supp, final Point p) {
         final Vec3 d = p.sub(supp);
-        final ONB basis = ONB.fromW(n);
         return new Vec2(d.dot(basis.u()), d.dot(basis.v()));
     }
 

@@ -6,7 +6,8 @@ import raytracer.math.FloatError;
  * The slab test for axis-aligned boxes, made conservative as in Ize ("Robust BVH Ray Traversal",
  * JCGT 2013) and pbrt: each slab's entry distance is moved towards the origin and its exit distance
  * away from it by their rounding error, so a box is never missed when a primitive inside would be
- * hit, even a flat one lying in the slab's plane.
+ * hit, even a flat one lying in the slab's plane. The widening is relative to the distances, which
+ * is the conservative direction for every distance ahead of the origin (tmin ≥ 0).
  */
 public final class BoxKernel {
 
@@ -24,37 +25,53 @@ public final class BoxKernel {
      */
     public static boolean hits(final float lox, final float loy, final float loz, final float hix,
             final float hiy, final float hiz, final float ox, final float oy, final float oz,
-            final float ix, final float iy, final float iz, float tmin, float tmax) {
+            final float ix, final float iy, final float iz, final float tmin, final float tmax) {
+        return hits(new float[] { lox, loy, loz, hix, hiy, hiz }, 0, ix < 0 ? 3 : 0, iy < 0 ? 4 : 1, iz < 0 ? 5 : 2, ox,
+                oy, oz, ix, iy, iz, tmin, tmax);
+    }
+
+    /**
+     * The same test for the box {@code box[b .. b+5]} (min x, y, z, max x, y, z), with the offsets of
+     * the near side per axis precomputed from the direction's signs: nx = ix &lt; 0 ? 3 : 0,
+     * ny = iy &lt; 0 ? 4 : 1, nz = iz &lt; 0 ? 5 : 2. A traversal prepares them once per ray.
+     */
+    public static boolean hits(final float[] box, final int b, final int nx, final int ny, final int nz,
+            final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,
+            final float tmin, final float tmax) {
+        return entry(box, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) != MISS;
+    }
+
+    /** What {@link #entry} returns for a box the ray does not meet in the interval. */
+    public static final float MISS = Float.POSITIVE_INFINITY;
+
+    /**
+     * The distance at which the ray enters the box within [tmin, tmax] (at least tmin), or
+     * {@link #MISS}; arguments as for {@link #hits(float[], int, int, int, int, float, float, float,
+     * float, float, float, float, float)}. A traversal uses it to visit the nearer child first.
+     */
+    public static float entry(final float[] box, final int b, final int nx, final int ny, final int nz,
+            final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,
+            float tmin, float tmax) {
         // Comparisons are arranged so that NaN (0 · ∞, a ray in a slab's boundary plane) never
         // narrows the interval: such a slab is treated as containing the ray.
-        float near = lower(((ix < 0 ? hix : lox) - ox) * ix);
-        float far = upper(((ix < 0 ? lox : hix) - ox) * ix);
+        float near = (box[b + nx] - ox) * ix * INWARD;
+        float far = (box[b + 3 - nx] - ox) * ix * OUTWARD;
         if (near > tmin)
             tmin = near;
         if (far < tmax)
             tmax = far;
-        near = lower(((iy < 0 ? hiy : loy) - oy) * iy);
-        far = upper(((iy < 0 ? loy : hiy) - oy) * iy);
+        near = (box[b + ny] - oy) * iy * INWARD;
+        far = (box[b + 5 - ny] - oy) * iy * OUTWARD;
         if (near > tmin)
             tmin = near;
         if (far < tmax)
             tmax = far;
-        near = lower(((iz < 0 ? hiz : loz) - oz) * iz);
-        far = upper(((iz < 0 ? loz : hiz) - oz) * iz);
+        near = (box[b + nz] - oz) * iz * INWARD;
+        far = (box[b + 7 - nz] - oz) * iz * OUTWARD;
         if (near > tmin)
             tmin = near;
         if (far < tmax)
             tmax = far;
-        return tmin <= tmax;
-    }
-
-    /** A distance no larger than the exact value of the rounded t. */
-    private static float lower(final float t) {
-        return t * (t > 0 ? INWARD : OUTWARD);
-    }
-
-    /** A distance no smaller than the exact value of the rounded t. */
-    private static float upper(final float t) {
-        return t * (t > 0 ? OUTWARD : INWARD);
+        return tmin <= tmax ? tmin : MISS;
     }
 }

@@ -8,6 +8,9 @@ package raytracer.kernel;
  * hits at least one of them; an edge function that rounds to exactly zero is recomputed in double.
  * The distance of a hit comes from the triangle's plane equation in double, so it agrees with the
  * conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
+ *
+ * <p>What depends only on the ray (the axis permutation and the shear) is computed once in a
+ * {@link PreparedRay}, which a traversal reuses for every triangle it tests.
  */
 public final class TriangleKernel {
 
@@ -21,30 +24,76 @@ public final class TriangleKernel {
     private TriangleKernel() {
     }
 
+    /** A ray prepared for triangle tests; mutable so that one instance serves many rays. */
+    public static final class PreparedRay {
+        float ox, oy, oz, dx, dy, dz;
+        int kx, ky, kz;
+        float sx, sy, o0, o1, o2;
+
+        /** Prepares the ray o + t·d. */
+        public PreparedRay set(final float ox, final float oy, final float oz, final float dx, final float dy,
+                final float dz) {
+            this.ox = ox;
+            this.oy = oy;
+            this.oz = oz;
+            this.dx = dx;
+            this.dy = dy;
+            this.dz = dz;
+            // Permute so that the dominant direction axis becomes z, keeping the winding (kx, ky).
+            final float adx = Math.abs(dx), ady = Math.abs(dy), adz = Math.abs(dz);
+            kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2);
+            kx = kz == 2 ? 0 : kz + 1;
+            ky = kx == 2 ? 0 : kx + 1;
+            o0 = pick(ox, oy, oz, kx);
+            o1 = pick(ox, oy, oz, ky);
+            o2 = pick(ox, oy, oz, kz);
+            final float d2 = pick(dx, dy, dz, kz);
+            sx = -pick(dx, dy, dz, kx) / d2;
+            sy = -pick(dx, dy, dz, ky) / d2;
+            return this;
+        }
+
+        public float ox() {
+            return ox;
+        }
+
+        public float oy() {
+            return oy;
+        }
+
+        public float oz() {
+            return oz;
+        }
+
+        public float dx() {
+            return dx;
+        }
+
+        public float dy() {
+            return dy;
+        }
+
+        public float dz() {
+            return dz;
+        }
+    }
+
     /**
-     * Intersects the ray o + t·d with the triangle whose vertices are v[i..i+2], v[i+3..i+5],
+     * Intersects the prepared ray with the triangle whose vertices are v[i..i+2], v[i+3..i+5],
      * v[i+6..i+8].
      *
      * @param out receives the distance and the barycentric weights of the second and third vertex
      * @return whether the triangle is hit at a positive distance in [tmin, tmax]
      */
-    public static boolean intersect(final float ox, final float oy, final float oz, final float dx,
-            final float dy, final float dz, final float[] v, final int i, final float tmin,
-            final float tmax, final float[] out) {
-        // Permute so that the dominant direction axis becomes z (kz), keeping the winding (kx, ky).
-        final float adx = Math.abs(dx), ady = Math.abs(dy), adz = Math.abs(dz);
-        final int kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2);
-        final int kx = kz == 2 ? 0 : kz + 1;
-        final int ky = kx == 2 ? 0 : kx + 1;
-        final float o0 = pick(ox, oy, oz, kx), o1 = pick(ox, oy, oz, ky), o2 = pick(ox, oy, oz, kz);
-        final float d0 = pick(dx, dy, dz, kx), d1 = pick(dx, dy, dz, ky), d2 = pick(dx, dy, dz, kz);
-        final float sx = -d0 / d2, sy = -d1 / d2;
-
-        // Vertices relative to the origin, permuted.
-        final float p0z = v[i + kz] - o2, p1z = v[i + 3 + kz] - o2, p2z = v[i + 6 + kz] - o2;
-        final float p0x = v[i + kx] - o0 + sx * p0z, p0y = v[i + ky] - o1 + sy * p0z;
-        final float p1x = v[i + 3 + kx] - o0 + sx * p1z, p1y = v[i + 3 + ky] - o1 + sy * p1z;
-        final float p2x = v[i + 6 + kx] - o0 + sx * p2z, p2y = v[i + 6 + ky] - o1 + sy * p2z;
+    public static boolean intersect(final PreparedRay ray, final float[] v, final int i, final float tmin, final float tmax,
+            final float[] out) {
+        final int kx = ray.kx, ky = ray.ky, kz = ray.kz;
+        final float sx = ray.sx, sy = ray.sy;
+        // Vertices relative to the origin, permuted and sheared.
+        final float p0z = v[i + kz] - ray.o2, p1z = v[i + 3 + kz] - ray.o2, p2z = v[i + 6 + kz] - ray.o2;
+        final float p0x = v[i + kx] - ray.o0 + sx * p0z, p0y = v[i + ky] - ray.o1 + sy * p0z;
+        final float p1x = v[i + 3 + kx] - ray.o0 + sx * p1z, p1y = v[i + 3 + ky] - ray.o1 + sy * p1z;
+        final float p2x = v[i + 6 + kx] - ray.o0 + sx * p2z, p2y = v[i + 6 + ky] - ray.o1 + sy * p2z;
 
         float e0 = p1x * p2y - p1y * p2x;
         float e1 = p2x * p0y - p2y * p0x;
@@ -63,11 +112,12 @@ public final class TriangleKernel {
         // The line meets the triangle. Its distance is the ray–plane distance in double: differences
         // of float coordinates and their products are exact there, so the result is correctly
         // rounded for all practical purposes, and its sign says reliably whether the hit is ahead.
-        final double ax0 = v[i], ay0 = v[i + 1], az0 = v[i + 2];
-        final double ux = v[i + 3] - ax0, uy = v[i + 4] - ay0, uz = v[i + 5] - az0;
-        final double wx = v[i + 6] - ax0, wy = v[i + 7] - ay0, wz = v[i + 8] - az0;
+        final double ax = v[i], ay = v[i + 1], az = v[i + 2];
+        final double ux = v[i + 3] - ax, uy = v[i + 4] - ay, uz = v[i + 5] - az;
+        final double wx = v[i + 6] - ax, wy = v[i + 7] - ay, wz = v[i + 8] - az;
         final double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-        final double t = (nx * (ax0 - ox) + ny * (ay0 - oy) + nz * (az0 - oz)) / (nx * dx + ny * dy + nz * dz);
+        final double t = (nx * (ax - ray.ox) + ny * (ay - ray.oy) + nz * (az - ray.oz))
+                / (nx * ray.dx + ny * ray.dy + nz * ray.dz);
         final float tf = (float) t;
         // Written so that NaN and infinity (from a zero or non-finite direction) are misses.
         if (!(t > 0 && tf < Float.POSITIVE_INFINITY && tf >= tmin && tf <= tmax))
@@ -77,6 +127,13 @@ public final class TriangleKernel {
         out[U] = e1 * invDet;
         out[V] = e2 * invDet;
         return true;
+    }
+
+    /** Intersects the ray o + t·d with one triangle; see {@link #intersect(PreparedRay, float[], int, float, float, float[])}. */
+    public static boolean intersect(final float ox, final float oy, final float oz, final float dx,
+            final float dy, final float dz, final float[] v, final int i, final float tmin,
+            final float tmax, final float[] out) {
+        return intersect(new PreparedRay().set(ox, oy, oz, dx, dy, dz), v, i, tmin, tmax, out);
     }
 
     private static float pick(final float x, final float y, final float z, final int k) {

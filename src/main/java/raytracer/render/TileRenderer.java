@@ -2,22 +2,25 @@ package raytracer.render;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.CompletionService;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorCompletionService;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicReference;
 
 import raytracer.core.Renderer;
 
 /**
- * Renders a whole image with a {@link Renderer} on several threads, one square tile per task. The
- * first failing tile aborts the render: the other tasks are cancelled and its cause is thrown.
+ * Renders a whole image with a {@link Renderer} on several threads. The image is cut into the
+ * course's 16-pixel work units; each thread takes the next unrendered one until none is left, so
+ * threads that finish cheap tiles early take over the rest. The first failing tile stops all threads
+ * and its cause is thrown.
  */
 public final class TileRenderer {
 
     public static final int TILE = 16;
+
+    /** Told how many tiles of how many are done, from the render threads. */
+    public interface Progress {
+        void tilesDone(int done, int total);
+    }
 
     private TileRenderer() {
     }
@@ -27,31 +30,51 @@ public final class TileRenderer {
      * @throws RenderException if a tile fails or the render is interrupted
      */
     public static int[] render(final Renderer renderer, final int width, final int height, final int threads) {
+        return render(renderer, width, height, threads, (done, total) -> {
+        });
+    }
+
+    public static int[] render(final Renderer renderer, final int width, final int height, final int threads,
+            final Progress progress) {
         if (threads <= 0)
             throw new IllegalArgumentException("the thread count " + threads + " is not positive");
         final int[] image = new int[Math.multiplyExact(width, height)];
-        final ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
-            final Thread t = new Thread(r, "render");
+        final int columns = (width + TILE - 1) / TILE, total = columns * ((height + TILE - 1) / TILE);
+        final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
+        final AtomicReference<Throwable> failure = new AtomicReference<>();
+        final Runnable worker = () -> {
+            for (int tile = next.getAndIncrement(); tile < total && failure.get() == null; tile = next.getAndIncrement()) {
+                final int x = tile % columns * TILE, y = tile / columns * TILE;
+                try {
+                    copy(renderer.render(x, y, Math.min(TILE, width - x), Math.min(TILE, height - y)).call(), image, width);
+                } catch (final Throwable e) {
+                    failure.compareAndSet(null, e);
+                    return;
+                }
+                progress.tilesDone(done.incrementAndGet(), total);
+            }
+        };
+        final List<Thread> pool = new ArrayList<>();
+        for (int i = 0; i < threads; i++) {
+            final Thread t = new Thread(worker, "render-" + i);
             t.setDaemon(true);
-            return t;
-        });
-        try {
-            final CompletionService<Renderer.Work> done = new ExecutorCompletionService<>(pool);
-            final List<Future<Renderer.Work>> tasks = new ArrayList<>();
-            for (int y = 0; y < height; y += TILE)
-                for (int x = 0; x < width; x += TILE)
-                    tasks.add(done.submit(renderer.render(x, y, Math.min(TILE, width - x), Math.min(TILE, height - y))));
-            for (int i = 0; i < tasks.size(); i++)
-                copy(done.take().get(), image, width);
-            return image;
-        } catch (final ExecutionException e) {
-            throw new RenderException("rendering failed: " + e.getCause(), e.getCause());
-        } catch (final InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new RenderException("rendering was interrupted", e);
-        } finally {
-            pool.shutdownNow();
+            t.start();
+            pool.add(t);
         }
+        try {
+            for (final Thread t : pool)
+                t.join();
+        } catch (final InterruptedException e) {
+            failure.compareAndSet(null, e);
+            Thread.currentThread().interrupt();
+            for (final Thread t : pool)
+                t.interrupt();
+            throw new RenderException("rendering was interrupted", e);
+        }
+        final Throwable cause = failure.get();
+        if (cause != null)
+            throw new RenderException("rendering failed: " + cause, cause);
+        return image;
     }
 
     private static void copy(final Renderer.Work work, final int[] image, final int width) {

@@ -1,7 +1,11 @@
 package raytracer.scene;
 
+import java.io.BufferedInputStream;
+import java.io.FileInputStream;
 import java.io.FileNotFoundException;
+import java.io.IOException;
 import java.io.InputStream;
+import java.io.UncheckedIOException;
 import java.util.List;
 
 import raytracer.core.Camera;
@@ -16,10 +20,14 @@ import raytracer.core.def.PointLightSource;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
+import raytracer.geom.BBox;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.ObjParser;
+import raytracer.mesh.TriangleMesh;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
@@ -39,31 +47,49 @@ public final class CourseScene {
     private static final Vec3 MODEL_TRANSLATE = new Vec3(-3, 0, 0);
 
     private final Scene scene;
-    private final BVH model;
     private final int modelTriangles;
+    private final BBox modelBounds;
     private final long loadNanos, buildNanos;
 
-    private CourseScene(final Scene scene, final BVH model, final int modelTriangles, final long loadNanos,
+    private CourseScene(final Scene scene, final int modelTriangles, final BBox modelBounds, final long loadNanos,
             final long buildNanos) {
         this.scene = scene;
-        this.model = model;
         this.modelTriangles = modelTriangles;
+        this.modelBounds = modelBounds;
         this.loadNanos = loadNanos;
         this.buildNanos = buildNanos;
     }
 
+    /** How the model is held. */
+    public enum ModelForm {
+        /** As the course builds it: a {@code StandardObj} per triangle, read by OBJReader into a course BVH. */
+        COURSE_BVH,
+        /**
+         * One {@code StandardObj} holding a {@link MeshPrimitive}: the same triangles, shaded the same,
+         * without an object per triangle; what the compiled engine renders fastest.
+         */
+        MESH
+    }
+
     /**
      * Builds the scene with the model read from the file, or the bundled model when the file is null,
-     * for an image of the given aspect ratio (the course's 4:3 camera keeps its width).
+     * for an image of the given aspect ratio (the course's 4:3 camera keeps its width), as the course
+     * builds it.
      */
     public static CourseScene build(final String modelFile, final int width, final int height)
             throws FileNotFoundException {
-        return build(modelFile, width, height, Vec3.ZERO);
+        return build(modelFile, width, height, Vec3.ZERO, ModelForm.COURSE_BVH);
     }
 
     /** The same scene with everything in it, camera and light included, moved by offset. */
     public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset)
             throws FileNotFoundException {
+        return build(modelFile, width, height, offset, ModelForm.COURSE_BVH);
+    }
+
+    /** The scene moved by offset, with the model held in the given form. */
+    public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset,
+            final ModelForm form) throws FileNotFoundException {
         final Color ambient = Color.WHITE.scale(0.05f);
         final Accelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createTriangle(at(-3, .5f, -1.5f, offset), at(-1, 2.5f, -1.5f, offset),
@@ -76,44 +102,65 @@ public final class CourseScene {
                 ShaderFactory.createPhong(new SingleColor(Color.RED), ambient, 0.4f, 1.0f, 15)));
 
         final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1, 0.5f, 50);
-        final BVH bvh = new BVH();
-        final long t0 = System.nanoTime();
         final Vec3 translate = MODEL_TRANSLATE.add(offset);
-        if (modelFile == null)
-            readBundled(bvh, green, translate);
-        else
-            OBJReader.read(modelFile, bvh, green, MODEL_SCALE, translate);
-        final long t1 = System.nanoTime();
-        final int triangles = bvh.getObjects().size();
-        bvh.buildBVH();
-        final long t2 = System.nanoTime();
-        accel.add(bvh);
+        final long t0 = System.nanoTime();
+        final int triangles;
+        final BBox bounds;
+        final long t1, t2;
+        if (form == ModelForm.MESH) {
+            final TriangleMesh mesh = readMesh(modelFile, translate);
+            t1 = System.nanoTime();
+            final MeshPrimitive model = new MeshPrimitive(mesh);
+            accel.add(new StandardObj(model, green));
+            t2 = t1;
+            triangles = mesh.triangleCount();
+            bounds = model.bbox();
+        } else {
+            final BVH bvh = new BVH();
+            if (modelFile == null)
+                OBJReader.read(bundled(), bvh, green, MODEL_SCALE, translate);
+            else
+                OBJReader.read(modelFile, bvh, green, MODEL_SCALE, translate);
+            t1 = System.nanoTime();
+            triangles = bvh.getObjects().size();
+            bvh.buildBVH();
+            t2 = System.nanoTime();
+            accel.add(bvh);
+            bounds = bvh.bbox();
+        }
 
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
-        return new CourseScene(new StandardScene(camera, lights, accel), bvh, triangles, t1 - t0, t2 - t1);
+        return new CourseScene(new StandardScene(camera, lights, accel), triangles, bounds, t1 - t0, t2 - t1);
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {
         return new Point(x, y, z).add(offset);
     }
 
-    private static void readBundled(final BVH bvh, final Shader shader, final Vec3 translate)
-            throws FileNotFoundException {
+    private static InputStream bundled() throws FileNotFoundException {
         final InputStream in = CourseScene.class.getResourceAsStream("/" + BUNDLED_MODEL);
         if (in == null)
             throw new FileNotFoundException("the bundled model " + BUNDLED_MODEL + " is missing from the class path");
-        OBJReader.read(in, bvh, shader, MODEL_SCALE, translate);
+        return in;
+    }
+
+    /** The model as a flat mesh, scaled and moved as OBJReader would, with the same errors for bad input. */
+    private static TriangleMesh readMesh(final String modelFile, final Vec3 translate) throws FileNotFoundException {
+        try (InputStream in = modelFile == null ? bundled()
+                : new BufferedInputStream(new FileInputStream(modelFile), 1 << 16)) {
+            return ObjParser.parse(in, modelFile == null ? BUNDLED_MODEL : modelFile, MODEL_SCALE, translate.x(),
+                    translate.y(), translate.z());
+        } catch (final FileNotFoundException e) {
+            throw e;
+        } catch (final IOException e) {
+            throw new UncheckedIOException(e);
+        }
     }
 
     public Scene scene() {
         return scene;
-    }
-
-    /** The BVH holding the model's triangles. */
-    public BVH model() {
-        return model;
     }
 
     /** The number of triangles the model has. */
@@ -121,12 +168,17 @@ public final class CourseScene {
         return modelTriangles;
     }
 
+    /** The box around the model, where the scene puts it. */
+    public BBox modelBounds() {
+        return modelBounds;
+    }
+
     /** Time spent reading the model. */
     public long loadNanos() {
         return loadNanos;
     }
 
-    /** Time spent building the model's BVH. */
+    /** Time spent building the model's course BVH (none for a mesh). */
     public long buildNanos() {
         return buildNanos;
     }

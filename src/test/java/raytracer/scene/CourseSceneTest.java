@@ -9,11 +9,15 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.EnumSource;
 
 import raytracer.core.Renderer;
 import raytracer.geom.BBox;
 import raytracer.image.ImageDiff;
 import raytracer.image.Png;
+import raytracer.math.Vec3;
 import raytracer.render.TileRenderer;
 
 class CourseSceneTest {
@@ -23,13 +27,20 @@ class CourseSceneTest {
 
     private static int[] render(final String model, final int width, final int height, final int threads)
             throws Exception {
-        final CourseScene scene = CourseScene.build(model, width, height);
-        return TileRenderer.render(new Renderer(scene.scene(), width, height, CourseScene.SUPERSAMPLE), width, height,
-                threads);
+        return render(model, width, height, threads, CourseScene.ModelForm.COURSE_BVH, Renderer.Engine.COMPILED);
     }
 
-    @Test
-    void render_withCourseBunny_reproducesTheCoursePicture() throws Exception {
+    private static int[] render(final String model, final int width, final int height, final int threads,
+            final CourseScene.ModelForm form, final Renderer.Engine engine) throws Exception {
+        final CourseScene scene = CourseScene.build(model, width, height, Vec3.ZERO, form);
+        return TileRenderer.render(new Renderer(scene.scene(), width, height, CourseScene.SUPERSAMPLE, engine), width,
+                height, threads);
+    }
+
+    @ParameterizedTest
+    @CsvSource({ "COURSE_BVH, COURSE", "COURSE_BVH, COMPILED", "MESH, COMPILED" })
+    void render_withCourseBunny_reproducesTheCoursePicture(final CourseScene.ModelForm form,
+            final Renderer.Engine engine) throws Exception {
         assumeTrue(Files.exists(BUNNY) && Files.exists(REFERENCE),
                 "skipped: the course data " + BUNNY + " and " + REFERENCE + " are absent");
         final int[] size = new int[2];
@@ -37,11 +48,25 @@ class CourseSceneTest {
         assertEquals(CourseScene.WIDTH, size[0]);
         assertEquals(CourseScene.HEIGHT, size[1]);
 
-        final ImageDiff diff = ImageDiff.of(render(BUNNY.toString(), CourseScene.WIDTH, CourseScene.HEIGHT, 2),
-                reference);
+        final ImageDiff diff = ImageDiff.of(
+                render(BUNNY.toString(), CourseScene.WIDTH, CourseScene.HEIGHT, 2, form, engine), reference);
 
         assertTrue(diff.rmse() <= 1.5, "RMSE " + diff.rmse());
         assertTrue(diff.fractionOver(8) <= 0.001, "pixels off by more than 8 levels: " + diff.fractionOver(8));
+    }
+
+    @Test
+    void render_compiledEngineAndMesh_matchTheCoursePath() throws Exception {
+        final int[] course = render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2, CourseScene.ModelForm.COURSE_BVH,
+                Renderer.Engine.COURSE);
+
+        final ImageDiff compiled = ImageDiff.of(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2,
+                CourseScene.ModelForm.COURSE_BVH, Renderer.Engine.COMPILED));
+        final ImageDiff mesh = ImageDiff.of(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2,
+                CourseScene.ModelForm.MESH, Renderer.Engine.COMPILED));
+
+        assertTrue(compiled.maxError() <= 1, "compiled engine off by " + compiled.maxError() + " levels");
+        assertTrue(mesh.maxError() <= 1, "mesh off by " + mesh.maxError() + " levels");
     }
 
     @Test
@@ -49,10 +74,11 @@ class CourseSceneTest {
         assertArrayEquals(render(null, 160, 120, 1), render(null, 160, 120, 2));
     }
 
-    @Test
-    void build_bundledModel_sitsWhereTheBunnySits() throws Exception {
-        final CourseScene scene = CourseScene.build(null, CourseScene.WIDTH, CourseScene.HEIGHT);
-        final BBox box = scene.model().bbox();
+    @ParameterizedTest
+    @EnumSource(CourseScene.ModelForm.class)
+    void build_bundledModel_sitsWhereTheBunnySits(final CourseScene.ModelForm form) throws Exception {
+        final CourseScene scene = CourseScene.build(null, CourseScene.WIDTH, CourseScene.HEIGHT, Vec3.ZERO, form);
+        final BBox box = scene.modelBounds();
 
         // The bunny, scaled by 25 and moved by (−3, 0, 0), spans about x −5.4 … −1.5, y 0.8 … 4.7.
         assertEquals(-5.35, box.getMin().x(), 0.05);

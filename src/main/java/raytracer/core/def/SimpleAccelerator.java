@@ -1,6 +1,7 @@
 package raytracer.core.def;
 
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 
 import raytracer.core.Hit;
@@ -26,6 +27,11 @@ public class SimpleAccelerator extends Accelerator {
         if (obj == null)
             throw new IllegalArgumentException("cannot add a null object to a SimpleAccelerator");
         objects.add(obj);
+    }
+
+    /** The objects, in the order they were added (read-only). */
+    public List<Obj> getObjects() {
+        return Collections.unmodifiableList(objects);
     }
 
     @Override

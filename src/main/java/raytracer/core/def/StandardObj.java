@@ -23,6 +23,16 @@ public class StandardObj implements Obj {
         this.shader = shader;
     }
 
+    /** The shape. */
+    public Primitive getPrimitive() {
+        return primitive;
+    }
+
+    /** The shader. */
+    public Shader getShader() {
+        return shader;
+    }
+
     @Override
     public Color shade(final Hit hit, final Trace trace) {
         return shader.shade(hit, trace);

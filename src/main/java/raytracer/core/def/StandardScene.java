@@ -38,6 +38,11 @@ public class StandardScene implements Scene {
         return lights;
     }
 
+    /** The primitive (usually an accelerator) holding the scene's objects. */
+    public Primitive getAccelerator() {
+        return accel;
+    }
+
     @Override
     public Hit hit(final Ray ray) {
         return accel.hit(ray, null, 0, Float.POSITIVE_INFINITY);

@@ -1,0 +1,60 @@
+package raytracer.app;
+
+import java.io.PrintStream;
+import java.util.Locale;
+
+import raytracer.render.CountingScene;
+import raytracer.render.TileRenderer;
+
+/**
+ * A one-line progress display (tiles, rays per second, time left), redrawn at most ten times a
+ * second, shown only when the program talks to a terminal; a silent no-op otherwise.
+ */
+final class ProgressBar implements TileRenderer.Progress {
+
+    private static final long REDRAW_NANOS = 100_000_000L;
+    private static final int WIDTH = 30;
+
+    private final PrintStream out;
+    private final CountingScene rays;
+    private final long start;
+    private final boolean shown;
+    private long lastDraw;
+    private boolean drawn;
+
+    private ProgressBar(final PrintStream out, final CountingScene rays, final long start, final boolean shown) {
+        this.out = out;
+        this.rays = rays;
+        this.start = start;
+        this.shown = shown;
+    }
+
+    /** A bar on out when wanted and standard output and error are a terminal; otherwise silent. */
+    static ProgressBar forTerminal(final boolean wanted, final PrintStream out, final CountingScene rays,
+            final long start) {
+        return new ProgressBar(out, rays, start, wanted && System.console() != null);
+    }
+
+    @Override
+    public synchronized void tilesDone(final int done, final int total) {
+        final long now = System.nanoTime();
+        if (!shown || (now - lastDraw < REDRAW_NANOS && done < total))
+            return;
+        lastDraw = now;
+        drawn = true;
+        final double seconds = (now - start) / 1e9;
+        final int filled = (int) ((long) WIDTH * done / total);
+        final double left = done == 0 ? 0 : seconds * (total - done) / done;
+        out.printf(Locale.ROOT, "\r[%s%s] %d/%d tiles, %.1f M rays/s, %.1f s left ", "#".repeat(filled),
+                " ".repeat(WIDTH - filled), done, total, (rays.hitQueries() + rays.occlusionQueries()) / seconds / 1e6,
+                left);
+        out.flush();
+    }
+
+    /** Ends the bar's line, if one was drawn. */
+    synchronized void finish() {
+        if (drawn)
+            out.println();
+        drawn = false;
+    }
+}

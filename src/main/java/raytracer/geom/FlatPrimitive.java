@@ -1,0 +1,23 @@
+package raytracer.geom;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.math.Ray;
+
+/**
+ * A primitive whose geometry a renderer can copy into flat arrays (see {@code raytracer.engine}):
+ * it describes itself to a {@link GeometrySink}, and turns an intersection that the shared kernels
+ * found into exactly the hit its own {@link #hit} would have returned.
+ */
+public interface FlatPrimitive extends Primitive {
+
+    /** Describes this primitive's geometry to the sink. */
+    void flatten(GeometrySink sink);
+
+    /**
+     * The hit on shape number part (counting the shapes in the order {@link #flatten} gave them) for
+     * the ray at distance t, with the kernel's surface parameters (u, v) (a triangle's barycentric
+     * weights; unused by other shapes), reporting obj.
+     */
+    Hit hitAt(Ray ray, Obj obj, int part, float t, float u, float v);
+}

@@ -1,0 +1,79 @@
+package raytracer.mesh;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.engine.Geometry;
+import raytracer.engine.GeometryBuilder;
+import raytracer.geom.BBox;
+import raytracer.geom.FlatPrimitive;
+import raytracer.geom.GeometrySink;
+import raytracer.geom.TriangleHit;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+
+/**
+ * A whole triangle mesh as one primitive: each triangle behaves exactly like the course's triangle
+ * of the same vertices (same test, normal, point and texture coordinates), without an object per
+ * triangle. Put it in a {@code StandardObj} with a shader. Its own {@link #hit} searches a tree
+ * built on first use; a compiled scene copies its triangles instead.
+ */
+public final class MeshPrimitive implements FlatPrimitive {
+
+    private final TriangleMesh mesh;
+    private final BBox bbox;
+    private volatile Geometry geometry;
+
+    public MeshPrimitive(final TriangleMesh mesh) {
+        this.mesh = mesh;
+        final float[] lo = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY };
+        final float[] hi = { Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
+        for (int v = 0; v < mesh.vertexCount(); v++)
+            for (int k = 0; k < 3; k++) {
+                lo[k] = Math.min(lo[k], mesh.coordinate(v, k));
+                hi[k] = Math.max(hi[k], mesh.coordinate(v, k));
+            }
+        this.bbox = mesh.triangleCount() == 0 ? BBox.EMPTY
+                : BBox.create(new Point(lo[0], lo[1], lo[2]), new Point(hi[0], hi[1], hi[2]));
+    }
+
+    public TriangleMesh mesh() {
+        return mesh;
+    }
+
+    @Override
+    public BBox bbox() {
+        return bbox;
+    }
+
+    @Override
+    public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        Geometry g = geometry;
+        if (g == null) {
+            synchronized (this) {
+                if (geometry == null)
+                    geometry = GeometryBuilder.build(this, null);
+                g = geometry;
+            }
+        }
+        return g.hit(ray, obj, tmin, tmax);
+    }
+
+    @Override
+    public void flatten(final GeometrySink sink) {
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            final int a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+            sink.triangle(mesh.coordinate(a, 0), mesh.coordinate(a, 1), mesh.coordinate(a, 2), mesh.coordinate(b, 0),
+                    mesh.coordinate(b, 1), mesh.coordinate(b, 2), mesh.coordinate(c, 0), mesh.coordinate(c, 1),
+                    mesh.coordinate(c, 2));
+        }
+    }
+
+    @Override
+    public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
+        final float[] vertices = new float[9];
+        for (int c = 0; c < 3; c++)
+            for (int k = 0; k < 3; k++)
+                vertices[3 * c + k] = mesh.coordinate(mesh.corner(part, c), k);
+        return new TriangleHit(obj, t, u, v, vertices, 0, TriangleHit.normal(vertices, 0));
+    }
+}
