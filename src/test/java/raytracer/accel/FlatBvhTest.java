@@ -1,0 +1,76 @@
+package raytracer.accel;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Arrays;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+class FlatBvhTest {
+
+    private static float[] randomBoxes(final int n, final long seed) {
+        final SplittableRandom random = new SplittableRandom(seed);
+        final float[] boxes = new float[6 * n];
+        for (int k = 0; k < n; k++)
+            for (int a = 0; a < 3; a++) {
+                final float c = (float) random.nextDouble(-100, 100), h = (float) random.nextDouble(0, 2);
+                boxes[6 * k + a] = c - h;
+                boxes[6 * k + 3 + a] = c + h;
+            }
+        return boxes;
+    }
+
+    @Test
+    void build_everyItemInExactlyOneLeaf_withinItsLeafsBox() {
+        final int n = 10_000;
+        final float[] boxes = randomBoxes(n, 1);
+
+        final FlatBvh bvh = FlatBvh.build(boxes, n);
+
+        final int[] seen = new int[n];
+        for (int node = 0; node < bvh.nodes; node++) {
+            if (!bvh.isLeaf(node))
+                continue;
+            assertTrue(bvh.info[node] <= FlatBvh.MAX_LEAF, "leaf of " + bvh.info[node]);
+            for (int i = bvh.first(node); i < bvh.first(node) + bvh.info[node]; i++) {
+                final int k = bvh.order[i];
+                seen[k]++;
+                for (int a = 0; a < 3; a++) {
+                    assertTrue(bvh.bounds[6 * node + a] <= boxes[6 * k + a]);
+                    assertTrue(bvh.bounds[6 * node + 3 + a] >= boxes[6 * k + 3 + a]);
+                }
+            }
+        }
+        assertTrue(Arrays.stream(seen).allMatch(c -> c == 1));
+    }
+
+    @Test
+    void build_innerNodes_encloseTheirChildren() {
+        final FlatBvh bvh = FlatBvh.build(randomBoxes(5000, 2), 5000);
+
+        for (int node = 0; node < bvh.nodes; node++) {
+            if (bvh.isLeaf(node))
+                continue;
+            for (final int c : new int[] { node + 1, bvh.child[node] })
+                for (int a = 0; a < 3; a++) {
+                    assertTrue(bvh.bounds[6 * node + a] <= bvh.bounds[6 * c + a]);
+                    assertTrue(bvh.bounds[6 * node + 3 + a] >= bvh.bounds[6 * c + 3 + a]);
+                }
+        }
+    }
+
+    @Test
+    void build_identicalBoxes_terminatesWithSmallLeaves() {
+        final int n = 1000;
+        final float[] boxes = new float[6 * n];
+        for (int k = 0; k < n; k++)
+            System.arraycopy(new float[] { 0, 0, 0, 1, 1, 1 }, 0, boxes, 6 * k, 6);
+
+        final FlatBvh bvh = FlatBvh.build(boxes, n);
+
+        assertTrue(bvh.depth <= 12, "depth " + bvh.depth);
+        assertEquals(n, Arrays.stream(bvh.order).distinct().count());
+    }
+}

@@ -1,0 +1,144 @@
+package raytracer.engine;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+import raytracer.core.Hit;
+import raytracer.core.Obj;
+import raytracer.core.Trace;
+import raytracer.core.def.BVH;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.geom.BBox;
+import raytracer.geom.GeomFactory;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+import raytracer.shade.SingleColor;
+
+class GeometryTest {
+
+    private static final SingleColor WHITE = new SingleColor(Color.WHITE);
+
+    /** An object of a class the compiler does not know: a unit-radius sphere of its own. */
+    private static final class Foreign implements Obj {
+        private final Obj inner;
+
+        Foreign(final Point c) {
+            inner = new StandardObj(GeomFactory.createSphere(c, 1), WHITE);
+        }
+
+        @Override
+        public BBox bbox() {
+            return inner.bbox();
+        }
+
+        @Override
+        public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+            return inner.hit(ray, obj, tmin, tmax);
+        }
+
+        @Override
+        public Color shade(final Hit hit, final Trace trace) {
+            return Color.RED;
+        }
+    }
+
+    private static float coordinate(final SplittableRandom random) {
+        return (float) random.nextDouble(-20, 20);
+    }
+
+    private static SimpleAccelerator randomScene(final long seed) {
+        final SplittableRandom random = new SplittableRandom(seed);
+        final SimpleAccelerator root = new SimpleAccelerator();
+        final BVH bvh = new BVH();
+        for (int i = 0; i < 600; i++) {
+            final Point a = new Point(coordinate(random), coordinate(random), coordinate(random));
+            final Obj o = i % 7 == 0 ? new StandardObj(GeomFactory.createSphere(a, (float) random.nextDouble(0.2, 2)), WHITE)
+                    : i % 11 == 0 ? new Foreign(a)
+                            : new StandardObj(GeomFactory.createTriangle(a,
+                                    a.add(new Vec3((float) random.nextDouble(-3, 3), (float) random.nextDouble(-3, 3),
+                                            (float) random.nextDouble(-3, 3))),
+                                    a.add(new Vec3((float) random.nextDouble(-3, 3), (float) random.nextDouble(-3, 3),
+                                            (float) random.nextDouble(-3, 3)))),
+                                    WHITE);
+            (i % 2 == 0 ? root : bvh).add(o);
+        }
+        bvh.buildBVH();
+        root.add(bvh);
+        root.add(new StandardObj(GeomFactory.createPlane(new Vec3(0.1f, 1, 0), new Point(0, -25, 0)), WHITE));
+        return root;
+    }
+
+    private static Ray randomRay(final SplittableRandom random) {
+        final Point o = new Point((float) random.nextDouble(-40, 40), (float) random.nextDouble(-10, 40),
+                (float) random.nextDouble(-40, 40));
+        final Point target = new Point(coordinate(random), coordinate(random), coordinate(random));
+        return new Ray(o, target.sub(o).normalized());
+    }
+
+    @Test
+    void hit_randomRays_sameHitAsTheCoursePath() {
+        final SimpleAccelerator scene = randomScene(1);
+        final Geometry geometry = GeometryBuilder.build(scene);
+        final SplittableRandom random = new SplittableRandom(2);
+        int hits = 0;
+        for (int i = 0; i < 5000; i++) {
+            final Ray ray = randomRay(random);
+
+            final Hit expected = scene.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+            final Hit actual = geometry.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+
+            assertEquals(expected.hits(), actual.hits(), "ray " + i);
+            if (!expected.hits())
+                continue;
+            hits++;
+            assertEquals(expected.getParameter(), actual.getParameter(), "distance of ray " + i);
+            assertSame(expected.get(), actual.get(), "object of ray " + i);
+            assertEquals(expected.getPoint(), actual.getPoint(), "point of ray " + i);
+            assertEquals(expected.getNormal(), actual.getNormal(), "normal of ray " + i);
+            assertEquals(expected.getUV(), actual.getUV(), "uv of ray " + i);
+        }
+        assertTrue(hits > 2500, "only " + hits + " hits");
+    }
+
+    @Test
+    void occluded_randomSegments_agreesWithTheNearestHit() {
+        final SimpleAccelerator scene = randomScene(3);
+        final Geometry geometry = GeometryBuilder.build(scene);
+        final SplittableRandom random = new SplittableRandom(4);
+        for (int i = 0; i < 5000; i++) {
+            final Ray ray = randomRay(random);
+            final float distance = (float) random.nextDouble(1, 60);
+            final Hit nearest = scene.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+
+            final boolean blocked = geometry.occluded(ray, 0, distance);
+
+            assertEquals(nearest.hits() && nearest.getParameter() <= distance, blocked, "ray " + i);
+        }
+    }
+
+    @Test
+    void build_countsWhatItCompiled() {
+        final Geometry g = GeometryBuilder.build(randomScene(5));
+
+        assertEquals(1, g.planeCount());
+        assertTrue(g.triangleCount() > 400);
+        assertTrue(g.sphereCount() > 50);
+        assertTrue(g.opaqueCount() > 20);
+        assertEquals(BBox.INF, g.bbox());
+    }
+
+    @Test
+    void hit_emptyScene_misses() {
+        assertFalse(GeometryBuilder.build(new SimpleAccelerator()).hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0,
+                Float.POSITIVE_INFINITY).hits());
+    }
+}

@@ -1,0 +1,65 @@
+package raytracer.mesh;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+import raytracer.core.Hit;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.geom.GeomFactory;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+import raytracer.shade.SingleColor;
+
+class MeshPrimitiveTest {
+
+    @Test
+    void hit_randomRays_sameAsTheCourseTriangles() {
+        final TriangleMesh mesh = SubdividedOctahedron.generate(3, d -> 2 + d[0] * d[2]);
+        final StandardObj meshObj = new StandardObj(new MeshPrimitive(mesh), new SingleColor(Color.GREEN));
+        final SimpleAccelerator triangles = new SimpleAccelerator();
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            final Point[] p = new Point[3];
+            for (int c = 0; c < 3; c++)
+                p[c] = new Point(mesh.coordinate(mesh.corner(t, c), 0), mesh.coordinate(mesh.corner(t, c), 1),
+                        mesh.coordinate(mesh.corner(t, c), 2));
+            triangles.add(new StandardObj(GeomFactory.createTriangle(p[0], p[1], p[2]), new SingleColor(Color.GREEN)));
+        }
+        final SplittableRandom random = new SplittableRandom(8);
+        int hits = 0;
+        for (int i = 0; i < 3000; i++) {
+            final Point o = new Point((float) random.nextDouble(-6, 6), (float) random.nextDouble(-6, 6), -8);
+            final Ray ray = new Ray(o, new Point((float) random.nextDouble(-2, 2), (float) random.nextDouble(-2, 2), 0)
+                    .sub(o).normalized());
+
+            final Hit expected = triangles.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+            final Hit actual = meshObj.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+
+            assertEquals(expected.hits(), actual.hits(), "ray " + i);
+            if (!expected.hits())
+                continue;
+            hits++;
+            assertSame(meshObj, actual.get());
+            assertEquals(expected.getParameter(), actual.getParameter(), "ray " + i);
+            assertEquals(expected.getNormal(), actual.getNormal(), "ray " + i);
+            assertEquals(expected.getPoint(), actual.getPoint(), "ray " + i);
+        }
+        assertTrue(hits > 1000, "only " + hits + " hits");
+    }
+
+    @Test
+    void bbox_enclosesTheVertices() {
+        final MeshPrimitive m = new MeshPrimitive(SubdividedOctahedron.generate(1, d -> 3));
+
+        assertEquals(new Point(-3, -3, -3), m.bbox().getMin());
+        assertEquals(new Point(3, 3, 3), m.bbox().getMax());
+        assertTrue(m.bbox().hit(new Ray(new Point(0, 0, -10), Vec3.Z), 0, Float.POSITIVE_INFINITY).hits());
+    }
+}
