@@ -58,6 +58,11 @@ public final class FlatBvh {
     }
 
     private static final class Builder {
+        /** Per task: start, end, depth, parent awaiting its second-child link (−1: none). */
+        private static final int TASK_INTS = 4;
+        /** Per task: the items' box and their centroids' box (min x, y, z, max x, y, z each). */
+        private static final int TASK_FLOATS = 12;
+
         private final float[] boxes;
         private final float[] centroids;
         private final int[] order;
@@ -65,14 +70,24 @@ public final class FlatBvh {
         private int[] child, info;
         private int nodes;
         private int depth;
+        private int[] taskInts = new int[TASK_INTS * 64];
+        private float[] taskFloats = new float[TASK_FLOATS * 64];
+        private int tasks;
         private final float[] binBounds = new float[6 * BINS];
+        private final float[] binCentroids = new float[6 * BINS];
         private final int[] binCounts = new int[BINS];
         private final float[] rightArea = new float[BINS];
         private final int[] rightCount = new int[BINS];
         private final float[] box = new float[6];
+        /** The two children's boxes and centroid boxes, as a split leaves them. */
+        private final float[] firstFloats = new float[TASK_FLOATS], secondFloats = new float[TASK_FLOATS];
 
+        /**
+         * The boxes and centroids are copied and moved along with order[] as ranges are partitioned, so
+         * every pass over a range reads memory in sequence.
+         */
         Builder(final float[] boxes, final int n) {
-            this.boxes = boxes;
+            this.boxes = Arrays.copyOf(boxes, 6 * n);
             this.centroids = new float[3 * n];
             this.order = new int[n];
             for (int k = 0; k < n; k++) {
@@ -87,40 +102,44 @@ public final class FlatBvh {
         }
 
         FlatBvh build() {
-            // Tasks: start, end, depth, and the parent whose second-child link awaits this node (−1: none).
-            int[] tasks = new int[4 * 64];
-            int top = 0;
-            tasks[top++] = 0;
-            tasks[top++] = order.length;
-            tasks[top++] = 1;
-            tasks[top++] = -1;
-            while (top > 0) {
-                final int parent = tasks[--top], level = tasks[--top], end = tasks[--top], start = tasks[--top];
+            measure(0, order.length, firstFloats);
+            push(0, order.length, 1, -1, firstFloats);
+            while (tasks > 0) {
+                tasks--;
+                final int ti = TASK_INTS * tasks, tf = TASK_FLOATS * tasks;
+                final int start = taskInts[ti], end = taskInts[ti + 1], level = taskInts[ti + 2],
+                        parent = taskInts[ti + 3];
                 final int node = newNode();
                 if (parent >= 0)
                     child[parent] = node;
                 depth = Math.max(depth, level);
-                enclose(start, end, node);
-                final int mid = split(start, end, node);
+                System.arraycopy(taskFloats, tf, bounds, 6 * node, 6);
+                final int mid = split(start, end, node, tf);
                 if (mid < 0) {
                     child[node] = -1 - start;
                     info[node] = end - start;
                     continue;
                 }
-                if (top + 8 > tasks.length)
-                    tasks = Arrays.copyOf(tasks, 2 * tasks.length);
                 // The second child is pushed first, so the first is built next and follows its parent.
-                tasks[top++] = mid;
-                tasks[top++] = end;
-                tasks[top++] = level + 1;
-                tasks[top++] = node;
-                tasks[top++] = start;
-                tasks[top++] = mid;
-                tasks[top++] = level + 1;
-                tasks[top++] = -1;
+                push(mid, end, level + 1, node, secondFloats);
+                push(start, mid, level + 1, -1, firstFloats);
             }
             return new FlatBvh(order, Arrays.copyOf(bounds, 6 * nodes), Arrays.copyOf(child, nodes),
                     Arrays.copyOf(info, nodes), nodes, depth);
+        }
+
+        private void push(final int start, final int end, final int level, final int parent, final float[] floats) {
+            if (TASK_INTS * (tasks + 1) > taskInts.length) {
+                taskInts = Arrays.copyOf(taskInts, 2 * taskInts.length);
+                taskFloats = Arrays.copyOf(taskFloats, 2 * taskFloats.length);
+            }
+            final int ti = TASK_INTS * tasks;
+            taskInts[ti] = start;
+            taskInts[ti + 1] = end;
+            taskInts[ti + 2] = level;
+            taskInts[ti + 3] = parent;
+            System.arraycopy(floats, 0, taskFloats, TASK_FLOATS * tasks, TASK_FLOATS);
+            tasks++;
         }
 
         private int newNode() {
@@ -132,58 +151,44 @@ public final class FlatBvh {
             return nodes++;
         }
 
-        private void enclose(final int start, final int end, final int node) {
-            final int b = 6 * node;
-            for (int a = 0; a < 3; a++) {
-                bounds[b + a] = Float.POSITIVE_INFINITY;
-                bounds[b + 3 + a] = Float.NEGATIVE_INFINITY;
-            }
+        /** The box and the centroid box of order[start, end), into f. */
+        private void measure(final int start, final int end, final float[] f) {
+            empty(f, 0);
+            empty(f, 6);
             for (int i = start; i < end; i++) {
-                final int k = 6 * order[i];
-                for (int a = 0; a < 3; a++) {
-                    bounds[b + a] = Math.min(bounds[b + a], boxes[k + a]);
-                    bounds[b + 3 + a] = Math.max(bounds[b + 3 + a], boxes[k + 3 + a]);
-                }
+                grow(f, 0, boxes, 6 * i);
+                growPoint(f, 6, centroids, 3 * i);
             }
         }
 
         /**
-         * Partitions order[start, end) at the best binned SAH plane and sets the node's axis; returns
-         * the partition point, or −1 if the node should stay a leaf.
+         * Partitions order[start, end) at the best binned SAH plane, sets the node's axis and leaves the
+         * children's boxes in firstFloats and secondFloats; returns the partition point, or −1 if the
+         * node should stay a leaf.
          */
-        private int split(final int start, final int end, final int node) {
+        private int split(final int start, final int end, final int node, final int tf) {
             final int count = end - start;
             if (count <= 1)
                 return -1;
-            float cmin0 = Float.POSITIVE_INFINITY, cmin1 = cmin0, cmin2 = cmin0;
-            float cmax0 = Float.NEGATIVE_INFINITY, cmax1 = cmax0, cmax2 = cmax0;
-            for (int i = start; i < end; i++) {
-                final int c = 3 * order[i];
-                cmin0 = Math.min(cmin0, centroids[c]);
-                cmax0 = Math.max(cmax0, centroids[c]);
-                cmin1 = Math.min(cmin1, centroids[c + 1]);
-                cmax1 = Math.max(cmax1, centroids[c + 1]);
-                cmin2 = Math.min(cmin2, centroids[c + 2]);
-                cmax2 = Math.max(cmax2, centroids[c + 2]);
-            }
-            final float e0 = cmax0 - cmin0, e1 = cmax1 - cmin1, e2 = cmax2 - cmin2;
+            final float[] c = taskFloats;
+            final float e0 = c[tf + 9] - c[tf + 6], e1 = c[tf + 10] - c[tf + 7], e2 = c[tf + 11] - c[tf + 8];
             final int axis = e0 >= e1 && e0 >= e2 ? 0 : e1 >= e2 ? 1 : 2;
-            final float lo = axis == 0 ? cmin0 : axis == 1 ? cmin1 : cmin2;
+            final float lo = c[tf + 6 + axis];
             final float extent = axis == 0 ? e0 : axis == 1 ? e1 : e2;
             info[node] = axis;
-            if (!(extent > 0) || !Float.isFinite(extent)) {
-                // All centroids coincide (or are unusable): split by count if the leaf would be too big.
-                return count <= MAX_LEAF ? -1 : start + count / 2;
-            }
+            if (!(extent > 0) || !Float.isFinite(extent))
+                return count <= MAX_LEAF ? -1 : halve(start, end);
             final float scale = BINS / extent;
             Arrays.fill(binCounts, 0);
-            for (int b = 0; b < BINS; b++)
+            for (int b = 0; b < BINS; b++) {
                 empty(binBounds, 6 * b);
+                empty(binCentroids, 6 * b);
+            }
             for (int i = start; i < end; i++) {
-                final int k = order[i];
-                final int b = bin(centroids[3 * k + axis], lo, scale);
+                final int b = bin(centroids[3 * i + axis], lo, scale);
                 binCounts[b]++;
-                grow(binBounds, 6 * b, boxes, 6 * k);
+                grow(binBounds, 6 * b, boxes, 6 * i);
+                growPoint(binCentroids, 6 * b, centroids, 3 * i);
             }
             // Sweep from the right to know each plane's right side, then from the left to choose.
             empty(box, 0);
@@ -212,18 +217,50 @@ public final class FlatBvh {
             final float parentArea = area(bounds, 6 * node);
             final float splitCost = TRAVERSAL_COST + (parentArea > 0 ? bestCost / parentArea : 1);
             if (bestPlane < 0 || (count <= MAX_LEAF && splitCost >= count))
-                return count <= MAX_LEAF ? -1 : start + count / 2;
+                return count <= MAX_LEAF ? -1 : halve(start, end);
             int i = start, j = end - 1;
             while (i <= j) {
-                if (bin(centroids[3 * order[i] + axis], lo, scale) < bestPlane) {
+                if (bin(centroids[3 * i + axis], lo, scale) < bestPlane)
                     i++;
-                } else {
-                    final int swap = order[i];
-                    order[i] = order[j];
-                    order[j--] = swap;
-                }
+                else
+                    swap(i, j--);
             }
-            return i == start || i == end ? start + count / 2 : i;
+            if (i == start || i == end)
+                return halve(start, end);
+            empty(firstFloats, 0);
+            empty(firstFloats, 6);
+            empty(secondFloats, 0);
+            empty(secondFloats, 6);
+            for (int b = 0; b < BINS; b++) {
+                final float[] side = b < bestPlane ? firstFloats : secondFloats;
+                grow(side, 0, binBounds, 6 * b);
+                grow(side, 6, binCentroids, 6 * b);
+            }
+            return i;
+        }
+
+        private void swap(final int i, final int j) {
+            final int o = order[i];
+            order[i] = order[j];
+            order[j] = o;
+            for (int a = 0; a < 6; a++) {
+                final float b = boxes[6 * i + a];
+                boxes[6 * i + a] = boxes[6 * j + a];
+                boxes[6 * j + a] = b;
+            }
+            for (int a = 0; a < 3; a++) {
+                final float c = centroids[3 * i + a];
+                centroids[3 * i + a] = centroids[3 * j + a];
+                centroids[3 * j + a] = c;
+            }
+        }
+
+        /** Splits by count, for items the heuristic cannot separate. */
+        private int halve(final int start, final int end) {
+            final int mid = start + (end - start) / 2;
+            measure(start, mid, firstFloats);
+            measure(mid, end, secondFloats);
+            return mid;
         }
 
         private static int bin(final float c, final float lo, final float scale) {
@@ -237,10 +274,25 @@ public final class FlatBvh {
             }
         }
 
+        // Plain comparisons, not Math.min and max: the boxes are finite, so their NaN and signed-zero
+        // rules are not needed, and these loops are most of the build time.
         private static void grow(final float[] b, final int at, final float[] src, final int from) {
             for (int a = 0; a < 3; a++) {
-                b[at + a] = Math.min(b[at + a], src[from + a]);
-                b[at + 3 + a] = Math.max(b[at + 3 + a], src[from + 3 + a]);
+                final float lo = src[from + a], hi = src[from + 3 + a];
+                if (lo < b[at + a])
+                    b[at + a] = lo;
+                if (hi > b[at + 3 + a])
+                    b[at + 3 + a] = hi;
+            }
+        }
+
+        private static void growPoint(final float[] b, final int at, final float[] p, final int from) {
+            for (int a = 0; a < 3; a++) {
+                final float c = p[from + a];
+                if (c < b[at + a])
+                    b[at + a] = c;
+                if (c > b[at + 3 + a])
+                    b[at + 3 + a] = c;
             }
         }
 

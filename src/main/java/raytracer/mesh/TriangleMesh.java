@@ -34,6 +34,22 @@ public final class TriangleMesh {
         return vertices[3 * v + k];
     }
 
+    /** This mesh with every vertex v moved to v·scale + (tx, ty, tz); the triangles are shared. */
+    public TriangleMesh transformed(final float scale, final float tx, final float ty, final float tz) {
+        final float[] moved = new float[vertices.length];
+        for (int i = 0; i < moved.length; i += 3) {
+            moved[i] = vertices[i] * scale + tx;
+            moved[i + 1] = vertices[i + 1] * scale + ty;
+            moved[i + 2] = vertices[i + 2] * scale + tz;
+        }
+        return new TriangleMesh(moved, triangles, true);
+    }
+
+    private TriangleMesh(final float[] vertices, final int[] triangles, final boolean checked) {
+        this.vertices = vertices;
+        this.triangles = triangles;
+    }
+
     /** Vertex index c (0, 1, 2) of triangle t. */
     public int corner(final int t, final int c) {
         return triangles[3 * t + c];

@@ -1,16 +1,10 @@
 package raytracer.scene;
 
-import java.io.BufferedInputStream;
-import java.io.FileInputStream;
 import java.io.FileNotFoundException;
-import java.io.IOException;
-import java.io.InputStream;
-import java.io.UncheckedIOException;
 import java.util.List;
 
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
-import raytracer.core.OBJReader;
 import raytracer.core.PerspectiveCamera;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
@@ -26,7 +20,6 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
-import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
@@ -62,8 +55,10 @@ public final class CourseScene {
 
     /** How the model is held. */
     public enum ModelForm {
-        /** As the course builds it: a {@code StandardObj} per triangle, read by OBJReader into a course BVH. */
+        /** The course's way: a {@code StandardObj} per triangle, read by OBJReader into a course BVH. */
         COURSE_BVH,
+        /** A {@code StandardObj} per triangle, straight in the scene's SimpleAccelerator: no tree at all. */
+        COURSE_LIST,
         /**
          * One {@code StandardObj} holding a {@link MeshPrimitive}: the same triangles, shaded the same,
          * without an object per triangle; what the compiled engine renders fastest.
@@ -90,6 +85,13 @@ public final class CourseScene {
     /** The scene moved by offset, with the model held in the given form. */
     public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset,
             final ModelForm form) throws FileNotFoundException {
+        return build(modelFile == null ? ModelSource.bundled() : ModelSource.file(modelFile), width, height, offset,
+                form);
+    }
+
+    /** The scene with the given model, moved by offset, the model held in the given form. */
+    public static CourseScene build(final ModelSource model, final int width, final int height, final Vec3 offset,
+            final ModelForm form) throws FileNotFoundException {
         final Color ambient = Color.WHITE.scale(0.05f);
         final Accelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createTriangle(at(-3, .5f, -1.5f, offset), at(-1, 2.5f, -1.5f, offset),
@@ -107,26 +109,36 @@ public final class CourseScene {
         final int triangles;
         final BBox bounds;
         final long t1, t2;
-        if (form == ModelForm.MESH) {
-            final TriangleMesh mesh = readMesh(modelFile, translate);
-            t1 = System.nanoTime();
-            final MeshPrimitive model = new MeshPrimitive(mesh);
-            accel.add(new StandardObj(model, green));
-            t2 = t1;
-            triangles = mesh.triangleCount();
-            bounds = model.bbox();
-        } else {
-            final BVH bvh = new BVH();
-            if (modelFile == null)
-                OBJReader.read(bundled(), bvh, green, MODEL_SCALE, translate);
-            else
-                OBJReader.read(modelFile, bvh, green, MODEL_SCALE, translate);
-            t1 = System.nanoTime();
-            triangles = bvh.getObjects().size();
-            bvh.buildBVH();
-            t2 = System.nanoTime();
-            accel.add(bvh);
-            bounds = bvh.bbox();
+        switch (form) {
+            case MESH: {
+                final TriangleMesh mesh = model.mesh(MODEL_SCALE, translate);
+                t1 = System.nanoTime();
+                final MeshPrimitive primitive = new MeshPrimitive(mesh);
+                accel.add(new StandardObj(primitive, green));
+                t2 = t1;
+                triangles = mesh.triangleCount();
+                bounds = primitive.bbox();
+                break;
+            }
+            case COURSE_LIST: {
+                final BVH collector = new BVH();
+                model.addTriangles(collector, green, MODEL_SCALE, translate);
+                t1 = t2 = System.nanoTime();
+                triangles = collector.getObjects().size();
+                bounds = collector.bbox();
+                collector.getObjects().forEach(accel::add);
+                break;
+            }
+            default: {
+                final BVH bvh = new BVH();
+                model.addTriangles(bvh, green, MODEL_SCALE, translate);
+                t1 = System.nanoTime();
+                triangles = bvh.getObjects().size();
+                bvh.buildBVH();
+                t2 = System.nanoTime();
+                accel.add(bvh);
+                bounds = bvh.bbox();
+            }
         }
 
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
@@ -137,26 +149,6 @@ public final class CourseScene {
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {
         return new Point(x, y, z).add(offset);
-    }
-
-    private static InputStream bundled() throws FileNotFoundException {
-        final InputStream in = CourseScene.class.getResourceAsStream("/" + BUNDLED_MODEL);
-        if (in == null)
-            throw new FileNotFoundException("the bundled model " + BUNDLED_MODEL + " is missing from the class path");
-        return in;
-    }
-
-    /** The model as a flat mesh, scaled and moved as OBJReader would, with the same errors for bad input. */
-    private static TriangleMesh readMesh(final String modelFile, final Vec3 translate) throws FileNotFoundException {
-        try (InputStream in = modelFile == null ? bundled()
-                : new BufferedInputStream(new FileInputStream(modelFile), 1 << 16)) {
-            return ObjParser.parse(in, modelFile == null ? BUNDLED_MODEL : modelFile, MODEL_SCALE, translate.x(),
-                    translate.y(), translate.z());
-        } catch (final FileNotFoundException e) {
-            throw e;
-        } catch (final IOException e) {
-            throw new UncheckedIOException(e);
-        }
     }
 
     public Scene scene() {

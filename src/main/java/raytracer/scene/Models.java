@@ -33,7 +33,56 @@ public final class Models {
                 + 0.16 * StrictMath.sin(3 * d[0] + 0.5) * StrictMath.sin(2 * d[1] + 1)
                 + 0.10 * StrictMath.sin(5 * d[2] + 2 * d[0])
                 + 0.06 * StrictMath.cos(7 * d[1] - 3 * d[2]));
-        return fit(round, new float[] { -0.094f, 0.033f, -0.059f }, new float[] { 0.061f, 0.187f, 0.062f });
+        return fit(round, BUNNY_LO, BUNNY_HI);
+    }
+
+    /** The bunny's bounding box, which the project's stand-ins are fitted to. */
+    private static final float[] BUNNY_LO = { -0.094f, 0.033f, -0.059f }, BUNNY_HI = { 0.061f, 0.187f, 0.062f };
+
+    /**
+     * A bumpy ball of 2·(rings − 1)·segments triangles (a latitude–longitude grid, closed at the poles by
+     * fans) fitted to the bunny's box: the benchmark's big mesh. 708 × 708 gives 1,001,112 triangles.
+     */
+    public static TriangleMesh bumpyBall(final int rings, final int segments) {
+        final int vertices = 2 + (rings - 1) * segments;
+        final float[] v = new float[3 * vertices];
+        v[1] = 1;
+        v[4] = -1;
+        for (int i = 1; i < rings; i++) {
+            final double theta = Math.PI * i / rings;
+            for (int j = 0; j < segments; j++) {
+                final double phi = 2 * Math.PI * j / segments;
+                final double x = Math.sin(theta) * Math.cos(phi), y = Math.cos(theta), z = Math.sin(theta) * Math.sin(phi);
+                final double r = 1 + 0.08 * StrictMath.sin(9 * x + 2) * StrictMath.sin(11 * y) * StrictMath.cos(7 * z);
+                final int k = 3 * (2 + (i - 1) * segments + j);
+                v[k] = (float) (r * x);
+                v[k + 1] = (float) (r * y);
+                v[k + 2] = (float) (r * z);
+            }
+        }
+        final int[] t = new int[3 * 2 * (rings - 1) * segments];
+        int n = 0;
+        for (int j = 0; j < segments; j++) {
+            final int jn = (j + 1) % segments;
+            // Wound so that the course normal (c − a) × (b − a) points outwards.
+            n = put(t, n, 0, 2 + j, 2 + jn);
+            final int last = 2 + (rings - 2) * segments;
+            n = put(t, n, 1, last + jn, last + j);
+            for (int i = 1; i < rings - 1; i++) {
+                final int a = 2 + (i - 1) * segments + j, b = 2 + (i - 1) * segments + jn;
+                final int c = a + segments, d = b + segments;
+                n = put(t, n, a, c, b);
+                n = put(t, n, b, c, d);
+            }
+        }
+        return fit(new TriangleMesh(v, t), BUNNY_LO, BUNNY_HI);
+    }
+
+    private static int put(final int[] t, final int n, final int a, final int b, final int c) {
+        t[n] = a;
+        t[n + 1] = b;
+        t[n + 2] = c;
+        return n + 3;
     }
 
     /** The mesh scaled per axis and moved so that its bounding box is [lo, hi]. */

@@ -77,7 +77,7 @@ class CourseSceneTest {
     @ParameterizedTest
     @EnumSource(CourseScene.ModelForm.class)
     void build_bundledModel_sitsWhereTheBunnySits(final CourseScene.ModelForm form) throws Exception {
-        final CourseScene scene = CourseScene.build(null, CourseScene.WIDTH, CourseScene.HEIGHT, Vec3.ZERO, form);
+        final CourseScene scene = CourseScene.build(ModelSource.bundled(), CourseScene.WIDTH, CourseScene.HEIGHT, Vec3.ZERO, form);
         final BBox box = scene.modelBounds();
 
         // The bunny, scaled by 25 and moved by (−3, 0, 0), spans about x −5.4 … −1.5, y 0.8 … 4.7.
