@@ -5,9 +5,9 @@ package raytracer.kernel;
  * Intersection", JCGT 2013), in the form pbrt-v4 uses: the triangle is moved into a space where the
  * ray runs along +z from the origin, and the signs of three 2D edge functions decide the hit. Edges
  * shared by two triangles are evaluated identically for both, so a ray through an edge or vertex
- * hits at least one of them; an edge function that rounds to exactly zero is recomputed in double.
- * The distance of a hit comes from the triangle's plane equation in double, so it agrees with the
- * conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
+ * hits at least one of them. The computation is in double, so the decision is also (nearly) exact for
+ * the float inputs, and the distance of a hit comes from the triangle's plane equation, so it agrees
+ * with the conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
  *
  * <p>What depends only on the ray (the axis permutation and the shear) is computed once in a
  * {@link PreparedRay}, which a traversal reuses for every triangle it tests.
@@ -28,7 +28,7 @@ public final class TriangleKernel {
     public static final class PreparedRay {
         float ox, oy, oz, dx, dy, dz;
         int kx, ky, kz;
-        float sx, sy, o0, o1, o2;
+        double sx, sy, o0, o1, o2;
 
         /** Prepares the ray o + t·d. */
         public PreparedRay set(final float ox, final float oy, final float oz, final float dx, final float dy,
@@ -47,7 +47,7 @@ public final class TriangleKernel {
             o0 = pick(ox, oy, oz, kx);
             o1 = pick(ox, oy, oz, ky);
             o2 = pick(ox, oy, oz, kz);
-            final float d2 = pick(dx, dy, dz, kz);
+            final double d2 = pick(dx, dy, dz, kz);
             sx = -pick(dx, dy, dz, kx) / d2;
             sy = -pick(dx, dy, dz, ky) / d2;
             return this;
@@ -88,24 +88,21 @@ public final class TriangleKernel {
     public static boolean intersect(final PreparedRay ray, final float[] v, final int i, final float tmin, final float tmax,
             final float[] out) {
         final int kx = ray.kx, ky = ray.ky, kz = ray.kz;
-        final float sx = ray.sx, sy = ray.sy;
-        // Vertices relative to the origin, permuted and sheared.
-        final float p0z = v[i + kz] - ray.o2, p1z = v[i + 3 + kz] - ray.o2, p2z = v[i + 6 + kz] - ray.o2;
-        final float p0x = v[i + kx] - ray.o0 + sx * p0z, p0y = v[i + ky] - ray.o1 + sy * p0z;
-        final float p1x = v[i + 3 + kx] - ray.o0 + sx * p1z, p1y = v[i + 3 + ky] - ray.o1 + sy * p1z;
-        final float p2x = v[i + 6 + kx] - ray.o0 + sx * p2z, p2y = v[i + 6 + ky] - ray.o1 + sy * p2z;
+        final double sx = ray.sx, sy = ray.sy;
+        // Vertices relative to the origin, permuted and sheared. In double, the differences of float
+        // coordinates are exact and the edge functions nearly so: a ray is classified as its float
+        // inputs say, even far away from a small triangle.
+        final double p0z = v[i + kz] - ray.o2, p1z = v[i + 3 + kz] - ray.o2, p2z = v[i + 6 + kz] - ray.o2;
+        final double p0x = v[i + kx] - ray.o0 + sx * p0z, p0y = v[i + ky] - ray.o1 + sy * p0z;
+        final double p1x = v[i + 3 + kx] - ray.o0 + sx * p1z, p1y = v[i + 3 + ky] - ray.o1 + sy * p1z;
+        final double p2x = v[i + 6 + kx] - ray.o0 + sx * p2z, p2y = v[i + 6 + ky] - ray.o1 + sy * p2z;
 
-        float e0 = p1x * p2y - p1y * p2x;
-        float e1 = p2x * p0y - p2y * p0x;
-        float e2 = p0x * p1y - p0y * p1x;
-        if (e0 == 0 || e1 == 0 || e2 == 0) {
-            e0 = (float) ((double) p1x * p2y - (double) p1y * p2x);
-            e1 = (float) ((double) p2x * p0y - (double) p2y * p0x);
-            e2 = (float) ((double) p0x * p1y - (double) p0y * p1x);
-        }
+        final double e0 = p1x * p2y - p1y * p2x;
+        final double e1 = p2x * p0y - p2y * p0x;
+        final double e2 = p0x * p1y - p0y * p1x;
         if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0))
             return false;
-        final float det = e0 + e1 + e2;
+        final double det = e0 + e1 + e2;
         if (det == 0)
             return false;
 
@@ -122,10 +119,9 @@ public final class TriangleKernel {
         // Written so that NaN and infinity (from a zero or non-finite direction) are misses.
         if (!(t > 0 && tf < Float.POSITIVE_INFINITY && tf >= tmin && tf <= tmax))
             return false;
-        final float invDet = 1 / det;
         out[T] = tf;
-        out[U] = e1 * invDet;
-        out[V] = e2 * invDet;
+        out[U] = (float) (e1 / det);
+        out[V] = (float) (e2 / det);
         return true;
     }
 

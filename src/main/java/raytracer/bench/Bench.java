@@ -1,0 +1,210 @@
+package raytracer.bench;
+
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.EnumSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+
+import raytracer.core.Renderer;
+import raytracer.core.Scene;
+import raytracer.render.CountingScene;
+import raytracer.render.TileRenderer;
+
+/**
+ * The benchmark: render time against error for every render configuration the project has, on fixed
+ * scenes, against stored ground truths; plus the geometry kernels' accuracy. Writes results.csv,
+ * results.md (also printed) and time-vs-error.png.
+ *
+ * <pre>java -cp target/raytracer.jar raytracer.bench.Bench [--quick] [--out DIR] [--scene NAME]... [--regenerate-references]</pre>
+ */
+public final class Bench {
+
+    static final int WIDTH = 640, HEIGHT = 480, QUICK_WIDTH = 160, QUICK_HEIGHT = 120;
+    /** Samples per pixel of a stored ground truth, per axis; 8 for the quick mode's on-the-fly ones. */
+    static final int TRUTH_SAMPLES = 16, QUICK_TRUTH_SAMPLES = 8;
+    static final Path REFERENCES = Path.of("reference/bench");
+
+    /** One measured configuration. */
+    record Result(BenchScene scene, String model, Config config, double buildMs, double coldMs, double warmMs,
+            long primaryRays, long shadowRays, double peakHeapMb, ErrorStats error) {
+
+        double raysPerSecond() {
+            return (primaryRays + shadowRays) / (warmMs / 1e3);
+        }
+    }
+
+    private final boolean quick;
+    private final int width, height, runs;
+    private final int cores = Runtime.getRuntime().availableProcessors();
+
+    private Bench(final boolean quick) {
+        this.quick = quick;
+        this.width = quick ? QUICK_WIDTH : WIDTH;
+        this.height = quick ? QUICK_HEIGHT : HEIGHT;
+        this.runs = quick ? 2 : 5;
+    }
+
+    public static void main(final String[] args) throws Exception {
+        boolean quick = false, regenerate = false;
+        Path out = null;
+        final Set<BenchScene> scenes = EnumSet.noneOf(BenchScene.class);
+        for (int i = 0; i < args.length; i++) {
+            switch (args[i]) {
+                case "--quick":
+                    quick = true;
+                    break;
+                case "--regenerate-references":
+                    regenerate = true;
+                    break;
+                case "--out":
+                    out = Path.of(need(args, ++i));
+                    break;
+                case "--scene":
+                    scenes.add(BenchScene.byId(need(args, ++i)));
+                    break;
+                case "--help":
+                    System.out.println("usage: java -cp target/raytracer.jar raytracer.bench.Bench [--quick] [--out DIR]"
+                            + " [--scene course|bigmesh|far|horizon]... [--regenerate-references]");
+                    return;
+                default:
+                    System.err.println("bench: unknown option '" + args[i] + "' (see --help)");
+                    System.exit(2);
+            }
+        }
+        if (scenes.isEmpty())
+            scenes.addAll(EnumSet.allOf(BenchScene.class));
+        if (out == null)
+            out = Path.of("bench-results", LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
+        final Bench bench = new Bench(quick);
+        if (regenerate)
+            bench.regenerate(scenes);
+        final long start = System.nanoTime();
+        final List<Result> results = new ArrayList<>();
+        for (final BenchScene scene : scenes)
+            results.addAll(bench.measure(scene));
+        final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
+        Files.createDirectories(out);
+        final String md = Report.markdown(results, kernels, quick, bench.width, bench.height, bench.runs,
+                (System.nanoTime() - start) / 1e9);
+        Files.writeString(out.resolve("results.md"), md);
+        Files.writeString(out.resolve("results.csv"), Report.csv(results));
+        Report.plot(results, out.resolve("time-vs-error.png"));
+        System.out.println(md);
+        System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");
+    }
+
+    private static String need(final String[] args, final int i) {
+        if (i >= args.length) {
+            System.err.println("bench: option '" + args[i - 1] + "' needs a value");
+            System.exit(2);
+        }
+        return args[i];
+    }
+
+    /** The configurations worth measuring on a scene (a linear search over a million triangles is not). */
+    private List<Config> configs(final BenchScene scene) {
+        final List<Config> configs = new ArrayList<>();
+        final int[] samples = quick ? new int[] { 1, 2 } : new int[] { 1, 2, 3, 4 };
+        for (final Config.Accelerator a : Config.Accelerator.values()) {
+            if (a == Config.Accelerator.LIST && (quick || scene != BenchScene.COURSE))
+                continue;
+            for (final int s : samples)
+                if (a != Config.Accelerator.LIST || s == 1)
+                    configs.add(new Config(a, s, cores));
+        }
+        if (cores > 1) {
+            configs.add(new Config(Config.Accelerator.COMPILED, 2, 1));
+            if (scene != BenchScene.BIGMESH || !quick)
+                configs.add(new Config(Config.Accelerator.COURSE_BVH, 2, 1));
+        }
+        return configs;
+    }
+
+    private List<Result> measure(final BenchScene scene) throws Exception {
+        final GroundTruth truth = truth(scene);
+        final List<Result> results = new ArrayList<>();
+        for (final Config config : configs(scene)) {
+            System.err.printf(Locale.ROOT, "bench: %s, %s%n", scene.id, config.label());
+            System.gc();
+            resetPeakHeap();
+            final long t0 = System.nanoTime();
+            final Scene built = config.scene(scene, width, height, quick);
+            final CountingScene counted = new CountingScene(config.traced(built));
+            final long t1 = System.nanoTime();
+            final int[] first = TileRenderer.render(config.renderer(counted, width, height), width, height, config.threads());
+            final long t2 = System.nanoTime();
+            final Renderer warm = config.renderer(config.traced(built), width, height);
+            final double[] times = new double[runs];
+            int[] image = first;
+            for (int r = 0; r <= runs; r++) {
+                final long s = System.nanoTime();
+                image = TileRenderer.render(warm, width, height, config.threads());
+                if (r > 0)
+                    times[r - 1] = (System.nanoTime() - s) / 1e6;
+            }
+            Arrays.sort(times);
+            results.add(new Result(scene, scene.modelName(quick), config, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
+                    times[runs / 2], counted.hitQueries(), counted.occlusionQueries(), peakHeapMb(),
+                    ErrorStats.of(image, truth)));
+        }
+        return results;
+    }
+
+    /** The stored ground truth (rendered first if it is missing); in quick mode one made on the fly. */
+    private GroundTruth truth(final BenchScene scene) throws Exception {
+        if (quick) {
+            System.err.printf("bench: %s ground truth at %dx%d, %dx%d samples%n", scene.id, width, height,
+                    QUICK_TRUTH_SAMPLES, QUICK_TRUTH_SAMPLES);
+            return GroundTruth.render(scene.build(Config.Accelerator.COMPILED.form, width, height, true), width, height,
+                    QUICK_TRUTH_SAMPLES, cores);
+        }
+        final Path file = truthFile(scene);
+        if (!Files.exists(file))
+            regenerate(EnumSet.of(scene));
+        return GroundTruth.read(file);
+    }
+
+    /** Ground truths of scenes with the course's bunny are course data derived; they stay out of the repository. */
+    private static Path truthFile(final BenchScene scene) {
+        final boolean bunny = scene.model(false) != null && scene.modelName(false).contains("bunny");
+        return bunny ? Path.of("bench-results", "references", scene.id + "-bunny.png")
+                : REFERENCES.resolve(scene.id + ".png");
+    }
+
+    private void regenerate(final Set<BenchScene> scenes) throws IOException {
+        for (final BenchScene scene : scenes) {
+            final Path file = truthFile(scene);
+            System.err.printf("bench: rendering the ground truth of %s (%dx%d, %dx%d samples) into %s%n", scene.id, WIDTH,
+                    HEIGHT, TRUTH_SAMPLES, TRUTH_SAMPLES, file);
+            final long t0 = System.nanoTime();
+            GroundTruth.render(scene.build(Config.Accelerator.COMPILED.form, WIDTH, HEIGHT, false), WIDTH, HEIGHT,
+                    TRUTH_SAMPLES, cores).write(file);
+            Manifest.record(file, scene, scene.modelName(false), WIDTH, HEIGHT, TRUTH_SAMPLES,
+                    (System.nanoTime() - t0) / 1e9);
+        }
+    }
+
+    private static void resetPeakHeap() {
+        for (final MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans())
+            if (pool.getType() == MemoryType.HEAP)
+                pool.resetPeakUsage();
+    }
+
+    private static double peakHeapMb() {
+        long peak = 0;
+        for (final MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans())
+            if (pool.getType() == MemoryType.HEAP)
+                peak += pool.getPeakUsage().getUsed();
+        return peak / (1024.0 * 1024.0);
+    }
+}
