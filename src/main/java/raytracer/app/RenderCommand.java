@@ -81,6 +81,8 @@ public final class RenderCommand {
                 o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
                 scene.modelTriangles(), o.width, o.height, o.superSample, o.threads,
                 o.courseEngine ? "course" : "compiled");
+        if (scene.skippedFaces() > 0)
+            out.printf(Locale.ROOT, "skipped %d faces of the model that have no area%n", scene.skippedFaces());
         final long rays = counted.hitQueries() + counted.occlusionQueries();
         out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 scene.loadNanos() / 1e6, (scene.buildNanos() + compileNanos) / 1e6, renderNanos / 1e6, rays,

@@ -146,11 +146,10 @@ public final class Bench {
             final Renderer warm = config.renderer(config.traced(built), width, height);
             final double[] times = new double[runs];
             int[] image = first;
-            for (int r = 0; r <= runs; r++) {
+            for (int r = 0; r < runs; r++) {
                 final long s = System.nanoTime();
                 image = TileRenderer.render(warm, width, height, config.threads());
-                if (r > 0)
-                    times[r - 1] = (System.nanoTime() - s) / 1e6;
+                times[r] = (System.nanoTime() - s) / 1e6;
             }
             Arrays.sort(times);
             results.add(new Result(scene, scene.modelName(quick), config, (t1 - t0) / 1e6, (t2 - t1) / 1e6,

@@ -33,7 +33,7 @@ final class GroundTruth {
     /** Linear RGB in [0, 1], three values per pixel. */
     private final float[] rgb;
 
-    private GroundTruth(final int width, final int height, final float[] rgb) {
+    GroundTruth(final int width, final int height, final float[] rgb) {
         this.width = width;
         this.height = height;
         this.rgb = rgb;
@@ -98,7 +98,7 @@ final class GroundTruth {
         for (int y = 0; y < height; y++)
             for (int x = 0; x < width; x++) {
                 for (int c = 0; c < 3; c++)
-                    pixel[c] = Math.round(65535 * rgb[3 * (y * width + x) + c]);
+                    pixel[c] = Math.min(65535, Math.max(0, Math.round(65535 * rgb[3 * (y * width + x) + c])));
                 raster.setPixel(x, y, pixel);
             }
         final Path dir = file.toAbsolutePath().getParent();

@@ -26,8 +26,9 @@ final class Report {
         final StringBuilder b = new StringBuilder();
         b.append("# Benchmark: render time against error\n\n");
         b.append(String.format(Locale.ROOT,
-                "%s mode, %dx%d, warm time = median of %d renders after one warm-up; cold = the first render of a "
-                        + "configuration in this JVM (build = loading the model and compiling the scene); errors on the "
+                "%s mode, %dx%d, warm time = median of the %d renders after the first; cold = that first render of a "
+                        + "configuration in this JVM, counting its rays (build = loading the model and compiling the "
+                        + "scene); errors on the "
                         + "0–255 scale against a ground truth of %s samples per pixel; %d cores; %.0f s in all.%n%n",
                 quick ? "Quick" : "Full", width, height, runs,
                 quick ? Bench.QUICK_TRUTH_SAMPLES + "×" + Bench.QUICK_TRUTH_SAMPLES + " (rendered on the fly)"

@@ -19,10 +19,13 @@ public class BBox {
     public static final int MAX = 1;
 
     private final Point min, max;
+    /** min and max as the slab test reads them. */
+    private final float[] slabs;
 
     private BBox(final Point min, final Point max) {
         this.min = min;
         this.max = max;
+        this.slabs = new float[] { min.x(), min.y(), min.z(), max.x(), max.y(), max.z() };
     }
 
     /** The smallest box containing the two points (any two opposite corners). */
@@ -61,8 +64,9 @@ public class BBox {
     public Hit hit(final Ray ray, final float tmin, final float tmax) {
         final Point o = ray.base();
         final Vec3 inv = ray.invDir();
-        return BoxKernel.hits(min.x(), min.y(), min.z(), max.x(), max.y(), max.z(), o.x(), o.y(), o.z(),
-                inv.x(), inv.y(), inv.z(), tmin, tmax) ? Hit.Yes.get() : Hit.No.get();
+        final float ix = inv.x(), iy = inv.y(), iz = inv.z();
+        return BoxKernel.hits(slabs, 0, ix < 0 ? 3 : 0, iy < 0 ? 4 : 1, iz < 0 ? 5 : 2, o.x(), o.y(), o.z(), ix, iy, iz,
+                tmin, tmax) ? Hit.Yes.get() : Hit.No.get();
     }
 
     @Override

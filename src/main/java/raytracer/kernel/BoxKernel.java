@@ -21,19 +21,10 @@ public final class BoxKernel {
 
     /**
      * Whether the ray o + t·d, given by its origin and the component-wise inverse of its direction,
-     * meets the box [lo, hi] for some t in [tmin, tmax].
-     */
-    public static boolean hits(final float lox, final float loy, final float loz, final float hix,
-            final float hiy, final float hiz, final float ox, final float oy, final float oz,
-            final float ix, final float iy, final float iz, final float tmin, final float tmax) {
-        return hits(new float[] { lox, loy, loz, hix, hiy, hiz }, 0, ix < 0 ? 3 : 0, iy < 0 ? 4 : 1, iz < 0 ? 5 : 2, ox,
-                oy, oz, ix, iy, iz, tmin, tmax);
-    }
-
-    /**
-     * The same test for the box {@code box[b .. b+5]} (min x, y, z, max x, y, z), with the offsets of
-     * the near side per axis precomputed from the direction's signs: nx = ix &lt; 0 ? 3 : 0,
-     * ny = iy &lt; 0 ? 4 : 1, nz = iz &lt; 0 ? 5 : 2. A traversal prepares them once per ray.
+     * meets the box {@code box[b .. b+5]} (min x, y, z, max x, y, z) for some t in [tmin, tmax]. The
+     * offsets of the near side per axis come precomputed from the direction's signs:
+     * nx = ix &lt; 0 ? 3 : 0, ny = iy &lt; 0 ? 4 : 1, nz = iz &lt; 0 ? 5 : 2; a traversal prepares them
+     * once per ray.
      */
     public static boolean hits(final float[] box, final int b, final int nx, final int ny, final int nz,
             final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,
@@ -46,8 +37,7 @@ public final class BoxKernel {
 
     /**
      * The distance at which the ray enters the box within [tmin, tmax] (at least tmin), or
-     * {@link #MISS}; arguments as for {@link #hits(float[], int, int, int, int, float, float, float,
-     * float, float, float, float, float)}. A traversal uses it to visit the nearer child first.
+     * {@link #MISS}; arguments as for {@link #hits}. A traversal uses it to visit the nearer child first.
      */
     public static float entry(final float[] box, final int b, final int nx, final int ny, final int nz,
             final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,

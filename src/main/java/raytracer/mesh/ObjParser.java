@@ -1,33 +1,59 @@
 package raytracer.mesh;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 
 /**
- * Reads the geometry of a Wavefront OBJ file: {@code v x y z} vertices and {@code f} faces. Face
- * corners may be written {@code v}, {@code v/vt}, {@code v//vn} or {@code v/vt/vn}; only the vertex
- * index is used, 1-based or negative (relative to the vertices so far). Polygons with more than three
- * corners are split into a fan. Comments and all other statements are ignored.
+ * Reads the geometry of a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and
+ * {@code f} faces; everything else ({@code vt vn o g s usemtl mtllib l p}, unknown statements,
+ * comments) is ignored. Face corners may be written {@code v}, {@code v/vt}, {@code v//vn} or
+ * {@code v/vt/vn}; only the vertex index is used, 1-based or negative (relative to the vertices so
+ * far). Polygons with more than three corners are split into a fan; faces of zero area are skipped
+ * and counted. Lines may end in CRLF, fields may be separated by any blanks, a comment may follow a
+ * statement, and a backslash at the end of a line (not a comment line) continues it on the next.
  *
  * <p>The whole input is read before anything is returned, so a broken file yields an
- * {@link ObjSyntaxException} (naming the input, the line and its text) and no partial mesh.
+ * {@link ObjSyntaxException} (naming the input, the line and its text) and no partial mesh. The
+ * parser works on the input's bytes and converts numbers itself, with exactly the results of
+ * {@link Float#parseFloat}.
  */
 public final class ObjParser {
 
+    /** What was read: the mesh, and how many faces were skipped for having no area. */
+    public record Result(TriangleMesh mesh, int degenerateFaces) {
+    }
+
+    private static final int MAX_TEXT = 80;
+    private static final double[] POWERS = new double[23];
+
+    static {
+        double p = 1;
+        for (int i = 0; i < POWERS.length; i++, p *= 10)
+            POWERS[i] = p;
+    }
+
     private final String source;
+    private final byte[] in;
+    private final float scale, tx, ty, tz;
+    private int pos, line, statementLine, statementStart;
     private float[] vertices = new float[3 * 1024];
     private int vertexValues;
     private int[] triangles = new int[3 * 2048];
     private int triangleValues;
     private int[] polygon = new int[8];
+    private int degenerate;
 
-    private ObjParser(final String source) {
+    private ObjParser(final String source, final byte[] in, final float scale, final float tx, final float ty,
+            final float tz) {
         this.source = source;
+        this.in = in;
+        this.scale = scale;
+        this.tx = tx;
+        this.ty = ty;
+        this.tz = tz;
     }
 
     /**
@@ -35,85 +61,58 @@ public final class ObjParser {
      *
      * @param source the input's name for messages: its file name, or "stream"
      */
-    public static TriangleMesh parse(final InputStream in, final String source, final float scale,
-            final float tx, final float ty, final float tz) {
-        final ObjParser parser = new ObjParser(source);
-        try (BufferedReader reader = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8),
-                1 << 16)) {
-            String text;
-            int line = 0;
-            while ((text = reader.readLine()) != null)
-                parser.parseLine(text, ++line, scale, tx, ty, tz);
+    public static TriangleMesh parse(final InputStream in, final String source, final float scale, final float tx,
+            final float ty, final float tz) {
+        return read(in, source, scale, tx, ty, tz).mesh();
+    }
+
+    /** As {@link #parse}, also reporting the faces skipped for having no area. */
+    public static Result read(final InputStream in, final String source, final float scale, final float tx,
+            final float ty, final float tz) {
+        final byte[] bytes;
+        try {
+            bytes = in.readAllBytes();
         } catch (final IOException e) {
             throw new UncheckedIOException(source + ": cannot be read: " + e.getMessage(), e);
         }
-        return new TriangleMesh(Arrays.copyOf(parser.vertices, parser.vertexValues),
-                Arrays.copyOf(parser.triangles, parser.triangleValues));
+        final ObjParser p = new ObjParser(source, bytes, scale, tx, ty, tz);
+        p.parseAll();
+        return new Result(new TriangleMesh(Arrays.copyOf(p.vertices, p.vertexValues),
+                Arrays.copyOf(p.triangles, p.triangleValues)), p.degenerate);
     }
 
-    private void parseLine(final String text, final int line, final float scale, final float tx,
-            final float ty, final float tz) {
-        final Tokens tokens = new Tokens(text);
-        final String keyword = tokens.next();
-        if (keyword == null || keyword.startsWith("#"))
-            return;
-        if (keyword.equals("v")) {
-            final float x = number(tokens, text, line) * scale + tx;
-            final float y = number(tokens, text, line) * scale + ty;
-            final float z = number(tokens, text, line) * scale + tz;
-            if (!(Float.isFinite(x) && Float.isFinite(y) && Float.isFinite(z)))
-                throw new ObjSyntaxException(source, line, "the vertex is beyond float range after scaling by "
-                        + scale, text);
-            addVertex(x, y, z);
-        } else if (keyword.equals("f")) {
-            int corners = 0;
-            for (String corner = tokens.next(); corner != null && !corner.startsWith("#"); corner = tokens.next()) {
-                if (corners == polygon.length)
-                    polygon = Arrays.copyOf(polygon, 2 * corners);
-                polygon[corners++] = vertexIndex(corner, text, line);
+    private void parseAll() {
+        line = 1;
+        while (pos < in.length) {
+            statementLine = line;
+            statementStart = pos;
+            skipBlanks();
+            if (atEnd()) {
+                nextLine();
+                continue;
             }
-            if (corners < 3)
-                throw new ObjSyntaxException(source, line, "a face needs at least 3 vertices, found " + corners,
-                        text);
-            for (int k = 1; k + 1 < corners; k++)
-                addTriangle(polygon[0], polygon[k], polygon[k + 1]);
+            final byte first = in[pos];
+            if (first == '#') {
+                skipRestOfLine();
+            } else if (first == 'v' && isBlank(pos + 1)) {
+                pos++;
+                vertex();
+            } else if (first == 'f' && isBlank(pos + 1)) {
+                pos++;
+                face();
+            } else {
+                skipStatement();
+            }
+            nextLine();
         }
     }
 
-    private float number(final Tokens tokens, final String text, final int line) {
-        final String token = tokens.next();
-        if (token == null || token.startsWith("#"))
-            throw new ObjSyntaxException(source, line, "a vertex needs 3 coordinates", text);
-        final float value;
-        try {
-            value = Float.parseFloat(token);
-        } catch (final NumberFormatException e) {
-            throw new ObjSyntaxException(source, line, "\"" + token + "\" is not a number", text);
-        }
-        if (!Float.isFinite(value))
-            throw new ObjSyntaxException(source, line, "\"" + token + "\" is not a finite coordinate", text);
-        return value;
-    }
-
-    /** The 0-based vertex index of a face corner such as "7", "7/2", "7//3" or "-1". */
-    private int vertexIndex(final String corner, final String text, final int line) {
-        final int slash = corner.indexOf('/');
-        final String digits = slash < 0 ? corner : corner.substring(0, slash);
-        final int index;
-        try {
-            index = Integer.parseInt(digits);
-        } catch (final NumberFormatException e) {
-            throw new ObjSyntaxException(source, line, "\"" + corner + "\" is not a vertex index", text);
-        }
-        final int count = vertexValues / 3;
-        final int resolved = index > 0 ? index - 1 : count + index;
-        if (index == 0 || resolved < 0 || resolved >= count)
-            throw new ObjSyntaxException(source, line, "vertex index " + index + " does not name one of the "
-                    + count + " vertices defined so far", text);
-        return resolved;
-    }
-
-    private void addVertex(final float x, final float y, final float z) {
+    private void vertex() {
+        final float x = number() * scale + tx, y = number() * scale + ty, z = number() * scale + tz;
+        if (!(Float.isFinite(x) && Float.isFinite(y) && Float.isFinite(z)))
+            throw error("the vertex is beyond float range after scaling by " + scale);
+        // A fourth coordinate (w) and anything after it are allowed and ignored.
+        skipStatement();
         if (vertexValues + 3 > vertices.length)
             vertices = Arrays.copyOf(vertices, 2 * vertices.length);
         vertices[vertexValues++] = x;
@@ -121,7 +120,27 @@ public final class ObjParser {
         vertices[vertexValues++] = z;
     }
 
-    private void addTriangle(final int a, final int b, final int c) {
+    private void face() {
+        int corners = 0;
+        while (true) {
+            skipBlanks();
+            if (atEnd())
+                break;
+            if (corners == polygon.length)
+                polygon = Arrays.copyOf(polygon, 2 * corners);
+            polygon[corners++] = vertexIndex();
+        }
+        if (corners < 3)
+            throw error("a face needs at least 3 vertices, found " + corners);
+        for (int k = 1; k + 1 < corners; k++)
+            triangle(polygon[0], polygon[k], polygon[k + 1]);
+    }
+
+    private void triangle(final int a, final int b, final int c) {
+        if (zeroArea(a, b, c)) {
+            degenerate++;
+            return;
+        }
         if (triangleValues + 3 > triangles.length)
             triangles = Arrays.copyOf(triangles, 2 * triangles.length);
         triangles[triangleValues++] = a;
@@ -129,25 +148,204 @@ public final class ObjParser {
         triangles[triangleValues++] = c;
     }
 
-    /** Splits a line at blanks (spaces, tabs and other control characters). */
-    private static final class Tokens {
-        private final String text;
-        private int pos;
+    /** Exactly: the cross product of float edges is computed in double without rounding to zero. */
+    private boolean zeroArea(final int a, final int b, final int c) {
+        final double ux = vertices[3 * b] - (double) vertices[3 * a], uy = vertices[3 * b + 1] - (double) vertices[3 * a + 1],
+                uz = vertices[3 * b + 2] - (double) vertices[3 * a + 2];
+        final double wx = vertices[3 * c] - (double) vertices[3 * a], wy = vertices[3 * c + 1] - (double) vertices[3 * a + 1],
+                wz = vertices[3 * c + 2] - (double) vertices[3 * a + 2];
+        return uy * wz - uz * wy == 0 && uz * wx - ux * wz == 0 && ux * wy - uy * wx == 0;
+    }
 
-        Tokens(final String text) {
-            this.text = text;
+    /** The 0-based vertex index of a face corner such as "7", "7/2", "7//3" or "-1". */
+    private int vertexIndex() {
+        final int start = pos;
+        boolean negative = false;
+        if (in[pos] == '-' || in[pos] == '+')
+            negative = in[pos++] == '-';
+        long value = 0;
+        int digits = 0;
+        while (pos < in.length && in[pos] >= '0' && in[pos] <= '9' && digits < 11) {
+            value = 10 * value + (in[pos++] - '0');
+            digits++;
         }
+        final int end = pos;
+        while (!endsField(pos))
+            pos++;
+        if (digits == 0 || digits == 11 || (end < pos && in[end] != '/'))
+            throw error("\"" + text(start, pos) + "\" is not a vertex index");
+        final long index = negative ? -value : value;
+        final int count = vertexValues / 3;
+        final long resolved = index > 0 ? index - 1 : count + index;
+        if (index == 0 || resolved < 0 || resolved >= count)
+            throw error("vertex index " + index + " does not name one of the " + count + " vertices defined so far");
+        return (int) resolved;
+    }
 
-        String next() {
-            final int n = text.length();
-            while (pos < n && text.charAt(pos) <= ' ')
-                pos++;
-            if (pos == n)
-                return null;
-            final int start = pos;
-            while (pos < n && text.charAt(pos) > ' ')
-                pos++;
-            return text.substring(start, pos);
+    /** The next field as a float, exactly as {@link Float#parseFloat} reads it. */
+    private float number() {
+        skipBlanks();
+        if (atEnd())
+            throw error("a vertex needs 3 coordinates");
+        final int start = pos;
+        while (!endsField(pos))
+            pos++;
+        final float fast = fastFloat(start, pos);
+        if (fast == fast)
+            return checkFinite(fast, start);
+        final String token = text(start, pos);
+        final float value;
+        try {
+            value = Float.parseFloat(token);
+        } catch (final NumberFormatException e) {
+            throw error("\"" + token + "\" is not a number");
         }
+        return checkFinite(value, start);
+    }
+
+    private float checkFinite(final float value, final int start) {
+        if (!Float.isFinite(value))
+            throw error("\"" + text(start, pos) + "\" is not a finite coordinate");
+        return value;
+    }
+
+    /**
+     * Decimal digits with optional sign, point and exponent, converted as m·10^e in double (exact for
+     * m below 2⁵³ and |e| ≤ 22) and then to float; NaN whenever that could differ from
+     * Float.parseFloat (other forms, more digits, or a double near a float rounding boundary).
+     */
+    private float fastFloat(final int start, final int end) {
+        int i = start;
+        boolean negative = false;
+        if (i < end && (in[i] == '-' || in[i] == '+'))
+            negative = in[i++] == '-';
+        long mantissa = 0;
+        int digits = 0, exponent = 0;
+        boolean any = false;
+        while (i < end && in[i] >= '0' && in[i] <= '9') {
+            mantissa = 10 * mantissa + (in[i++] - '0');
+            if (mantissa != 0 && ++digits > 17)
+                return Float.NaN;
+            any = true;
+        }
+        if (i < end && in[i] == '.') {
+            i++;
+            while (i < end && in[i] >= '0' && in[i] <= '9') {
+                mantissa = 10 * mantissa + (in[i++] - '0');
+                if (mantissa != 0 && ++digits > 17)
+                    return Float.NaN;
+                exponent--;
+                any = true;
+            }
+        }
+        if (!any)
+            return Float.NaN;
+        if (i < end && (in[i] == 'e' || in[i] == 'E')) {
+            i++;
+            boolean negativeExponent = false;
+            if (i < end && (in[i] == '-' || in[i] == '+'))
+                negativeExponent = in[i++] == '-';
+            int e = 0;
+            final int first = i;
+            while (i < end && in[i] >= '0' && in[i] <= '9' && i - first < 4)
+                e = 10 * e + (in[i++] - '0');
+            if (i == first)
+                return Float.NaN;
+            exponent += negativeExponent ? -e : e;
+        }
+        if (i != end || mantissa >= 1L << 53 || exponent < -22 || exponent > 22)
+            return Float.NaN;
+        final double d = exponent < 0 ? mantissa / POWERS[-exponent] : mantissa * POWERS[exponent];
+        final float f = (float) d;
+        if ((float) Math.nextDown(d) != f || (float) Math.nextUp(d) != f)
+            return Float.NaN;
+        return negative ? -f : f;
+    }
+
+    /** Whether a field ends before the byte at: a blank, the end of the line or input, a comment, a continuation. */
+    private boolean endsField(final int at) {
+        return at >= in.length || in[at] == '\n' || isBlank(at) || in[at] == '#' || continuation(at);
+    }
+
+    /** Bytes of 0x80 and above (UTF-8 text in names) are not blanks; they are negative as Java bytes. */
+    private boolean isBlank(final int at) {
+        return at >= in.length || (in[at] >= 0 && in[at] <= ' ' && in[at] != '\n' && checkText(at));
+    }
+
+    /** Control characters other than blanks mean the input is not text. */
+    private boolean checkText(final int at) {
+        final byte b = in[at];
+        if (b >= 0 && b < ' ' && b != '\t' && b != '\r' && b != '\f' && b != 0x0B)
+            throw error("byte 0x" + Integer.toHexString(b & 0xFF) + " is not text: is this an OBJ file?");
+        return true;
+    }
+
+    /** A backslash that ends the line (before any CR) continues the statement on the next line. */
+    private boolean continuation(final int at) {
+        if (in[at] != '\\')
+            return false;
+        int k = at + 1;
+        while (k < in.length && in[k] == '\r')
+            k++;
+        return k >= in.length || in[k] == '\n';
+    }
+
+    /** Skips blanks and line continuations within the statement. */
+    private void skipBlanks() {
+        while (pos < in.length) {
+            if (continuation(pos)) {
+                while (in[pos] != '\n' && pos + 1 < in.length)
+                    pos++;
+                pos++;
+                line++;
+            } else if (in[pos] != '\n' && isBlank(pos)) {
+                pos++;
+            } else {
+                return;
+            }
+        }
+    }
+
+    /** At the end of the statement: end of line or input, or a comment. */
+    private boolean atEnd() {
+        return pos >= in.length || in[pos] == '\n' || in[pos] == '#';
+    }
+
+    private void skipStatement() {
+        while (true) {
+            skipBlanks();
+            if (atEnd())
+                break;
+            pos++;
+        }
+        skipRestOfLine();
+    }
+
+    /** Skips to the end of the line; a comment line does not continue. */
+    private void skipRestOfLine() {
+        while (pos < in.length && in[pos] != '\n') {
+            if (in[pos] == 0)
+                checkText(pos);
+            pos++;
+        }
+    }
+
+    private void nextLine() {
+        skipRestOfLine();
+        if (pos < in.length) {
+            pos++;
+            line++;
+        }
+    }
+
+    private String text(final int from, final int to) {
+        return new String(in, from, Math.min(to - from, MAX_TEXT), StandardCharsets.UTF_8);
+    }
+
+    private ObjSyntaxException error(final String problem) {
+        int end = statementStart;
+        while (end < in.length && in[end] != '\n' && in[end] != '\r')
+            end++;
+        return new ObjSyntaxException(source, statementLine, problem, text(statementStart, end).strip());
     }
 }

@@ -20,6 +20,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
@@ -40,14 +41,15 @@ public final class CourseScene {
     private static final Vec3 MODEL_TRANSLATE = new Vec3(-3, 0, 0);
 
     private final Scene scene;
-    private final int modelTriangles;
+    private final int modelTriangles, skippedFaces;
     private final BBox modelBounds;
     private final long loadNanos, buildNanos;
 
-    private CourseScene(final Scene scene, final int modelTriangles, final BBox modelBounds, final long loadNanos,
-            final long buildNanos) {
+    private CourseScene(final Scene scene, final int modelTriangles, final int skippedFaces, final BBox modelBounds,
+            final long loadNanos, final long buildNanos) {
         this.scene = scene;
         this.modelTriangles = modelTriangles;
+        this.skippedFaces = skippedFaces;
         this.modelBounds = modelBounds;
         this.loadNanos = loadNanos;
         this.buildNanos = buildNanos;
@@ -107,11 +109,14 @@ public final class CourseScene {
         final Vec3 translate = MODEL_TRANSLATE.add(offset);
         final long t0 = System.nanoTime();
         final int triangles;
+        int skipped = 0;
         final BBox bounds;
         final long t1, t2;
         switch (form) {
             case MESH: {
-                final TriangleMesh mesh = model.mesh(MODEL_SCALE, translate);
+                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
+                final TriangleMesh mesh = read.mesh();
+                skipped = read.degenerateFaces();
                 t1 = System.nanoTime();
                 final MeshPrimitive primitive = new MeshPrimitive(mesh);
                 accel.add(new StandardObj(primitive, green));
@@ -144,7 +149,7 @@ public final class CourseScene {
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
-        return new CourseScene(new StandardScene(camera, lights, accel), triangles, bounds, t1 - t0, t2 - t1);
+        return new CourseScene(new StandardScene(camera, lights, accel), triangles, skipped, bounds, t1 - t0, t2 - t1);
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {
@@ -158,6 +163,11 @@ public final class CourseScene {
     /** The number of triangles the model has. */
     public int modelTriangles() {
         return modelTriangles;
+    }
+
+    /** Faces of the model skipped for having no area (counted when the model is read as one mesh). */
+    public int skippedFaces() {
+        return skippedFaces;
     }
 
     /** The box around the model, where the scene puts it. */

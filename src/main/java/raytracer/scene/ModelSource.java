@@ -26,8 +26,8 @@ public abstract class ModelSource {
     /** How the model is named in reports. */
     public abstract String name();
 
-    /** The model as a flat mesh, each vertex v placed at v·scale + translate. */
-    abstract TriangleMesh mesh(float scale, Vec3 translate) throws FileNotFoundException;
+    /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
+    abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
 
     /** Adds the model's triangles to the accelerator as the course does: a StandardObj per triangle. */
     abstract void addTriangles(Accelerator accel, Shader shader, float scale, Vec3 translate)
@@ -64,13 +64,13 @@ public abstract class ModelSource {
             }
 
             @Override
-            TriangleMesh mesh(final float scale, final Vec3 translate) {
-                return mesh.transformed(scale, translate.x(), translate.y(), translate.z());
+            ObjParser.Result mesh(final float scale, final Vec3 translate) {
+                return new ObjParser.Result(mesh.transformed(scale, translate.x(), translate.y(), translate.z()), 0);
             }
 
             @Override
             void addTriangles(final Accelerator accel, final Shader shader, final float scale, final Vec3 translate) {
-                final TriangleMesh m = mesh(scale, translate);
+                final TriangleMesh m = mesh(scale, translate).mesh();
                 final Point[] p = new Point[m.vertexCount()];
                 for (int v = 0; v < p.length; v++)
                     p[v] = new Point(m.coordinate(v, 0), m.coordinate(v, 1), m.coordinate(v, 2));
@@ -97,9 +97,9 @@ public abstract class ModelSource {
         }
 
         @Override
-        TriangleMesh mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
+        ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
             try (InputStream in = open()) {
-                return ObjParser.parse(in, name, scale, translate.x(), translate.y(), translate.z());
+                return ObjParser.read(in, name, scale, translate.x(), translate.y(), translate.z());
             } catch (final FileNotFoundException e) {
                 throw e;
             } catch (final IOException e) {

@@ -12,7 +12,7 @@ class BoxKernelTest {
 
     @Test
     void hits_rayExactlyAlongAnEdge_isHit() {
-        assertTrue(BoxKernel.hits(0, 0, 0, 1, 1, 1, 0, 0, -1, INF, INF, 1, 0, INF));
+        assertTrue(hits(new float[] { 0, 0, 0, 1, 1, 1 }, 0, 0, -1, INF, INF, 1, 0, INF));
     }
 
     @Test
@@ -42,12 +42,17 @@ class BoxKernelTest {
             checked++;
             final float t = out[TriangleKernel.T];
 
-            final boolean boxHit = BoxKernel.hits(min(tri, 0), min(tri, 1), min(tri, 2), max(tri, 0), max(tri, 1),
-                    max(tri, 2), ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, 0, t);
+            final boolean boxHit = hits(new float[] { min(tri, 0), min(tri, 1), min(tri, 2), max(tri, 0), max(tri, 1),
+                    max(tri, 2) }, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, 0, t);
 
             assertTrue(boxHit, "box of a triangle hit at t = " + t + " was missed (case " + i + ")");
         }
         assertTrue(checked > 40_000, "only " + checked + " rays hit their triangle");
+    }
+
+    private static boolean hits(final float[] box, final float ox, final float oy, final float oz, final float ix,
+            final float iy, final float iz, final float tmin, final float tmax) {
+        return BoxKernel.hits(box, 0, ix < 0 ? 3 : 0, iy < 0 ? 4 : 1, iz < 0 ? 5 : 2, ox, oy, oz, ix, iy, iz, tmin, tmax);
     }
 
     private static float min(final float[] v, final int k) {

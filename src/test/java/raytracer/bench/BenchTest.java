@@ -1,0 +1,50 @@
+package raytracer.bench;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The benchmark's quick mode, on one scene, so that the benchmark cannot rot unnoticed. */
+class BenchTest {
+
+    @Test
+    void main_quickCourse_writesTablesAndPlot(@TempDir final Path out) throws Exception {
+        Bench.main(new String[] { "--quick", "--scene", "course", "--out", out.toString() });
+
+        final String md = Files.readString(out.resolve("results.md"));
+        assertTrue(md.contains("| course |"), md);
+        assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
+        assertTrue(md.contains("| triangle | project (watertight)"), md);
+        assertTrue(Files.readString(out.resolve("results.csv")).lines().count() > 4);
+        assertTrue(Files.size(out.resolve("time-vs-error.png")) > 1000);
+    }
+
+    @Test
+    void errorStats_perfectRender_hasNoError() {
+        final int[] render = { 0x00FE00, 0x808080 };
+        final float[] rgb = { 0.5f / 255, 254.5f / 255, 0.5f / 255, 128.5f / 255, 128.5f / 255, 128.5f / 255 };
+
+        final ErrorStats e = ErrorStats.of(render, GroundTruthFixture.of(2, 1, rgb));
+
+        assertTrue(e.rmse() < 0.01, "rmse " + e.rmse());
+        assertTrue(e.shareOver2() == 0);
+    }
+
+    @Test
+    void pareto_keepsOnlyUnbeatenConfigurations() {
+        final Config c = new Config(Config.Accelerator.COMPILED, 1, 1);
+        final Bench.Result fastBad = result(c, 10, 5), slowGood = result(c, 100, 1), slowBad = result(c, 200, 6);
+
+        final var front = Report.pareto(java.util.List.of(slowBad, slowGood, fastBad));
+
+        assertTrue(front.equals(java.util.List.of(fastBad, slowGood)), front.toString());
+    }
+
+    private static Bench.Result result(final Config c, final double ms, final double rmse) {
+        return new Bench.Result(BenchScene.HORIZON, "none", c, 0, ms, ms, 1, 0, 1, new ErrorStats(rmse, 0, 0, 0));
+    }
+}
