@@ -94,7 +94,8 @@ public final class Bench {
             results.addAll(bench.measure(scene));
         final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
         Files.createDirectories(out);
-        final String md = Report.markdown(results, kernels, quick, bench.width, bench.height, bench.runs,
+        final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
+        final String md = Report.markdown(results, kernels, objSpeed, quick, bench.width, bench.height, bench.runs,
                 (System.nanoTime() - start) / 1e9);
         Files.writeString(out.resolve("results.md"), md);
         Files.writeString(out.resolve("results.csv"), Report.csv(results));

@@ -22,7 +22,7 @@ final class Report {
     }
 
     static String markdown(final List<Bench.Result> results, final List<KernelAccuracy.Row> kernels,
-            final boolean quick, final int width, final int height, final int runs, final double seconds) {
+            final ObjSpeed objSpeed, final boolean quick, final int width, final int height, final int runs, final double seconds) {
         final StringBuilder b = new StringBuilder();
         b.append("# Benchmark: render time against error\n\n");
         b.append(String.format(Locale.ROOT,
@@ -66,6 +66,7 @@ final class Report {
             b.append(String.format(Locale.ROOT, "| %s | %s | %d | %.2e | %.2e | %.3f %% | %.3f %% |%n", k.shape(),
                     k.kernel(), k.rays(), k.medianError(), k.maxError(), 100 * k.falseMisses(), 100 * k.falseHits()));
         b.append("\nNanoseconds per kernel call come from JMH: `mvn -B -ntp test-compile exec:exec@jmh`.\n");
+        b.append(String.format(Locale.ROOT, "%n## OBJ reading%n%n%s%n", objSpeed.describe()));
         return b.toString();
     }
 

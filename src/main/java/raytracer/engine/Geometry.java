@@ -123,7 +123,6 @@ public final class Geometry {
         final float[] out = new float[3];
         final int[] stack;
         final float[] entries;
-        Ray original;
         float ix, iy, iz;
         int nx, ny, nz;
         int bestKind, bestIndex;
@@ -135,8 +134,11 @@ public final class Geometry {
             entries = new float[stack.length];
         }
 
+        /**
+         * Takes the ray's numbers only: storing the ray itself in this long-lived object would cost a
+         * garbage-collector write barrier per ray, which both threads then contend for.
+         */
         void prepare(final Ray r) {
-            original = r;
             final Point o = r.base();
             final Vec3 d = r.dir(), inv = r.invDir();
             ray.set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
@@ -158,7 +160,7 @@ public final class Geometry {
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
         final Traversal s = traversal.get();
         s.prepare(ray);
-        final float t = search(s, tmin, tmax, false);
+        final float t = search(s, ray, tmin, tmax, false);
         switch (s.bestKind) {
             case NONE:
                 return Hit.No.get();
@@ -173,7 +175,7 @@ public final class Geometry {
     public boolean occluded(final Ray ray, final float tmin, final float tmax) {
         final Traversal s = traversal.get();
         s.prepare(ray);
-        search(s, tmin, tmax, true);
+        search(s, ray, tmin, tmax, true);
         return s.bestKind != NONE;
     }
 
@@ -202,7 +204,7 @@ public final class Geometry {
      * Finds the nearest candidate (or, if any, the first) in [tmin, tmax]; leaves it in s and
      * returns its distance.
      */
-    private float search(final Traversal s, final float tmin, float tmax, final boolean any) {
+    private float search(final Traversal s, final Ray ray, final float tmin, float tmax, final boolean any) {
         final TriangleKernel.PreparedRay r = s.ray;
         for (int p = 0; p < planes.length; p += 6) {
             final float t = PlaneKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), planes[p], planes[p + 1],
@@ -216,7 +218,7 @@ public final class Geometry {
             }
         }
         for (final Obj o : unbounded) {
-            final Hit h = o.hit(s.original, null, tmin, tmax);
+            final Hit h = o.hit(ray, null, tmin, tmax);
             if (h.hits()) {
                 tmax = h.getParameter();
                 s.bestKind = OPAQUE;
@@ -289,7 +291,7 @@ public final class Geometry {
                             break;
                         }
                         default: {
-                            final Hit h = opaque[index].hit(s.original, null, tmin, tmax);
+                            final Hit h = opaque[index].hit(ray, null, tmin, tmax);
                             if (h.hits()) {
                                 tmax = h.getParameter();
                                 s.bestKind = OPAQUE;

@@ -29,6 +29,8 @@ public final class Png {
             throws IOException {
         final Path absolute = target.toAbsolutePath();
         final Path temp = Files.createTempFile(absolute.getParent(), "." + absolute.getFileName(), ".tmp");
+        // An interrupted program (Ctrl-C, a kill) still removes the temporary file on its way out.
+        temp.toFile().deleteOnExit();
         try {
             if (!ImageIO.write(toImage(rgb, width, height), "png", temp.toFile()))
                 throw new IOException("no PNG writer is available");

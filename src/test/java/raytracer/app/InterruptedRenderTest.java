@@ -1,0 +1,35 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** A render stopped from outside (as by Ctrl-C or kill) leaves the previous picture and no debris. */
+class InterruptedRenderTest {
+
+    @Test
+    void main_terminatedWhileRendering_keepsThePreviousOutput(@TempDir final Path dir) throws Exception {
+        final Path png = dir.resolve("picture.png");
+        Files.writeString(png, "the previous picture");
+        final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        final Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "raytracer.core.def.Main",
+                "--engine", "course", "-s", "8", "-o", png.toString()).redirectErrorStream(true).start();
+
+        Thread.sleep(1500);
+        assertTrue(p.isAlive(), "the render ended too early to be interrupted");
+        p.destroy();
+        assertTrue(p.waitFor(20, TimeUnit.SECONDS));
+
+        assertEquals("the previous picture", Files.readString(png));
+        try (var files = Files.list(dir)) {
+            assertEquals(List.of(png), files.toList());
+        }
+    }
+}
