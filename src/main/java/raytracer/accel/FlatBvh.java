@@ -17,8 +17,10 @@ public final class FlatBvh {
     private static final int BINS = 16;
     /** Leaves never hold more items than this. */
     public static final int MAX_LEAF = 8;
+    /** From this many items on, the two halves of the root are built on two threads. */
+    private static final int PARALLEL_ITEMS = 100_000;
     /** Relative cost of visiting a node against testing an item. */
-    private static final float TRAVERSAL_COST = 1.5f;
+    private static final float TRAVERSAL_COST = 3f;
 
     /** Item indices in leaf order. */
     public final int[] order;
@@ -101,31 +103,88 @@ public final class FlatBvh {
             info = new int[capacity];
         }
 
+        /** A builder for a part of the same items, sharing their arrays; it has nodes of its own. */
+        private Builder(final Builder shared) {
+            this.boxes = shared.boxes;
+            this.centroids = shared.centroids;
+            this.order = shared.order;
+            bounds = new float[6 * 1024];
+            child = new int[1024];
+            info = new int[1024];
+        }
+
         FlatBvh build() {
             measure(0, order.length, firstFloats);
             push(0, order.length, 1, -1, firstFloats);
-            while (tasks > 0) {
-                tasks--;
-                final int ti = TASK_INTS * tasks, tf = TASK_FLOATS * tasks;
-                final int start = taskInts[ti], end = taskInts[ti + 1], level = taskInts[ti + 2],
-                        parent = taskInts[ti + 3];
-                final int node = newNode();
-                if (parent >= 0)
-                    child[parent] = node;
-                depth = Math.max(depth, level);
-                System.arraycopy(taskFloats, tf, bounds, 6 * node, 6);
-                final int mid = split(start, end, node, tf);
-                if (mid < 0) {
-                    child[node] = -1 - start;
-                    info[node] = end - start;
-                    continue;
+            step();
+            if (order.length >= PARALLEL_ITEMS && tasks == 2 && Runtime.getRuntime().availableProcessors() > 1) {
+                // The root was split: the second half is built on another thread, into nodes of its own
+                // that are appended afterwards. The halves share the item arrays but not their ranges.
+                final Builder helper = new Builder(this);
+                helper.take(this, 0);
+                System.arraycopy(taskInts, TASK_INTS, taskInts, 0, TASK_INTS);
+                System.arraycopy(taskFloats, TASK_FLOATS, taskFloats, 0, TASK_FLOATS);
+                tasks = 1;
+                final Thread second = new Thread(helper::run, "bvh-build");
+                second.start();
+                run();
+                try {
+                    second.join();
+                } catch (final InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    helper.run();
                 }
-                // The second child is pushed first, so the first is built next and follows its parent.
-                push(mid, end, level + 1, node, secondFloats);
-                push(start, mid, level + 1, -1, firstFloats);
+                append(helper);
+            } else {
+                run();
             }
             return new FlatBvh(order, Arrays.copyOf(bounds, 6 * nodes), Arrays.copyOf(child, nodes),
                     Arrays.copyOf(info, nodes), nodes, depth);
+        }
+
+        /** Takes task k of another builder as this builder's only task, as its root. */
+        private void take(final Builder from, final int k) {
+            push(from.taskInts[TASK_INTS * k], from.taskInts[TASK_INTS * k + 1], from.taskInts[TASK_INTS * k + 2], -1,
+                    Arrays.copyOfRange(from.taskFloats, TASK_FLOATS * k, TASK_FLOATS * (k + 1)));
+        }
+
+        /** Appends the helper's nodes; the root's second child is the helper's root. */
+        private void append(final Builder helper) {
+            final int offset = nodes;
+            for (int i = 0; i < helper.nodes; i++) {
+                final int node = newNode();
+                System.arraycopy(helper.bounds, 6 * i, bounds, 6 * node, 6);
+                child[node] = helper.child[i] < 0 ? helper.child[i] : helper.child[i] + offset;
+                info[node] = helper.info[i];
+            }
+            child[0] = offset;
+            depth = Math.max(depth, helper.depth);
+        }
+
+        private void run() {
+            while (tasks > 0)
+                step();
+        }
+
+        /** Builds the node of the task on top: a leaf, or a split whose two halves become tasks. */
+        private void step() {
+            tasks--;
+            final int ti = TASK_INTS * tasks, tf = TASK_FLOATS * tasks;
+            final int start = taskInts[ti], end = taskInts[ti + 1], level = taskInts[ti + 2], parent = taskInts[ti + 3];
+            final int node = newNode();
+            if (parent >= 0)
+                child[parent] = node;
+            depth = Math.max(depth, level);
+            System.arraycopy(taskFloats, tf, bounds, 6 * node, 6);
+            final int mid = split(start, end, node, tf);
+            if (mid < 0) {
+                child[node] = -1 - start;
+                info[node] = end - start;
+                return;
+            }
+            // The second child is pushed first, so the first is built next and follows its parent.
+            push(mid, end, level + 1, node, secondFloats);
+            push(start, mid, level + 1, -1, firstFloats);
         }
 
         private void push(final int start, final int end, final int level, final int parent, final float[] floats) {

@@ -17,6 +17,8 @@ import java.util.Set;
 
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
+import raytracer.engine.CompiledScene;
+import raytracer.engine.Geometry;
 import raytracer.render.CountingScene;
 import raytracer.render.TileRenderer;
 
@@ -36,7 +38,7 @@ public final class Bench {
 
     /** One measured configuration. */
     record Result(BenchScene scene, String model, Config config, double buildMs, double coldMs, double warmMs,
-            long primaryRays, long shadowRays, double peakHeapMb, ErrorStats error) {
+            long primaryRays, long shadowRays, double peakHeapMb, double compiledBytesPerTriangle, ErrorStats error) {
 
         double raysPerSecond() {
             return (primaryRays + shadowRays) / (warmMs / 1e3);
@@ -140,11 +142,12 @@ public final class Bench {
             resetPeakHeap();
             final long t0 = System.nanoTime();
             final Scene built = config.scene(scene, width, height, quick);
-            final CountingScene counted = new CountingScene(config.traced(built));
+            final Scene traced = config.traced(built);
+            final CountingScene counted = new CountingScene(traced);
             final long t1 = System.nanoTime();
             final int[] first = TileRenderer.render(config.renderer(counted, width, height), width, height, config.threads());
             final long t2 = System.nanoTime();
-            final Renderer warm = config.renderer(config.traced(built), width, height);
+            final Renderer warm = config.renderer(traced, width, height);
             final double[] times = new double[runs];
             int[] image = first;
             for (int r = 0; r < runs; r++) {
@@ -155,7 +158,7 @@ public final class Bench {
             Arrays.sort(times);
             results.add(new Result(scene, scene.modelName(quick), config, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
                     times[runs / 2], counted.hitQueries(), counted.occlusionQueries(), peakHeapMb(),
-                    ErrorStats.of(image, truth)));
+                    bytesPerTriangle(traced), ErrorStats.of(image, truth)));
         }
         return results;
     }
@@ -192,6 +195,14 @@ public final class Bench {
             Manifest.record(file, scene, scene.modelName(false), WIDTH, HEIGHT, TRUTH_SAMPLES,
                     (System.nanoTime() - t0) / 1e9);
         }
+    }
+
+    /** The compiled form's size per triangle; NaN for a scene that is not compiled. */
+    private static double bytesPerTriangle(final Scene traced) {
+        if (!(traced instanceof CompiledScene))
+            return Double.NaN;
+        final Geometry g = ((CompiledScene) traced).geometry();
+        return g.triangleCount() == 0 ? Double.NaN : (double) g.bytes() / g.triangleCount();
     }
 
     private static void resetPeakHeap() {

@@ -35,14 +35,17 @@ final class Report {
                         : Bench.TRUTH_SAMPLES + "×" + Bench.TRUTH_SAMPLES + " (reference/bench)",
                 Runtime.getRuntime().availableProcessors(), seconds));
         b.append("| scene | model | accelerator | spp | threads | build ms | cold ms | warm ms | primary rays | shadow rays"
-                + " | M rays/s | peak heap MB | RMSE | PSNR dB | max err | > 2 levels |\n");
-        b.append("| --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+                + " | M rays/s | peak heap MB | compiled B/tri | RMSE | PSNR dB | max err | > 2 levels |\n");
+        b.append("| --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
         for (final Bench.Result r : results)
             b.append(String.format(Locale.ROOT,
-                    "| %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %.3f | %.1f | %.1f | %.2f %% |%n",
+                    "| %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% |%n",
                     r.scene().id, r.model(), r.config().accelerator().label, r.config().superSample(),
                     r.config().superSample(), r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(),
-                    r.shadowRays(), r.raysPerSecond() / 1e6, r.peakHeapMb(), r.error().rmse(), r.error().psnr(),
+                    r.shadowRays(), r.raysPerSecond() / 1e6, r.peakHeapMb(),
+                    Double.isNaN(r.compiledBytesPerTriangle()) ? "" : String.format(Locale.ROOT, "%.1f",
+                            r.compiledBytesPerTriangle()),
+                    r.error().rmse(), r.error().psnr(),
                     r.error().maxAbs(), 100 * r.error().shareOver2()));
         b.append("\n## Speed-up of the compiled engine over the course BVH (same scene, samples and threads)\n\n");
         b.append("| scene | spp | threads | course BVH ms | compiled ms | speed-up |\n| --- | --- | --- | ---: | ---: | ---: |\n");
@@ -72,12 +75,13 @@ final class Report {
 
     static String csv(final List<Bench.Result> results) {
         final StringBuilder b = new StringBuilder("scene,model,accelerator,spp,threads,build_ms,cold_ms,warm_ms,"
-                + "primary_rays,shadow_rays,rays_per_s,peak_heap_mb,rmse,psnr_db,max_abs_error,share_over_2_levels\n");
+                + "primary_rays,shadow_rays,rays_per_s,peak_heap_mb,compiled_bytes_per_triangle,rmse,psnr_db,max_abs_error,"
+                + "share_over_2_levels\n");
         for (final Bench.Result r : results)
-            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
+            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
                     r.scene().id, r.model(), r.config().accelerator().name(), r.config().superSample(),
                     r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(), r.shadowRays(),
-                    r.raysPerSecond(), r.peakHeapMb(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
+                    r.raysPerSecond(), r.peakHeapMb(), r.compiledBytesPerTriangle(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
                     r.error().shareOver2()));
         return b.toString();
     }

@@ -24,7 +24,15 @@ class FlatBvhTest {
 
     @Test
     void build_everyItemInExactlyOneLeaf_withinItsLeafsBox() {
-        final int n = 10_000;
+        assertLeavesPartitionTheItems(10_000);
+    }
+
+    @Test
+    void build_largeInput_builtOnTwoThreads_isAsConsistent() {
+        assertLeavesPartitionTheItems(300_000);
+    }
+
+    private static void assertLeavesPartitionTheItems(final int n) {
         final float[] boxes = randomBoxes(n, 1);
 
         final FlatBvh bvh = FlatBvh.build(boxes, n);
@@ -44,12 +52,15 @@ class FlatBvhTest {
             }
         }
         assertTrue(Arrays.stream(seen).allMatch(c -> c == 1));
+        assertChildrenEnclosed(bvh);
     }
 
     @Test
     void build_innerNodes_encloseTheirChildren() {
-        final FlatBvh bvh = FlatBvh.build(randomBoxes(5000, 2), 5000);
+        assertChildrenEnclosed(FlatBvh.build(randomBoxes(5000, 2), 5000));
+    }
 
+    private static void assertChildrenEnclosed(final FlatBvh bvh) {
         for (int node = 0; node < bvh.nodes; node++) {
             if (bvh.isLeaf(node))
                 continue;

@@ -45,6 +45,6 @@ class BenchTest {
     }
 
     private static Bench.Result result(final Config c, final double ms, final double rmse) {
-        return new Bench.Result(BenchScene.HORIZON, "none", c, 0, ms, ms, 1, 0, 1, new ErrorStats(rmse, 0, 0, 0));
+        return new Bench.Result(BenchScene.HORIZON, "none", c, 0, ms, ms, 1, 0, 1, Double.NaN, new ErrorStats(rmse, 0, 0, 0));
     }
 }

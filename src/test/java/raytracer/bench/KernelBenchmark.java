@@ -11,10 +11,17 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 
+import raytracer.core.Hit;
+import raytracer.engine.Geometry;
+import raytracer.engine.GeometryBuilder;
 import raytracer.kernel.BoxKernel;
 import raytracer.kernel.PlaneKernel;
 import raytracer.kernel.SphereKernel;
 import raytracer.kernel.TriangleKernel;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.SubdividedOctahedron;
 
 /**
  * Nanoseconds per intersection test of each kernel, over 1,024 seeded rays (about half hits), run by
@@ -33,9 +40,20 @@ public class KernelBenchmark {
     private final float[] out = new float[3];
     private final TriangleKernel.PreparedRay prepared = new TriangleKernel.PreparedRay();
     private int next;
+    /** A closed 32,768-triangle mesh around the rays' targets, compiled, for whole searches. */
+    private Geometry mesh;
+    private Ray[] meshRays;
 
     @Setup
     public void setUp() {
+        mesh = GeometryBuilder.build(new MeshPrimitive(SubdividedOctahedron.generate(6, d -> 3 + 0.3 * d[0] * d[1])), null);
+        final SplittableRandom aim = new SplittableRandom(2);
+        meshRays = new Ray[RAYS];
+        for (int i = 0; i < RAYS; i++) {
+            final Point o = new Point((float) aim.nextDouble(-8, 8), (float) aim.nextDouble(-8, 8), -10);
+            meshRays[i] = new Ray(o, new Point((float) aim.nextDouble(-4, 4), (float) aim.nextDouble(-4, 4), 0).sub(o)
+                    .normalized());
+        }
         final SplittableRandom random = new SplittableRandom(1);
         for (int i = 0; i < RAYS; i++) {
             final float tx = (float) random.nextDouble(-1.5, 1.5), ty = (float) random.nextDouble(-1.5, 1.5);
@@ -70,6 +88,18 @@ public class KernelBenchmark {
         final int r = ray();
         prepared.set(rays[r], rays[r + 1], rays[r + 2], rays[r + 3], rays[r + 4], rays[r + 5]);
         return TriangleKernel.intersect(prepared, triangle, 0, 0, Float.POSITIVE_INFINITY, out);
+    }
+
+    /** A first-blocker search through the compiled mesh: allocates nothing. */
+    @Benchmark
+    public boolean meshOcclusion() {
+        return mesh.occluded(meshRays[ray() / 6], 0, Float.POSITIVE_INFINITY);
+    }
+
+    /** A nearest-hit search through the compiled mesh; allocates only the hit record it returns. */
+    @Benchmark
+    public Hit meshNearest() {
+        return mesh.hit(meshRays[ray() / 6], null, 0, Float.POSITIVE_INFINITY);
     }
 
     @Benchmark
