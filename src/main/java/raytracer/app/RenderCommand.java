@@ -77,12 +77,13 @@ public final class RenderCommand {
             return FAILED;
         }
         out.printf(Locale.ROOT,
-                "rendered %s: course scene with %s (%d triangles), %dx%d, supersample %d, %d threads, %s engine%n",
+                "rendered %s: course scene with %s (%d triangle%s), %dx%d, supersample %d, %d threads, %s engine%n",
                 o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
-                scene.modelTriangles(), o.width, o.height, o.superSample, o.threads,
+                scene.modelTriangles(), scene.modelTriangles() == 1 ? "" : "s", o.width, o.height, o.superSample, o.threads,
                 o.courseEngine ? "course" : "compiled");
         if (scene.skippedFaces() > 0)
-            out.printf(Locale.ROOT, "skipped %d faces of the model that have no area%n", scene.skippedFaces());
+            out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", scene.skippedFaces(),
+                    scene.skippedFaces() == 1 ? "" : "s", scene.skippedFaces() == 1 ? "has" : "have");
         final long rays = counted.hitQueries() + counted.occlusionQueries();
         out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 scene.loadNanos() / 1e6, (scene.buildNanos() + compileNanos) / 1e6, renderNanos / 1e6, rays,

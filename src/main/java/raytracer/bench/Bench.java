@@ -35,6 +35,8 @@ public final class Bench {
     /** Samples per pixel of a stored ground truth, per axis; 8 for the quick mode's on-the-fly ones. */
     static final int TRUTH_SAMPLES = 16, QUICK_TRUTH_SAMPLES = 8;
     static final Path REFERENCES = Path.of("reference/bench");
+    /** Untimed renders between the cold one and the timed ones. */
+    static final int WARM_UPS = 3;
 
     /** One measured configuration. */
     record Result(BenchScene scene, String model, Config config, double buildMs, double coldMs, double warmMs,
@@ -148,6 +150,11 @@ public final class Bench {
             final int[] first = TileRenderer.render(config.renderer(counted, width, height), width, height, config.threads());
             final long t2 = System.nanoTime();
             final Renderer warm = config.renderer(traced, width, height);
+            // Untimed renders first, so that the JIT has compiled this configuration's code (the linear
+            // search, at ten seconds a render, is warm after its cold render).
+            final int warmUps = config.accelerator() == Config.Accelerator.LIST ? 0 : WARM_UPS;
+            for (int r = 0; r < warmUps; r++)
+                TileRenderer.render(warm, width, height, config.threads());
             final double[] times = new double[runs];
             int[] image = first;
             for (int r = 0; r < runs; r++) {

@@ -26,9 +26,10 @@ final class Report {
         final StringBuilder b = new StringBuilder();
         b.append("# Benchmark: render time against error\n\n");
         b.append(String.format(Locale.ROOT,
-                "%s mode, %dx%d, warm time = median of the %d renders after the first; cold = that first render of a "
-                        + "configuration in this JVM, counting its rays (build = loading the model and compiling the "
-                        + "scene); errors on the "
+                "%s mode, %dx%d, warm time = median of %d renders after the cold one and " + Bench.WARM_UPS
+                        + " untimed warm-ups (none for the linear search); cold = the first render of a configuration "
+                        + "(all run in one JVM), counting its rays; build = loading the model and building the course "
+                        + "BVH or compiling the scene; errors on the "
                         + "0–255 scale against a ground truth of %s samples per pixel; %d cores; %.0f s in all.%n%n",
                 quick ? "Quick" : "Full", width, height, runs,
                 quick ? Bench.QUICK_TRUTH_SAMPLES + "×" + Bench.QUICK_TRUTH_SAMPLES + " (rendered on the fly)"
@@ -97,19 +98,23 @@ final class Report {
         for (final Bench.Result r : results)
             if (r.config().threads() == Runtime.getRuntime().availableProcessors())
                 byScene.computeIfAbsent(r.scene(), s -> new ArrayList<>()).add(r);
+        final java.awt.Color[] palette = { new java.awt.Color(0x1f77b4), new java.awt.Color(0xd62728),
+                new java.awt.Color(0x2ca02c), new java.awt.Color(0x9467bd) };
         for (final Map.Entry<BenchScene, List<Bench.Result>> e : byScene.entrySet()) {
             final List<Bench.Result> rs = e.getValue();
+            final java.awt.Color colour = palette[e.getKey().ordinal() % palette.length];
             final XYSeries points = chart.addSeries(e.getKey().id, rs.stream().mapToDouble(Bench.Result::warmMs).toArray(),
                     rs.stream().mapToDouble(r -> Math.max(1e-3, r.error().rmse())).toArray());
             points.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
             points.setMarker(SeriesMarkers.CIRCLE);
+            points.setMarkerColor(colour);
             final List<Bench.Result> front = pareto(rs);
             final XYSeries line = chart.addSeries(e.getKey().id + " Pareto front",
                     front.stream().mapToDouble(Bench.Result::warmMs).toArray(),
                     front.stream().mapToDouble(r -> Math.max(1e-3, r.error().rmse())).toArray());
             line.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
             line.setMarker(SeriesMarkers.NONE);
-            line.setLineColor(points.getMarkerColor());
+            line.setLineColor(colour);
         }
         BitmapEncoder.saveBitmap(chart, file.toString(), BitmapEncoder.BitmapFormat.PNG);
     }

@@ -125,6 +125,8 @@ public final class Geometry {
         final float[] entries;
         float ix, iy, iz;
         int nx, ny, nz;
+        /** Whether no component of the inverse direction is infinite (see BoxKernel.entryFinite). */
+        boolean finite;
         int bestKind, bestIndex;
         float bestU, bestV;
         Hit bestOpaque;
@@ -148,6 +150,7 @@ public final class Geometry {
             nx = ix < 0 ? 3 : 0;
             ny = iy < 0 ? 4 : 1;
             nz = iz < 0 ? 5 : 2;
+            finite = Float.isFinite(ix) && Float.isFinite(iy) && Float.isFinite(iz);
             bestKind = NONE;
             bestOpaque = null;
         }
@@ -177,6 +180,13 @@ public final class Geometry {
         s.prepare(ray);
         search(s, ray, tmin, tmax, true);
         return s.bestKind != NONE;
+    }
+
+    private float entry(final boolean finite, final int b, final int nx, final int ny, final int nz, final float ox,
+            final float oy, final float oz, final float ix, final float iy, final float iz, final float tmin,
+            final float tmax) {
+        return finite ? BoxKernel.entryFinite(nodeBounds, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax)
+                : BoxKernel.entry(nodeBounds, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
     }
 
     /** The course's hit object for the best candidate, built once. */
@@ -229,12 +239,22 @@ public final class Geometry {
         }
         if (nodeChild.length == 0)
             return tmax;
+        return searchTree(s, ray, tmin, tmax, any, s.finite);
+    }
+
+    /**
+     * The tree part of {@link #search}; {@code finite} selects the branch-free box test, valid for
+     * rays without zero direction components.
+     */
+    private float searchTree(final Traversal s, final Ray ray, final float tmin, float tmax, final boolean any,
+            final boolean finite) {
+        final TriangleKernel.PreparedRay r = s.ray;
         final int[] stack = s.stack;
         final float[] entries = s.entries;
         final float[] out = s.out;
         final float ox = r.ox(), oy = r.oy(), oz = r.oz(), ix = s.ix, iy = s.iy, iz = s.iz;
         final int nx = s.nx, ny = s.ny, nz = s.nz;
-        if (BoxKernel.entry(nodeBounds, 0, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) == BoxKernel.MISS)
+        if (entry(finite, 0, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) == BoxKernel.MISS)
             return tmax;
         // Every node on the stack (and the current one) has a box the ray enters; children are tested
         // before they are visited, the nearer first, and a kept one is dropped once tmax passes it.
@@ -244,8 +264,8 @@ public final class Geometry {
             final int c = nodeChild[node];
             if (c >= 0) {
                 final int first = node + 1;
-                final float tFirst = BoxKernel.entry(nodeBounds, 6 * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
-                final float tSecond = BoxKernel.entry(nodeBounds, 6 * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tFirst = entry(finite, 6 * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tSecond = entry(finite, 6 * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
                 if (tFirst != BoxKernel.MISS) {
                     if (tSecond != BoxKernel.MISS) {
                         final boolean firstNearer = tFirst <= tSecond;

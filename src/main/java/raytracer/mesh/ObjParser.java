@@ -338,8 +338,16 @@ public final class ObjParser {
         }
     }
 
+    /** The input's text for a message: at most MAX_TEXT bytes, control characters shown as \\xNN. */
     private String text(final int from, final int to) {
-        return new String(in, from, Math.min(to - from, MAX_TEXT), StandardCharsets.UTF_8);
+        final String raw = new String(in, from, Math.min(to - from, MAX_TEXT), StandardCharsets.UTF_8);
+        final StringBuilder b = new StringBuilder(raw.length());
+        for (final char c : raw.toCharArray())
+            if (c < ' ' && c != '\t')
+                b.append(String.format("\\x%02x", (int) c));
+            else
+                b.append(c);
+        return b.toString();
     }
 
     private ObjSyntaxException error(final String problem) {

@@ -9,7 +9,7 @@ public final class ObjSyntaxException extends IllegalArgumentException {
     private final int line;
 
     public ObjSyntaxException(final String source, final int line, final String problem, final String text) {
-        super(source + ":" + line + ": " + problem + " in \"" + text + "\"");
+        super(source + ":" + line + ": " + problem + (text.isBlank() ? "" : " in \"" + text + "\""));
         this.source = source;
         this.line = line;
     }
