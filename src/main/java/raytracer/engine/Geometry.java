@@ -27,6 +27,8 @@ public final class Geometry {
     static final int TRIANGLE = 0, SPHERE = 1, OPAQUE = 2, PLANE = 3;
     private static final int KIND_SHIFT = 30, INDEX_MASK = (1 << KIND_SHIFT) - 1;
     private static final int NONE = -1;
+    /** Floats per node. */
+    private static final int NODE = 8;
 
     /** Triangles in leaf order, 9 floats each, and their number in the order they were added. */
     private final float[] triangles;
@@ -38,8 +40,13 @@ public final class Geometry {
     private final Obj[] opaque;
     /** Leaf entries: kind in the top bits, index into that kind's arrays below. */
     private final int[] items;
-    private final float[] nodeBounds;
-    private final int[] nodeChild, nodeInfo;
+    /**
+     * The tree's nodes, 8 floats each: the box (min x, y, z, max x, y, z), then the node's child and
+     * info fields of {@link FlatBvh} as float bits. Interleaved, a node is one half of a cache line,
+     * and a first child usually shares its parent's line.
+     */
+    private final float[] nodes;
+    private final int nodeCount;
     private final int depth;
     /** Planes (support point, normal) and their source; unbounded unknown objects. */
     private final float[] planes;
@@ -63,9 +70,13 @@ public final class Geometry {
         this.sphereSource = sphereSource;
         this.opaque = opaque;
         this.items = items;
-        this.nodeBounds = bvh == null ? new float[0] : bvh.bounds;
-        this.nodeChild = bvh == null ? new int[0] : bvh.child;
-        this.nodeInfo = bvh == null ? new int[0] : bvh.info;
+        this.nodeCount = bvh == null ? 0 : bvh.nodes;
+        this.nodes = new float[NODE * nodeCount];
+        for (int i = 0; i < nodeCount; i++) {
+            System.arraycopy(bvh.bounds, 6 * i, nodes, NODE * i, 6);
+            nodes[NODE * i + 6] = Float.intBitsToFloat(bvh.child[i]);
+            nodes[NODE * i + 7] = Float.intBitsToFloat(bvh.info[i]);
+        }
         this.depth = bvh == null ? 0 : bvh.depth;
         this.planes = planes;
         this.planeSource = planeSource;
@@ -103,7 +114,7 @@ public final class Geometry {
     }
 
     public int nodeCount() {
-        return nodeChild.length;
+        return nodeCount;
     }
 
     public int depth() {
@@ -113,7 +124,7 @@ public final class Geometry {
     /** Bytes held by the compiled arrays (object headers and references to shared objects aside). */
     public long bytes() {
         return 4L * (triangles.length + triangleNumber.length + spheres.length + sphereSource.length + items.length
-                + nodeBounds.length + nodeChild.length + nodeInfo.length + planes.length + planeSource.length
+                + nodes.length + planes.length + planeSource.length
                 + sourceFirstTriangle.length) + 4L * (opaque.length + unbounded.length + 2 * sourceObj.length);
     }
 
@@ -185,8 +196,8 @@ public final class Geometry {
     private float entry(final boolean finite, final int b, final int nx, final int ny, final int nz, final float ox,
             final float oy, final float oz, final float ix, final float iy, final float iz, final float tmin,
             final float tmax) {
-        return finite ? BoxKernel.entryFinite(nodeBounds, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax)
-                : BoxKernel.entry(nodeBounds, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+        return finite ? BoxKernel.entryFinite(nodes, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax)
+                : BoxKernel.entry(nodes, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
     }
 
     /** The course's hit object for the best candidate, built once. */
@@ -237,7 +248,7 @@ public final class Geometry {
                     return tmax;
             }
         }
-        if (nodeChild.length == 0)
+        if (nodeCount == 0)
             return tmax;
         return searchTree(s, ray, tmin, tmax, any, s.finite);
     }
@@ -261,11 +272,11 @@ public final class Geometry {
         int top = 0;
         int node = 0;
         while (true) {
-            final int c = nodeChild[node];
+            final int c = Float.floatToRawIntBits(nodes[NODE * node + 6]);
             if (c >= 0) {
                 final int first = node + 1;
-                final float tFirst = entry(finite, 6 * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
-                final float tSecond = entry(finite, 6 * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tFirst = entry(finite, NODE * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tSecond = entry(finite, NODE * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
                 if (tFirst != BoxKernel.MISS) {
                     if (tSecond != BoxKernel.MISS) {
                         final boolean firstNearer = tFirst <= tSecond;
@@ -282,7 +293,7 @@ public final class Geometry {
                     continue;
                 }
             } else {
-                for (int i = -1 - c, end = i + nodeInfo[node]; i < end; i++) {
+                for (int i = -1 - c, end = i + Float.floatToRawIntBits(nodes[NODE * node + 7]); i < end; i++) {
                     final int item = items[i];
                     final int index = item & INDEX_MASK;
                     switch (item >>> KIND_SHIFT) {
