@@ -136,8 +136,6 @@ public final class Geometry {
         final float[] entries;
         float ix, iy, iz;
         int nx, ny, nz;
-        /** Whether no component of the inverse direction is infinite (see BoxKernel.entryFinite). */
-        boolean finite;
         int bestKind, bestIndex;
         float bestU, bestV;
         Hit bestOpaque;
@@ -161,7 +159,6 @@ public final class Geometry {
             nx = ix < 0 ? 3 : 0;
             ny = iy < 0 ? 4 : 1;
             nz = iz < 0 ? 5 : 2;
-            finite = Float.isFinite(ix) && Float.isFinite(iy) && Float.isFinite(iz);
             bestKind = NONE;
             bestOpaque = null;
         }
@@ -193,11 +190,9 @@ public final class Geometry {
         return s.bestKind != NONE;
     }
 
-    private float entry(final boolean finite, final int b, final int nx, final int ny, final int nz, final float ox,
-            final float oy, final float oz, final float ix, final float iy, final float iz, final float tmin,
-            final float tmax) {
-        return finite ? BoxKernel.entryFinite(nodes, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax)
-                : BoxKernel.entry(nodes, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+    private float entry(final int b, final int nx, final int ny, final int nz, final float ox, final float oy,
+            final float oz, final float ix, final float iy, final float iz, final float tmin, final float tmax) {
+        return BoxKernel.entry(nodes, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
     }
 
     /** The course's hit object for the best candidate, built once. */
@@ -250,22 +245,18 @@ public final class Geometry {
         }
         if (nodeCount == 0)
             return tmax;
-        return searchTree(s, ray, tmin, tmax, any, s.finite);
+        return searchTree(s, ray, tmin, tmax, any);
     }
 
-    /**
-     * The tree part of {@link #search}; {@code finite} selects the branch-free box test, valid for
-     * rays without zero direction components.
-     */
-    private float searchTree(final Traversal s, final Ray ray, final float tmin, float tmax, final boolean any,
-            final boolean finite) {
+    /** The tree part of {@link #search}. */
+    private float searchTree(final Traversal s, final Ray ray, final float tmin, float tmax, final boolean any) {
         final TriangleKernel.PreparedRay r = s.ray;
         final int[] stack = s.stack;
         final float[] entries = s.entries;
         final float[] out = s.out;
         final float ox = r.ox(), oy = r.oy(), oz = r.oz(), ix = s.ix, iy = s.iy, iz = s.iz;
         final int nx = s.nx, ny = s.ny, nz = s.nz;
-        if (entry(finite, 0, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) == BoxKernel.MISS)
+        if (entry(0, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) == BoxKernel.MISS)
             return tmax;
         // Every node on the stack (and the current one) has a box the ray enters; children are tested
         // before they are visited, the nearer first, and a kept one is dropped once tmax passes it.
@@ -275,8 +266,8 @@ public final class Geometry {
             final int c = Float.floatToRawIntBits(nodes[NODE * node + 6]);
             if (c >= 0) {
                 final int first = node + 1;
-                final float tFirst = entry(finite, NODE * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
-                final float tSecond = entry(finite, NODE * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tFirst = entry(NODE * first, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
+                final float tSecond = entry(NODE * c, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax);
                 if (tFirst != BoxKernel.MISS) {
                     if (tSecond != BoxKernel.MISS) {
                         final boolean firstNearer = tFirst <= tSecond;

@@ -64,19 +64,4 @@ public final class BoxKernel {
             tmax = far;
         return tmin <= tmax ? tmin : MISS;
     }
-
-    /**
-     * {@link #entry} for a ray whose inverse direction has no infinite component (no zero direction
-     * component): then no slab distance can be NaN, and the interval is narrowed without branches,
-     * which the many unpredictable comparisons of a traversal otherwise cost.
-     */
-    public static float entryFinite(final float[] box, final int b, final int nx, final int ny, final int nz,
-            final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,
-            final float tmin, final float tmax) {
-        final float near = Math.max(Math.max((box[b + nx] - ox) * ix * INWARD, (box[b + ny] - oy) * iy * INWARD),
-                Math.max((box[b + nz] - oz) * iz * INWARD, tmin));
-        final float far = Math.min(Math.min((box[b + 3 - nx] - ox) * ix * OUTWARD, (box[b + 5 - ny] - oy) * iy * OUTWARD),
-                Math.min((box[b + 7 - nz] - oz) * iz * OUTWARD, tmax));
-        return near <= far ? near : MISS;
-    }
 }
