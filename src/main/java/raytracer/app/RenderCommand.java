@@ -26,6 +26,9 @@ public final class RenderCommand {
 
     public static final int OK = 0, FAILED = 1, USAGE = 2;
 
+    /** The spread of a pixel's corner samples (0–1 scale) below which --adaptive takes no more. */
+    static final float ADAPTIVE_THRESHOLD = 2 / 255f;
+
     private RenderCommand() {
     }
 
@@ -61,8 +64,9 @@ public final class RenderCommand {
         final ProgressBar bar = ProgressBar.forTerminal(!o.quiet, err, counted, t1);
         try {
             // The scene is compiled above (or not, for the course engine): the renderer traces it as given.
-            pixels = TileRenderer.render(new Renderer(counted, o.width, o.height, o.superSample, Renderer.Engine.COURSE),
-                    o.width, o.height, o.threads, bar);
+            final Renderer renderer = new Renderer(counted, o.width, o.height, o.superSample, Renderer.Engine.COURSE);
+            pixels = TileRenderer.render(o.adaptive ? renderer.adaptive(ADAPTIVE_THRESHOLD) : renderer, o.width, o.height,
+                    o.threads, bar);
         } catch (final RenderException e) {
             bar.finish();
             err.println("raytracer: " + e.getMessage());
@@ -77,9 +81,10 @@ public final class RenderCommand {
             return FAILED;
         }
         out.printf(Locale.ROOT,
-                "rendered %s: course scene with %s (%d triangle%s), %dx%d, supersample %d, %d threads, %s engine%n",
+                "rendered %s: course scene with %s (%d triangle%s), %dx%d, supersample %d%s, %d threads, %s engine%n",
                 o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
-                scene.modelTriangles(), scene.modelTriangles() == 1 ? "" : "s", o.width, o.height, o.superSample, o.threads,
+                scene.modelTriangles(), scene.modelTriangles() == 1 ? "" : "s", o.width, o.height, o.superSample,
+                o.adaptive ? " (adaptive)" : "", o.threads,
                 o.courseEngine ? "course" : "compiled");
         if (scene.skippedFaces() > 0)
             out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", scene.skippedFaces(),

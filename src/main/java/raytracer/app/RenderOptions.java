@@ -7,7 +7,8 @@ import java.nio.file.Path;
 public final class RenderOptions {
 
     static final String USAGE = "usage: java -jar raytracer.jar [--model FILE] [-o|--output FILE] [--width N]"
-            + " [--height N] [-s|--supersample N] [-t|--threads N] [--engine compiled|course] [--quiet] [--window]"
+            + " [--height N] [-s|--supersample N] [--adaptive] [-t|--threads N] [--engine compiled|course] [--quiet]"
+            + " [--window]"
             + " [--help]";
 
     static final String HELP = USAGE + "\n\n"
@@ -17,6 +18,8 @@ public final class RenderOptions {
             + "  --width N             image width in pixels (default: 640)\n"
             + "  --height N            image height in pixels (default: 480)\n"
             + "  -s, --supersample N   N x N samples per pixel (default: 2)\n"
+            + "  --adaptive            take a pixel's other samples only where its 4 corner samples differ\n"
+            + "                        (by more than 2 of 255 levels); saves time from -s 3 on\n"
             + "  -t, --threads N       render threads (default: all cores)\n"
             + "  --engine E            compiled (default): the scene compiled into flat arrays, the model as one\n"
             + "                        mesh; course: the course's object graph and BVH, traced object by object\n"
@@ -33,7 +36,7 @@ public final class RenderOptions {
     Path output = Path.of("render.png");
     int width = 640, height = 480, superSample = 2;
     int threads = Runtime.getRuntime().availableProcessors();
-    boolean window, help, quiet;
+    boolean window, help, quiet, adaptive;
     boolean courseEngine;
 
     private RenderOptions() {
@@ -70,6 +73,9 @@ public final class RenderOptions {
                     break;
                 case "--quiet":
                     o.quiet = true;
+                    break;
+                case "--adaptive":
+                    o.adaptive = true;
                     break;
                 case "--engine":
                     final String engine = value(args, ++i, arg);

@@ -119,7 +119,7 @@ public final class Bench {
     /** The configurations worth measuring on a scene (a linear search over a million triangles is not). */
     private List<Config> configs(final BenchScene scene) {
         final List<Config> configs = new ArrayList<>();
-        final int[] samples = quick ? new int[] { 1, 2 } : new int[] { 1, 2, 3, 4 };
+        final int[] samples = quick ? new int[] { 1, 3 } : new int[] { 1, 2, 3, 4 };
         for (final Config.Accelerator a : Config.Accelerator.values()) {
             if (a == Config.Accelerator.LIST && (quick || scene != BenchScene.COURSE))
                 continue;
@@ -127,6 +127,9 @@ public final class Bench {
                 if (a != Config.Accelerator.LIST || s == 1)
                     configs.add(new Config(a, s, cores));
         }
+        for (final int s : samples)
+            if (s >= 3)
+                configs.add(new Config(Config.Accelerator.COMPILED, s, cores, true));
         if (cores > 1) {
             configs.add(new Config(Config.Accelerator.COMPILED, 2, 1));
             if (scene != BenchScene.BIGMESH || !quick)

@@ -8,7 +8,14 @@ import raytracer.engine.CompiledScene;
 import raytracer.scene.CourseScene;
 
 /** One way of rendering: which accelerator or engine, how many samples, how many threads. */
-record Config(Accelerator accelerator, int superSample, int threads) {
+record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive) {
+
+    /** Corner samples that differ by less than this (0–1 scale) make the pixel take no more samples. */
+    static final float ADAPTIVE_THRESHOLD = 2 / 255f;
+
+    Config(final Accelerator accelerator, final int superSample, final int threads) {
+        this(accelerator, superSample, threads, false);
+    }
 
     /** Every accelerator the project has. */
     enum Accelerator {
@@ -31,8 +38,8 @@ record Config(Accelerator accelerator, int superSample, int threads) {
     }
 
     String label() {
-        return accelerator.label + ", " + superSample + "x" + superSample + " spp, " + threads + " thread"
-                + (threads == 1 ? "" : "s");
+        return accelerator.label + ", " + superSample + "x" + superSample + (adaptive ? " adaptive" : "") + " spp, "
+                + threads + " thread" + (threads == 1 ? "" : "s");
     }
 
     Scene scene(final BenchScene scene, final int width, final int height, final boolean quick)
@@ -46,6 +53,7 @@ record Config(Accelerator accelerator, int superSample, int threads) {
     }
 
     Renderer renderer(final Scene traced, final int width, final int height) {
-        return new Renderer(traced, width, height, superSample, Renderer.Engine.COURSE);
+        final Renderer r = new Renderer(traced, width, height, superSample, Renderer.Engine.COURSE);
+        return adaptive ? r.adaptive(ADAPTIVE_THRESHOLD) : r;
     }
 }

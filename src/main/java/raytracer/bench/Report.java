@@ -41,9 +41,9 @@ final class Report {
         for (final Bench.Result r : results)
             b.append(String.format(Locale.ROOT,
                     "| %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% |%n",
-                    r.scene().id, r.model(), r.config().accelerator().label, r.config().superSample(),
-                    r.config().superSample(), r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(),
-                    r.shadowRays(), r.raysPerSecond() / 1e6, r.peakHeapMb(),
+                    r.scene().id, r.model(), r.config().accelerator().label + (r.config().adaptive() ? ", adaptive" : ""),
+                    r.config().superSample(), r.config().superSample(), r.config().threads(), r.buildMs(), r.coldMs(),
+                    r.warmMs(), r.primaryRays(), r.shadowRays(), r.raysPerSecond() / 1e6, r.peakHeapMb(),
                     Double.isNaN(r.compiledBytesPerTriangle()) ? "" : String.format(Locale.ROOT, "%.1f",
                             r.compiledBytesPerTriangle()),
                     r.error().rmse(), r.error().psnr(),
@@ -51,10 +51,10 @@ final class Report {
         b.append("\n## Speed-up of the compiled engine over the course BVH (same scene, samples and threads)\n\n");
         b.append("| scene | spp | threads | course BVH ms | compiled ms | speed-up |\n| --- | --- | --- | ---: | ---: | ---: |\n");
         for (final Bench.Result c : results) {
-            if (c.config().accelerator() != Config.Accelerator.COMPILED)
+            if (c.config().accelerator() != Config.Accelerator.COMPILED || c.config().adaptive())
                 continue;
             for (final Bench.Result o : results)
-                if (o.scene() == c.scene() && o.config().accelerator() == Config.Accelerator.COURSE_BVH
+                if (o.scene() == c.scene() && o.config().accelerator() == Config.Accelerator.COURSE_BVH && !o.config().adaptive()
                         && o.config().superSample() == c.config().superSample()
                         && o.config().threads() == c.config().threads())
                     b.append(String.format(Locale.ROOT, "| %s | %d×%d | %d | %.1f | %.1f | %.2f× |%n", c.scene().id,
@@ -80,7 +80,8 @@ final class Report {
                 + "share_over_2_levels\n");
         for (final Bench.Result r : results)
             b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
-                    r.scene().id, r.model(), r.config().accelerator().name(), r.config().superSample(),
+                    r.scene().id, r.model(), r.config().accelerator().name() + (r.config().adaptive() ? "_ADAPTIVE" : ""),
+                    r.config().superSample(),
                     r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(), r.shadowRays(),
                     r.raysPerSecond(), r.peakHeapMb(), r.compiledBytesPerTriangle(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
                     r.error().shareOver2()));

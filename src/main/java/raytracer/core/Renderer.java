@@ -30,6 +30,8 @@ public class Renderer {
     private final Camera camera;
     private final int xRes, yRes, superSample;
     private final Engine engine;
+    /** Below this spread of the corner samples a pixel takes no more samples; negative: always all. */
+    private final float adaptiveThreshold;
     private volatile Scene target;
 
     public Renderer(final Scene scene, final int xRes, final int yRes, final int superSample) {
@@ -37,6 +39,11 @@ public class Renderer {
     }
 
     public Renderer(final Scene scene, final int xRes, final int yRes, final int superSample, final Engine engine) {
+        this(scene, xRes, yRes, superSample, engine, -1);
+    }
+
+    private Renderer(final Scene scene, final int xRes, final int yRes, final int superSample, final Engine engine,
+            final float adaptiveThreshold) {
         if (scene == null)
             throw new IllegalArgumentException("the scene is null");
         if (xRes <= 0 || yRes <= 0)
@@ -49,6 +56,18 @@ public class Renderer {
         this.yRes = yRes;
         this.superSample = superSample;
         this.engine = engine;
+        this.adaptiveThreshold = adaptiveThreshold;
+    }
+
+    /**
+     * A renderer that first takes only the four corner samples of each pixel's grid and takes the
+     * others only where those differ: by more than threshold in some channel (on the 0–1 scale).
+     * Flat regions then cost 4 samples instead of s²; only grids of 3 × 3 and more can save any.
+     */
+    public Renderer adaptive(final float threshold) {
+        if (!(threshold >= 0))
+            throw new IllegalArgumentException("the adaptive threshold " + threshold + " is not a non-negative number");
+        return new Renderer(scene, xRes, yRes, superSample, engine, threshold);
     }
 
     /** The scene rays are traced in: compiled on first use, unless the course engine was asked for. */
@@ -95,11 +114,43 @@ public class Renderer {
 
     /** The running mean of the pixel's samples. */
     private Color pixel(final Scene traced, final SampleGrid grid) {
+        final int s = superSample;
+        Color[] corners = null;
+        if (adaptiveThreshold >= 0 && s >= 3) {
+            corners = new Color[] { sample(traced, grid, 0, 0), sample(traced, grid, s - 1, 0),
+                    sample(traced, grid, 0, s - 1), sample(traced, grid, s - 1, s - 1) };
+            if (spread(corners) <= adaptiveThreshold) {
+                Color mean = Color.BLACK;
+                for (int n = 0; n < 4; n++)
+                    mean = mean.avg(corners[n], n);
+                return mean;
+            }
+        }
         Color mean = Color.BLACK;
         int n = 0;
-        for (int j = 0; j < superSample; j++)
-            for (int i = 0; i < superSample; i++)
-                mean = mean.avg(Trace.primary(traced, camera.cast(grid.x(i), grid.y(j))).shade(), n++);
+        for (int j = 0; j < s; j++)
+            for (int i = 0; i < s; i++)
+                mean = mean.avg(corners != null && (i == 0 || i == s - 1) && (j == 0 || j == s - 1)
+                        ? corners[(i == 0 ? 0 : 1) + (j == 0 ? 0 : 2)]
+                        : sample(traced, grid, i, j), n++);
         return mean;
+    }
+
+    private Color sample(final Scene traced, final SampleGrid grid, final int i, final int j) {
+        return Trace.primary(traced, camera.cast(grid.x(i), grid.y(j))).shade();
+    }
+
+    /** The largest difference between two of the colours in one channel. */
+    private static float spread(final Color[] colours) {
+        float spread = 0;
+        for (int c = 0; c < 3; c++) {
+            float lo = 1, hi = 0;
+            for (final Color colour : colours) {
+                lo = Math.min(lo, colour.get(c));
+                hi = Math.max(hi, colour.get(c));
+            }
+            spread = Math.max(spread, hi - lo);
+        }
+        return spread;
     }
 }

@@ -18,6 +18,7 @@ class BenchTest {
         final String md = Files.readString(out.resolve("results.md"));
         assertTrue(md.contains("| course |"), md);
         assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
+        assertTrue(md.contains("compiled engine, adaptive | 3×3"), md);
         assertTrue(md.contains("| triangle | project (watertight)"), md);
         assertTrue(Files.readString(out.resolve("results.csv")).lines().count() > 4);
         assertTrue(Files.size(out.resolve("time-vs-error.png")) > 1000);

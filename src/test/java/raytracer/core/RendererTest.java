@@ -101,6 +101,39 @@ class RendererTest {
     }
 
     @Test
+    void adaptive_uniformPixel_takesOnlyTheFourCornerSamples() throws Exception {
+        final RecordingScene scene = new RecordingScene();
+
+        new Renderer(scene, 10, 10, 4).adaptive(0.01f).render(2, 3, 1, 1).call();
+
+        assertEquals(4, scene.casts.size());
+    }
+
+    @Test
+    void adaptive_differingCorners_takesEverySampleOnce() throws Exception {
+        final RecordingScene scene = new RecordingScene() {
+            private int n;
+
+            @Override
+            public Color getBackground() {
+                return n++ == 1 ? Color.WHITE : Color.BLACK;
+            }
+        };
+
+        final int[] pixels = new Renderer(scene, 10, 10, 4).adaptive(0.01f).render(0, 0, 1, 1).call().pixels;
+
+        assertEquals(16, scene.casts.size());
+        assertEquals(0x0F0F0F, pixels[0]);
+    }
+
+    @Test
+    void adaptive_badThreshold_throws() {
+        assertThrows(IllegalArgumentException.class, () -> new Renderer(new RecordingScene(), 4, 4, 3).adaptive(-1));
+        assertThrows(IllegalArgumentException.class,
+                () -> new Renderer(new RecordingScene(), 4, 4, 3).adaptive(Float.NaN));
+    }
+
+    @Test
     void constructor_badResolution_throws() {
         assertThrows(IllegalArgumentException.class, () -> new Renderer(new RecordingScene(), 0, 10, 1));
         assertThrows(IllegalArgumentException.class, () -> new Renderer(new RecordingScene(), 10, 10, 0));
