@@ -4,111 +4,212 @@ import java.awt.GraphicsEnvironment;
 import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.Locale;
+import java.util.concurrent.Callable;
 
+import javax.swing.ImageIcon;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
-import javax.swing.ImageIcon;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
 
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 import raytracer.core.Renderer;
-import raytracer.image.Png;
+import raytracer.core.Scene;
 import raytracer.engine.CompiledScene;
+import raytracer.image.Pfm;
+import raytracer.image.Png;
 import raytracer.math.Vec3;
 import raytracer.render.CountingScene;
 import raytracer.render.RenderException;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
+import raytracer.scene.file.SceneFile;
 
-/** Renders the course scene as the command line asks and reports what it did and how long it took. */
-public final class RenderCommand {
+/** {@code render [SCENE]}: renders a scene file, or the course scene, to an image file. */
+@Command(name = "render", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
+        description = "Renders SCENE (a YAML scene file; default: the course's scene) to an image.")
+public final class RenderCommand implements Callable<Integer> {
 
     public static final int OK = 0, FAILED = 1, USAGE = 2;
 
     /** The spread of a pixel's corner samples (0–1 scale) below which --adaptive takes no more. */
     static final float ADAPTIVE_THRESHOLD = 2 / 255f;
+    /** Beyond this many samples an image takes longer than anyone waits. */
+    private static final long MAX_SAMPLES = 1L << 32;
+    private static final int MAX_SIDE = 1 << 15;
 
-    private RenderCommand() {
+    @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (see the README)")
+    Path sceneFile;
+    @Option(names = "--model", paramLabel = "FILE",
+            description = "OBJ model in the bunny's place (in a scene file: the mesh marked model: true)")
+    Path model;
+    @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write (default: render.png)")
+    Path output = Path.of("render.png");
+    @Option(names = "--format", paramLabel = "F", description = "png (8-bit, default) or pfm (linear float)")
+    String format;
+    @Option(names = "--width", paramLabel = "N", description = "image width (default: 640, or the scene's)")
+    Integer width;
+    @Option(names = "--height", paramLabel = "N", description = "image height (default: 480, or the scene's)")
+    Integer height;
+    @Option(names = { "-s", "--supersample" }, paramLabel = "N", description = "N x N samples per pixel (default: 2)")
+    Integer superSample;
+    @Option(names = "--adaptive", description = "take a pixel's other samples only where its 4 corner samples differ")
+    boolean adaptive;
+    @Option(names = { "-t", "--threads" }, paramLabel = "N", description = "render threads (default: all cores)")
+    Integer threads;
+    @Option(names = "--engine", paramLabel = "E", description = "compiled (default) or course")
+    String engine = "compiled";
+    @Option(names = "--quiet", description = "no progress bar (it only appears on a terminal anyway)")
+    boolean quiet;
+    @Option(names = "--window", description = "also show the picture in a window, when a display exists")
+    boolean window;
+
+    private final PrintStream out, err;
+
+    RenderCommand(final PrintStream out, final PrintStream err) {
+        this.out = out;
+        this.err = err;
     }
 
-    /** Runs the command; returns the exit code. */
+    /** Runs the command line (render is the default subcommand); returns the exit code. */
     public static int run(final String[] args, final PrintStream out, final PrintStream err) {
-        final RenderOptions o;
-        try {
-            o = RenderOptions.parse(args);
-        } catch (final UsageException e) {
-            err.println("raytracer: " + e.getMessage());
-            return USAGE;
-        }
-        if (o.help) {
-            out.println(RenderOptions.HELP);
-            return OK;
-        }
-        final CourseScene scene;
-        try {
-            scene = CourseScene.build(o.model, o.width, o.height, Vec3.ZERO,
-                    o.courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH);
-        } catch (final FileNotFoundException e) {
-            err.println("raytracer: cannot read the model: " + e.getMessage());
-            return USAGE;
-        } catch (final IllegalArgumentException e) {
-            err.println("raytracer: " + e.getMessage());
-            return USAGE;
-        }
-        final int[] pixels;
+        return Cli.run(args, out, err);
+    }
+
+    /** What is rendered, ready, with how it was made. */
+    private record Job(Scene scene, String what, int width, int height, int superSample, long loadNanos,
+            long buildNanos, int skippedFaces) {
+    }
+
+    @Override
+    public Integer call() throws UsageException {
+        final boolean courseEngine = check();
+        final Job job = load(courseEngine);
+        final int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         final long t0 = System.nanoTime();
-        final CountingScene counted = new CountingScene(
-                o.courseEngine ? scene.scene() : CompiledScene.compile(scene.scene()));
+        final CountingScene counted = new CountingScene(courseEngine ? job.scene : CompiledScene.compile(job.scene));
         final long t1 = System.nanoTime();
-        final ProgressBar bar = ProgressBar.forTerminal(!o.quiet, err, counted, t1);
+        final ProgressBar bar = ProgressBar.forTerminal(!quiet, err, counted, t1);
+        final Renderer plain = new Renderer(counted, job.width, job.height, job.superSample, Renderer.Engine.COURSE);
+        final Renderer renderer = adaptive ? plain.adaptive(ADAPTIVE_THRESHOLD) : plain;
         try {
-            // The scene is compiled above (or not, for the course engine): the renderer traces it as given.
-            final Renderer renderer = new Renderer(counted, o.width, o.height, o.superSample, Renderer.Engine.COURSE);
-            pixels = TileRenderer.render(o.adaptive ? renderer.adaptive(ADAPTIVE_THRESHOLD) : renderer, o.width, o.height,
-                    o.threads, bar);
+            if ("pfm".equals(format))
+                Pfm.writeAtomically(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,
+                        job.height, output);
+            else
+                Png.writeAtomically(TileRenderer.render(renderer, job.width, job.height, threadCount, bar), job.width,
+                        job.height, output);
         } catch (final RenderException e) {
             bar.finish();
             err.println("raytracer: " + e.getMessage());
             return FAILED;
+        } catch (final IOException e) {
+            bar.finish();
+            err.println("raytracer: cannot write '" + output + "': " + e.getMessage());
+            return FAILED;
         }
         bar.finish();
         final long compileNanos = t1 - t0, renderNanos = System.nanoTime() - t1;
-        try {
-            Png.writeAtomically(pixels, o.width, o.height, o.output);
-        } catch (final IOException e) {
-            err.println("raytracer: cannot write '" + o.output + "': " + e.getMessage());
-            return FAILED;
-        }
-        out.printf(Locale.ROOT,
-                "rendered %s: course scene with %s (%d triangle%s), %dx%d, supersample %d%s, %d threads, %s engine%n",
-                o.output, o.model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : o.model,
-                scene.modelTriangles(), scene.modelTriangles() == 1 ? "" : "s", o.width, o.height, o.superSample,
-                o.adaptive ? " (adaptive)" : "", o.threads,
-                o.courseEngine ? "course" : "compiled");
-        if (scene.skippedFaces() > 0)
-            out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", scene.skippedFaces(),
-                    scene.skippedFaces() == 1 ? "" : "s", scene.skippedFaces() == 1 ? "has" : "have");
+        out.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d threads, %s engine%n", output, job.what,
+                job.width, job.height, job.superSample, adaptive ? " (adaptive)" : "", threadCount,
+                courseEngine ? "course" : "compiled");
+        if (job.skippedFaces > 0)
+            out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
+                    job.skippedFaces == 1 ? "" : "s", job.skippedFaces == 1 ? "has" : "have");
         final long rays = counted.hitQueries() + counted.occlusionQueries();
         out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
-                scene.loadNanos() / 1e6, (scene.buildNanos() + compileNanos) / 1e6, renderNanos / 1e6, rays,
+                job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));
-        if (o.window)
-            show(pixels, o, err);
+        if (window && !"pfm".equals(format))
+            show(output, job.width, job.height);
         return OK;
     }
 
-    private static void show(final int[] pixels, final RenderOptions o, final PrintStream err) {
+    /** Checks the options before any work; returns whether the course engine was asked for. */
+    private boolean check() throws UsageException {
+        range("--width", width, MAX_SIDE);
+        range("--height", height, MAX_SIDE);
+        range("--supersample", superSample, 64);
+        range("--threads", threads, 1024);
+        if (!engine.equals("compiled") && !engine.equals("course"))
+            throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
+        if (format != null && !format.equals("png") && !format.equals("pfm"))
+            throw new UsageException("option '--format' takes 'png' or 'pfm', got '" + format + "'");
+        final long w = width == null ? 640 : width, h = height == null ? 480 : height,
+                s = superSample == null ? 2 : superSample;
+        if (w * h * s * s > MAX_SAMPLES)
+            throw new UsageException("the image " + w + "x" + h + " at supersample " + s + " needs " + w * h * s * s
+                    + " samples, more than the limit of " + MAX_SAMPLES);
+        readable(sceneFile, "scene");
+        readable(model, "model");
+        final Path dir = output.toAbsolutePath().getParent();
+        if (!Files.isDirectory(dir))
+            throw new UsageException("cannot write '" + output + "': the directory " + dir + " does not exist");
+        if (Files.isDirectory(output))
+            throw new UsageException("cannot write '" + output + "': it is a directory");
+        if (!Files.isWritable(dir))
+            throw new UsageException("cannot write '" + output + "': the directory " + dir + " is not writable");
+        return engine.equals("course");
+    }
+
+    private static void range(final String option, final Integer value, final int max) throws UsageException {
+        if (value != null && (value <= 0 || value > max))
+            throw new UsageException("option '" + option + "' must be between 1 and " + max + ", got " + value);
+    }
+
+    static void readable(final Path file, final String what) throws UsageException {
+        if (file == null)
+            return;
+        if (!Files.exists(file))
+            throw new UsageException("cannot read the " + what + " '" + file + "': no such file");
+        if (Files.isDirectory(file))
+            throw new UsageException("the " + what + " '" + file + "' is a directory, not a file");
+        if (!Files.isReadable(file))
+            throw new UsageException("cannot read the " + what + " '" + file + "': permission denied");
+    }
+
+    private Job load(final boolean courseEngine) throws UsageException {
+        final long t0 = System.nanoTime();
+        if (sceneFile != null) {
+            final SceneFile.Loaded s = SceneFile.load(sceneFile, model);
+            final int w = width != null ? width : s.width(), h = height != null ? height : s.height();
+            return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)", w,
+                    h, superSample != null ? superSample : s.superSample(), System.nanoTime() - t0, 0, 0);
+        }
+        final int w = width != null ? width : 640, h = height != null ? height : 480;
+        try {
+            final CourseScene scene = CourseScene.build(model == null ? null : model.toString(), w, h, Vec3.ZERO,
+                    courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH);
+            final int n = scene.modelTriangles();
+            return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
+                    : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")", w, h,
+                    superSample != null ? superSample : 2, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
+        } catch (final FileNotFoundException e) {
+            throw new UsageException("cannot read the model: " + e.getMessage());
+        }
+    }
+
+    private void show(final Path image, final int w, final int h) {
         if (GraphicsEnvironment.isHeadless()) {
-            err.println("raytracer: no display, so no window; the picture is in " + o.output);
+            err.println("raytracer: no display, so no window; the picture is in " + image);
             return;
         }
         SwingUtilities.invokeLater(() -> {
-            final JFrame frame = new JFrame("raytracer: " + o.output);
-            frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-            frame.add(new JLabel(new ImageIcon(Png.toImage(pixels, o.width, o.height))));
-            frame.pack();
-            frame.setVisible(true);
+            try {
+                final JFrame frame = new JFrame("raytracer: " + image);
+                frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
+                frame.add(new JLabel(new ImageIcon(javax.imageio.ImageIO.read(image.toFile()))));
+                frame.setSize(w, h);
+                frame.pack();
+                frame.setVisible(true);
+            } catch (final IOException e) {
+                err.println("raytracer: cannot show " + image + ": " + e.getMessage());
+            }
         });
     }
 }

@@ -59,6 +59,13 @@ public final class Bench {
     }
 
     public static void main(final String[] args) throws Exception {
+        final int code = run(args);
+        if (code != 0)
+            System.exit(code);
+    }
+
+    /** Runs the benchmark; returns the exit code (2 for a bad command line). */
+    public static int run(final String[] args) throws Exception {
         boolean quick = false, regenerate = false;
         Path out = null;
         final Set<BenchScene> scenes = EnumSet.noneOf(BenchScene.class);
@@ -71,18 +78,30 @@ public final class Bench {
                     regenerate = true;
                     break;
                 case "--out":
-                    out = Path.of(need(args, ++i));
-                    break;
                 case "--scene":
-                    scenes.add(BenchScene.byId(need(args, ++i)));
+                    if (i + 1 >= args.length) {
+                        System.err.println("bench: option '" + args[i] + "' needs a value");
+                        return 2;
+                    }
+                    if (args[i].equals("--out")) {
+                        out = Path.of(args[++i]);
+                    } else {
+                        try {
+                            scenes.add(BenchScene.byId(args[++i]));
+                        } catch (final IllegalArgumentException e) {
+                            System.err.println("bench: " + e.getMessage());
+                            return 2;
+                        }
+                    }
                     break;
+                case "-h":
                 case "--help":
-                    System.out.println("usage: java -cp target/raytracer.jar raytracer.bench.Bench [--quick] [--out DIR]"
-                            + " [--scene course|bigmesh|far|horizon]... [--regenerate-references]");
-                    return;
+                    System.out.println("usage: bench [--quick] [--out DIR] [--scene course|bigmesh|far|horizon]..."
+                            + " [--regenerate-references]");
+                    return 0;
                 default:
                     System.err.println("bench: unknown option '" + args[i] + "' (see --help)");
-                    System.exit(2);
+                    return 2;
             }
         }
         if (scenes.isEmpty())
@@ -106,14 +125,7 @@ public final class Bench {
         Report.plot(results, out.resolve("time-vs-error.png"));
         System.out.println(md);
         System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");
-    }
-
-    private static String need(final String[] args, final int i) {
-        if (i >= args.length) {
-            System.err.println("bench: option '" + args[i - 1] + "' needs a value");
-            System.exit(2);
-        }
-        return args[i];
+        return 0;
     }
 
     /** The configurations worth measuring on a scene (a linear search over a million triangles is not). */

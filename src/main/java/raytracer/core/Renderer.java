@@ -112,6 +112,30 @@ public class Renderer {
         };
     }
 
+    /**
+     * A task that renders the rectangle at (sx, sy) of size w × h as linear colours: three floats
+     * (red, green, blue in [0, 1]) per pixel, row-major, the running means before they are cut to
+     * 8 bits.
+     */
+    public Callable<float[]> renderLinear(final int sx, final int sy, final int w, final int h) {
+        if (w < 0 || h < 0)
+            throw new IllegalArgumentException("the work size " + w + "x" + h + " is negative");
+        return () -> {
+            final float[] rgb = new float[3 * w * h];
+            final Scene traced = target();
+            final SampleGrid grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
+            for (int y = 0; y < h; y++, grid.nextRow())
+                for (int x = 0; x < w; x++, grid.nextPixel()) {
+                    final Color c = pixel(traced, grid);
+                    final int k = 3 * (y * w + x);
+                    rgb[k] = c.x();
+                    rgb[k + 1] = c.y();
+                    rgb[k + 2] = c.z();
+                }
+            return rgb;
+        };
+    }
+
     /** The running mean of the pixel's samples. */
     private Color pixel(final Scene traced, final SampleGrid grid) {
         final int s = superSample;

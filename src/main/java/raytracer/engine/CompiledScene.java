@@ -1,5 +1,6 @@
 package raytracer.engine;
 
+import java.lang.reflect.Method;
 import java.util.Collection;
 
 import raytracer.core.Camera;
@@ -25,13 +26,23 @@ public final class CompiledScene implements Scene {
     }
 
     /**
-     * Compiles a {@link StandardScene}; any other scene (its hit may be anything) is returned as it
-     * is. The scene must not change afterwards: the compiled copy would not see it.
+     * Compiles a {@link StandardScene} (or a subclass that keeps its hit and occlusion queries); any
+     * other scene (its hit may be anything) is returned as it is. The scene must not change
+     * afterwards: the compiled copy would not see it.
      */
     public static Scene compile(final Scene scene) {
-        if (scene instanceof CompiledScene || scene.getClass() != StandardScene.class)
+        if (!(scene instanceof StandardScene) || !keepsQueries(scene.getClass()))
             return scene;
         return new CompiledScene(scene, GeometryBuilder.build(((StandardScene) scene).getAccelerator()));
+    }
+
+    /** Whether no class between c and StandardScene (c included) declares its own hit or occluded. */
+    private static boolean keepsQueries(final Class<?> c) {
+        for (Class<?> k = c; k != StandardScene.class; k = k.getSuperclass())
+            for (final Method m : k.getDeclaredMethods())
+                if (m.getName().equals("hit") || m.getName().equals("occluded"))
+                    return false;
+        return true;
     }
 
     public Geometry geometry() {

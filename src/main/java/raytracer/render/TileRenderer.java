@@ -36,17 +36,43 @@ public final class TileRenderer {
 
     public static int[] render(final Renderer renderer, final int width, final int height, final int threads,
             final Progress progress) {
+        final int[] image = new int[Math.multiplyExact(width, height)];
+        forEachTile(width, height, threads, progress, (x, y, w, h) -> {
+            final Renderer.Work work = renderer.render(x, y, w, h).call();
+            for (int row = 0; row < h; row++)
+                System.arraycopy(work.pixels, row * w, image, (y + row) * width + x, w);
+        });
+        return image;
+    }
+
+    /** The image as linear colours, three floats per pixel (see {@link Renderer#renderLinear}). */
+    public static float[] renderLinear(final Renderer renderer, final int width, final int height, final int threads,
+            final Progress progress) {
+        final float[] image = new float[Math.multiplyExact(3, Math.multiplyExact(width, height))];
+        forEachTile(width, height, threads, progress, (x, y, w, h) -> {
+            final float[] rgb = renderer.renderLinear(x, y, w, h).call();
+            for (int row = 0; row < h; row++)
+                System.arraycopy(rgb, 3 * row * w, image, 3 * ((y + row) * width + x), 3 * w);
+        });
+        return image;
+    }
+
+    private interface Tile {
+        void render(int x, int y, int w, int h) throws Exception;
+    }
+
+    private static void forEachTile(final int width, final int height, final int threads, final Progress progress,
+            final Tile tile) {
         if (threads <= 0)
             throw new IllegalArgumentException("the thread count " + threads + " is not positive");
-        final int[] image = new int[Math.multiplyExact(width, height)];
         final int columns = (width + TILE - 1) / TILE, total = columns * ((height + TILE - 1) / TILE);
         final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
         final AtomicReference<Throwable> failure = new AtomicReference<>();
         final Runnable worker = () -> {
-            for (int tile = next.getAndIncrement(); tile < total && failure.get() == null; tile = next.getAndIncrement()) {
-                final int x = tile % columns * TILE, y = tile / columns * TILE;
+            for (int t = next.getAndIncrement(); t < total && failure.get() == null; t = next.getAndIncrement()) {
+                final int x = t % columns * TILE, y = t / columns * TILE;
                 try {
-                    copy(renderer.render(x, y, Math.min(TILE, width - x), Math.min(TILE, height - y)).call(), image, width);
+                    tile.render(x, y, Math.min(TILE, width - x), Math.min(TILE, height - y));
                 } catch (final Throwable e) {
                     failure.compareAndSet(null, e);
                     return;
@@ -74,11 +100,5 @@ public final class TileRenderer {
         final Throwable cause = failure.get();
         if (cause != null)
             throw new RenderException("rendering failed: " + cause, cause);
-        return image;
-    }
-
-    private static void copy(final Renderer.Work work, final int[] image, final int width) {
-        for (int row = 0; row < work.h; row++)
-            System.arraycopy(work.pixels, row * work.w, image, (work.y + row) * width + work.x, work.w);
     }
 }

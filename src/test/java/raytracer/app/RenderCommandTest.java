@@ -106,8 +106,32 @@ class RenderCommandTest {
     }
 
     @Test
-    void run_help_printsUsageAndExitsZero() {
+    void run_help_listsTheCommandsAndExitsZero() {
         assertEquals(RenderCommand.OK, run("--help"));
+        final String help = out.toString(StandardCharsets.UTF_8);
+        assertTrue(help.contains("render") && help.contains("bench") && help.contains("info"), help);
+    }
+
+    @Test
+    void run_renderHelp_listsTheOptions() {
+        assertEquals(RenderCommand.OK, run("render", "--help"));
         assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));
+    }
+
+    @Test
+    void run_version_onEverySubcommand() {
+        for (final String command : new String[] { "render", "info" }) {
+            out.reset();
+            assertEquals(RenderCommand.OK, run(command, "--version"));
+            assertTrue(out.toString(StandardCharsets.UTF_8).contains("raytracer"), command);
+        }
+    }
+
+    @Test
+    void run_info_describesTheCourseScene() {
+        assertEquals(RenderCommand.OK, run("info"));
+        final String info = out.toString(StandardCharsets.UTF_8);
+        assertTrue(info.contains("8193 triangles, 2 spheres, 1 planes"), info);
+        assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
     }
 }

@@ -1,0 +1,68 @@
+package raytracer.app;
+
+import java.io.FileNotFoundException;
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import raytracer.core.Scene;
+import raytracer.engine.CompiledScene;
+import raytracer.engine.Geometry;
+import raytracer.math.Vec3;
+import raytracer.scene.CourseScene;
+import raytracer.scene.file.SceneFile;
+
+/** {@code info [SCENE]}: what a scene holds and what its compiled form costs. */
+@Command(name = "info", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
+        description = "Prints object and triangle counts, bounds, BVH statistics and memory of SCENE.")
+final class InfoCommand implements Callable<Integer> {
+
+    @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (default: the course's scene)")
+    Path sceneFile;
+    @Option(names = "--model", paramLabel = "FILE", description = "OBJ model in the bunny's place")
+    Path model;
+
+    private final PrintStream out;
+
+    InfoCommand(final PrintStream out) {
+        this.out = out;
+    }
+
+    @Override
+    public Integer call() throws UsageException {
+        RenderCommand.readable(sceneFile, "scene");
+        RenderCommand.readable(model, "model");
+        final Scene scene;
+        if (sceneFile != null) {
+            scene = SceneFile.load(sceneFile, model).scene();
+        } else {
+            try {
+                scene = CourseScene.build(model == null ? null : model.toString(), 640, 480, Vec3.ZERO,
+                        CourseScene.ModelForm.MESH).scene();
+            } catch (final FileNotFoundException e) {
+                throw new UsageException("cannot read the model: " + e.getMessage());
+            }
+        }
+        final long t0 = System.nanoTime();
+        final Scene compiled = CompiledScene.compile(scene);
+        final long t1 = System.nanoTime();
+        out.println("scene: " + (sceneFile == null ? "the course's" : sceneFile));
+        out.println("lights: " + scene.getLightSources().size());
+        if (!(compiled instanceof CompiledScene)) {
+            out.println("not compilable (a scene class of its own): traced through its own hit");
+            return RenderCommand.OK;
+        }
+        final Geometry g = ((CompiledScene) compiled).geometry();
+        out.printf(Locale.ROOT, "shapes: %d triangles, %d spheres, %d planes, %d other objects%n", g.triangleCount(),
+                g.sphereCount(), g.planeCount(), g.opaqueCount());
+        out.println("bounds: " + g.bbox());
+        out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
+        out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
+                : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));
+        return RenderCommand.OK;
+    }
+}

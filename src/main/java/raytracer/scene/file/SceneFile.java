@@ -1,0 +1,335 @@
+package raytracer.scene.file;
+
+import java.io.BufferedInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import raytracer.core.Camera;
+import raytracer.core.LightSource;
+import raytracer.core.Obj;
+import raytracer.core.PerspectiveCamera;
+import raytracer.core.Scene;
+import raytracer.core.Shader;
+import raytracer.core.def.Accelerator;
+import raytracer.core.def.BVH;
+import raytracer.core.def.PointLightSource;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.core.def.StandardScene;
+import raytracer.geom.GeomFactory;
+import raytracer.geom.Primitive;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Vec3;
+import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.ObjParser;
+import raytracer.mesh.SubdividedOctahedron;
+import raytracer.mesh.TriangleMesh;
+import raytracer.scene.Models;
+import raytracer.shade.ShaderFactory;
+import raytracer.shade.SingleColor;
+
+/**
+ * Scenes described in YAML files: image, camera, point lights, named materials and objects, built
+ * with the course's classes. Paths resolve relative to the scene file. Every mistake (YAML syntax,
+ * an unknown key, a wrong type, a missing field or model, a value the course's factories reject)
+ * is a {@link SceneFileException} naming the file, the line and the key. The format is described in
+ * the README.
+ */
+public final class SceneFile {
+
+    /** A loaded scene and how it wants to be rendered. */
+    public record Loaded(Scene scene, int width, int height, int superSample, int objects, int triangles) {
+    }
+
+    private final String name;
+    private final Path dir;
+    private final Path modelOverride;
+    private final Map<String, YamlNode> materialNodes = new HashMap<>();
+    private final Map<String, Shader> materials = new HashMap<>();
+    private final Set<String> resolving = new HashSet<>();
+    private int objects, triangles;
+
+    private SceneFile(final Path file, final Path modelOverride) {
+        this.name = file.toString();
+        this.dir = file.toAbsolutePath().getParent();
+        this.modelOverride = modelOverride;
+    }
+
+    /**
+     * Loads the scene file; a non-null modelOverride replaces the file of the mesh marked
+     * {@code model: true}.
+     */
+    public static Loaded load(final Path file, final Path modelOverride) {
+        final YamlNode root;
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+            root = YamlNode.read(in, file.toString());
+        } catch (final NoSuchFileException e) {
+            throw new SceneFileException(file.toString(), 1, "", "no such scene file", e);
+        } catch (final IOException e) {
+            throw new SceneFileException(file.toString(), 1, "", "cannot be read: " + e.getMessage(), e);
+        }
+        return new SceneFile(file, modelOverride).build(root);
+    }
+
+    private Loaded build(final YamlNode rootNode) {
+        final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
+                "accelerator");
+        final Section image = root.section("image", "width", "height", "supersample", "background");
+        final int width = positive(image, "width", 640), height = positive(image, "height", 480);
+        final int superSample = positive(image, "supersample", 2);
+        final Color background = image.has("background") ? image.color("background") : Color.BLACK;
+        image.done();
+        final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
+                "fov"), width, height);
+        final List<LightSource> lights = new ArrayList<>();
+        if (root.has("lights"))
+            for (final YamlNode l : root.list("lights")) {
+                final Section light = new Section(name, "lights", l, "position", "color");
+                lights.add(new PointLightSource(light.point("position"),
+                        light.has("color") ? light.color("color") : Color.WHITE));
+                light.done();
+            }
+        if (root.has("materials")) {
+            final Section m = new Section(name, "materials", root.get("materials"));
+            materialNodes.putAll(m.node.map);
+        }
+        final Accelerator accel = accelerator(root, "accelerator");
+        for (final YamlNode o : root.list("objects"))
+            add(accel, o, "objects");
+        if (accel instanceof BVH)
+            ((BVH) accel).buildBVH();
+        root.done();
+        return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
+                triangles);
+    }
+
+    private static int positive(final Section s, final String key, final int otherwise) {
+        final int v = s.integer(key, otherwise);
+        if (v <= 0 || v > 1 << 15)
+            throw s.error(key, "should be between 1 and 32768, found " + v);
+        return v;
+    }
+
+    private Camera camera(final Section c, final int width, final int height) {
+        final Point position = c.point("position"), lookAt = c.point("lookAt");
+        final Vec3 up = c.has("up") ? c.vector("up") : Vec3.Y;
+        if (c.has("fov")) {
+            final float fov = c.number("fov");
+            if (!(fov > 0 && fov < 180))
+                throw c.error("fov", "should be an angle between 0 and 180 degrees, found " + fov);
+            final float h = (float) (2 * Math.tan(Math.toRadians(fov) / 2));
+            c.done();
+            return new PerspectiveCamera(position, lookAt, up, 1, h * width / height, h);
+        }
+        final float distance = c.number("distance"), w = c.number("width"), h = c.number("height");
+        c.done();
+        return new PerspectiveCamera(position, lookAt, up, distance, w, h);
+    }
+
+    private Accelerator accelerator(final Section s, final String key) {
+        final String kind = s.has(key) ? s.string(key) : "list";
+        switch (kind) {
+            case "list":
+                return new SimpleAccelerator();
+            case "bvh":
+                return new BVH();
+            default:
+                throw s.error(key, "should be 'list' or 'bvh', found '" + kind + "'");
+        }
+    }
+
+    private void add(final Accelerator to, final YamlNode node, final String path) {
+        final Section o = new Section(name, path, node, "sphere", "plane", "triangle", "mesh", "group", "material");
+        final List<String> shapes = new ArrayList<>();
+        for (final String k : List.of("sphere", "plane", "triangle", "mesh", "group"))
+            if (o.has(k))
+                shapes.add(k);
+        if (shapes.size() != 1)
+            throw o.error(o.node, "", "an object needs exactly one of sphere, plane, triangle, mesh, group; found "
+                    + (shapes.isEmpty() ? "none" : String.join(", ", shapes)), null);
+        final String shape = shapes.get(0);
+        if (shape.equals("group")) {
+            final Section g = o.section("group", "accelerator", "objects");
+            final Accelerator inner = accelerator(g, "accelerator");
+            for (final YamlNode child : g.list("objects"))
+                add(inner, child, g.path + ".objects");
+            if (inner instanceof BVH)
+                ((BVH) inner).buildBVH();
+            g.done();
+            o.done();
+            to.add(inner);
+            return;
+        }
+        final YamlNode shapeNode = o.get(shape);
+        final Primitive primitive;
+        try {
+            primitive = primitive(o, shape, shapeNode);
+        } catch (final IllegalArgumentException e) {
+            if (e instanceof SceneFileException)
+                throw e;
+            throw o.error(shapeNode, shape, e.getMessage(), e);
+        }
+        final Shader shader = material(o, "material");
+        o.done();
+        to.add(new StandardObj(primitive, shader));
+        objects++;
+    }
+
+    private Primitive primitive(final Section o, final String shape, final YamlNode node) {
+        switch (shape) {
+            case "sphere": {
+                final Section s = o.section("sphere", "center", "radius");
+                final Primitive p = GeomFactory.createSphere(s.point("center"), s.number("radius"));
+                s.done();
+                return p;
+            }
+            case "plane": {
+                final Section s = o.section("plane", "normal", "point", "points");
+                final Primitive p;
+                if (s.has("points")) {
+                    final List<YamlNode> ps = s.list("points");
+                    if (ps.size() != 3)
+                        throw s.error("points", "should be 3 points, found " + ps.size());
+                    p = GeomFactory.createPlane(s.point(ps.get(0), "points"), s.point(ps.get(1), "points"),
+                            s.point(ps.get(2), "points"));
+                } else {
+                    p = GeomFactory.createPlane(s.vector("normal"), s.point("point"));
+                }
+                s.done();
+                return p;
+            }
+            case "triangle": {
+                final List<YamlNode> ps = o.list("triangle");
+                if (ps.size() != 3)
+                    throw o.error(node, "triangle", "should be 3 points, found " + ps.size(), null);
+                return GeomFactory.createTriangle(o.point(ps.get(0), "triangle"), o.point(ps.get(1), "triangle"),
+                        o.point(ps.get(2), "triangle"));
+            }
+            default:
+                return mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
+                        "model"));
+        }
+    }
+
+    private Primitive mesh(final Section m) {
+        final float scale = m.number("scale", 1);
+        final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
+        final boolean model = m.has("model") && Boolean.parseBoolean(m.string("model"));
+        final TriangleMesh mesh;
+        if (m.has("file") || (model && modelOverride != null)) {
+            final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
+            // The override replaces whatever the scene names as its model.
+            m.skip("file", "generate", "levels", "rings", "segments");
+            try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+                mesh = ObjParser.parse(in, file.toString(), scale, translate.x(), translate.y(), translate.z());
+            } catch (final NoSuchFileException e) {
+                throw m.error("file", "the model file " + file + " does not exist");
+            } catch (final IOException e) {
+                throw m.error("file", "the model file " + file + " cannot be read: " + e.getMessage());
+            }
+        } else {
+            final String generator = m.string("generate");
+            final TriangleMesh generated;
+            switch (generator) {
+                case "bumpy-ball":
+                    generated = Models.bumpyBall(m.integer("rings", 100), m.integer("segments", 100));
+                    break;
+                case "pebble":
+                    generated = Models.pebble();
+                    break;
+                case "octahedron":
+                    generated = SubdividedOctahedron.generate(m.integer("levels", 4), d -> 1);
+                    break;
+                default:
+                    throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");
+            }
+            mesh = generated.transformed(scale, translate.x(), translate.y(), translate.z());
+        }
+        m.done();
+        triangles += mesh.triangleCount();
+        return new MeshPrimitive(mesh);
+    }
+
+    /** A material: the name of one under materials, or a definition in place. */
+    private Shader material(final Section s, final String key) {
+        final YamlNode node = s.get(key);
+        if (node.kind == YamlNode.Kind.SCALAR) {
+            final String ref = node.text;
+            switch (ref) {
+                case "black":
+                    return new SingleColor(Color.BLACK);
+                case "white":
+                    return new SingleColor(Color.WHITE);
+                default:
+                    break;
+            }
+            final Shader known = materials.get(ref);
+            if (known != null)
+                return known;
+            final YamlNode def = materialNodes.get(ref);
+            if (def == null)
+                throw s.error(node, key, "no material is named '" + ref + "'", null);
+            if (!resolving.add(ref))
+                throw s.error(node, key, "material '" + ref + "' refers to itself", null);
+            final Shader made = define(new Section(name, "materials." + ref, def, "color", "checkerboard", "phong"));
+            resolving.remove(ref);
+            materials.put(ref, made);
+            return made;
+        }
+        return define(new Section(name, s.qualified(key), node, "color", "checkerboard", "phong"));
+    }
+
+    private Shader define(final Section m) {
+        try {
+            final Shader shader;
+            if (m.has("color")) {
+                shader = new SingleColor(m.color("color"));
+            } else if (m.has("checkerboard")) {
+                final Section c = m.section("checkerboard", "a", "b", "scale");
+                shader = ShaderFactory.createCheckerBoard(material(c, "a"), material(c, "b"), c.number("scale", 1));
+                c.done();
+            } else if (m.has("phong")) {
+                final Section p = m.section("phong", "inner", "ambient", "diffuse", "specular", "shininess");
+                shader = ShaderFactory.createPhong(material(p, "inner"),
+                        p.has("ambient") ? p.color("ambient") : Color.BLACK, p.number("diffuse", 1),
+                        p.number("specular", 0), p.number("shininess", 1));
+                p.done();
+            } else {
+                throw m.error(m.node, "", "a material needs one of color, checkerboard, phong", null);
+            }
+            m.done();
+            return shader;
+        } catch (final UnsupportedOperationException e) {
+            throw m.error(m.node, "", e.getMessage(), e);
+        } catch (final IllegalArgumentException e) {
+            if (e instanceof SceneFileException)
+                throw e;
+            throw m.error(m.node, "", e.getMessage(), e);
+        }
+    }
+
+    /** The course's scene with the background the file asks for; traced and compiled like any. */
+    static final class FileScene extends StandardScene {
+        private final Color background;
+
+        FileScene(final Camera camera, final List<LightSource> lights, final Primitive accel, final Color background) {
+            super(camera, lights, accel);
+            this.background = background;
+        }
+
+        @Override
+        public Color getBackground() {
+            return background;
+        }
+    }
+}

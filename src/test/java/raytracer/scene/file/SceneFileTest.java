@@ -1,0 +1,167 @@
+package raytracer.scene.file;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+
+import raytracer.app.RenderCommand;
+import raytracer.core.Hit;
+import raytracer.math.Point;
+import raytracer.math.Ray;
+import raytracer.math.Vec3;
+
+class SceneFileTest {
+
+    private static final String HEAD = "image: { width: 64, height: 48, supersample: 1 }\n"
+            + "camera: { position: [0, 1, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 50 }\n"
+            + "lights:\n  - { position: [0, 5, -5] }\n";
+
+    @TempDir
+    Path dir;
+
+    private Path write(final String yaml) throws Exception {
+        final Path file = dir.resolve("scene.yaml");
+        Files.writeString(file, yaml);
+        return file;
+    }
+
+    private SceneFileException rejected(final String yaml) throws Exception {
+        final Path file = write(yaml);
+        return assertThrows(SceneFileException.class, () -> SceneFile.load(file, null));
+    }
+
+    @Test
+    void load_smallScene_buildsWhatItSays() throws Exception {
+        final SceneFile.Loaded s = SceneFile.load(write(HEAD + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 },"
+                + " material: { color: [1, 0, 0] } }\n"), null);
+
+        assertEquals(64, s.width());
+        assertEquals(48, s.height());
+        assertEquals(1, s.objects());
+        final Hit h = s.scene().hit(new Ray(new Point(0, 0, -5), Vec3.Z));
+        assertEquals(4, h.getParameter(), 1e-5);
+    }
+
+    @Test
+    void load_badYaml_namesTheLine() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects: [ { sphere: \n");
+
+        assertTrue(e.getMessage().contains("scene.yaml:") && e.getMessage().contains("not valid YAML"), e.getMessage());
+    }
+
+    @Test
+    void load_unknownKey_namesLineAndKey() throws Exception {
+        final SceneFileException e = rejected("image: { width: 64, heigth: 48 }\n");
+
+        assertTrue(e.getMessage().endsWith("scene.yaml:1: 'image.heigth': is not a known key; expected background, "
+                + "height, supersample, width"), e.getMessage());
+    }
+
+    @Test
+    void load_missingField_namesIt() throws Exception {
+        final SceneFileException e = rejected("image: { width: 64 }\ncamera: { lookAt: [0, 0, 0], fov: 40 }\nobjects: []\n");
+
+        assertTrue(e.getMessage().contains("scene.yaml:2: 'camera.position': is missing"), e.getMessage());
+    }
+
+    @Test
+    void load_wrongTypes_sayWhatWasFound() throws Exception {
+        assertTrue(rejected("image: { width: wide }\n").getMessage().contains("'image.width': should be a number, found \"wide\""));
+        assertTrue(rejected(HEAD + "objects:\n  - { sphere: { center: [0, 0], radius: 1 }, material: white }\n")
+                .getMessage().contains("'objects.sphere.center': should be a list of 3 numbers"));
+        assertTrue(rejected("image: { width: 6.5 }\n").getMessage().contains("should be a whole number"));
+    }
+
+    @Test
+    void load_badNumbers_surfaceTheFactoriesMessages() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects:\n  - { sphere: { center: [0, 0, 0], radius: -1 }, "
+                + "material: white }\n");
+
+        assertTrue(e.getMessage().contains("scene.yaml:6: 'objects.sphere': the sphere radius -1.0 is not positive"),
+                e.getMessage());
+        assertTrue(rejected(HEAD + "objects:\n  - { plane: { normal: [0, 1, 0], point: [0, 0, 0] },"
+                + " material: { checkerboard: { a: black, b: white, scale: 0 } } }\n").getMessage()
+                .contains("a checkerboard of scale 0 has no squares"));
+    }
+
+    @Test
+    void load_missingModel_namesTheFile() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects:\n  - { mesh: { file: nowhere.obj }, material: white }\n");
+
+        assertTrue(e.getMessage().contains("'objects.mesh.file': the model file") && e.getMessage().contains("nowhere.obj"),
+                e.getMessage());
+    }
+
+    @Test
+    void load_brokenModel_namesBothFiles() throws Exception {
+        Files.writeString(dir.resolve("broken.obj"), "v 0 0 0\nf 1 2 3\n");
+
+        final Exception e = assertThrows(IllegalArgumentException.class, () -> SceneFile.load(
+                write(HEAD + "objects:\n  - { mesh: { file: broken.obj }, material: white }\n"), null));
+
+        assertTrue(e.getMessage().contains("scene.yaml:6") && e.getMessage().contains("broken.obj:2"), e.getMessage());
+    }
+
+    @Test
+    void load_unknownMaterial_andSelfReference_areRejected() throws Exception {
+        assertTrue(rejected(HEAD + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: chrome }\n")
+                .getMessage().contains("no material is named 'chrome'"));
+        assertTrue(rejected(HEAD + "materials:\n  loop: { phong: { inner: loop } }\n"
+                + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: loop }\n").getMessage()
+                .contains("refers to itself"));
+    }
+
+    @Test
+    void load_modelOverride_replacesTheMarkedMesh() throws Exception {
+        Files.writeString(dir.resolve("one.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        final Path scene = write(HEAD + "objects:\n  - { mesh: { generate: octahedron, levels: 2, model: true }, material: white }\n");
+
+        assertEquals(128, SceneFile.load(scene, null).triangles());
+        assertEquals(1, SceneFile.load(scene, dir.resolve("one.obj")).triangles());
+    }
+
+    static Stream<Path> shippedScenes() throws Exception {
+        return Files.list(Path.of("scenes")).filter(p -> p.toString().endsWith(".yaml")).sorted();
+    }
+
+    @ParameterizedTest
+    @MethodSource("shippedScenes")
+    void render_everyShippedScene_rendersThroughTheCli(final Path scene) throws Exception {
+        final ByteArrayOutputStream err = new ByteArrayOutputStream();
+        final Path png = dir.resolve("out.png");
+
+        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "--width", "64", "--height", "48",
+                "-s", "1", "-o", png.toString(), "--quiet" }, new PrintStream(new ByteArrayOutputStream()),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+
+        assertEquals(RenderCommand.OK, code, err.toString(StandardCharsets.UTF_8));
+        assertTrue(Files.size(png) > 100);
+    }
+
+    @Test
+    void render_badScene_exitsTwoWithOneLine() throws Exception {
+        final Path scene = write("image: { width: 64, heigth: 48 }\n");
+        final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
+                new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
+
+        assertEquals(RenderCommand.USAGE, code);
+        final String message = err.toString(StandardCharsets.UTF_8);
+        assertEquals(1, message.lines().count(), message);
+        assertTrue(message.contains("scene.yaml:1: 'image.heigth'"), message);
+        assertTrue(!Files.exists(dir.resolve("x.png")));
+    }
+}
