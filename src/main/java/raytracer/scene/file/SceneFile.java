@@ -120,6 +120,14 @@ public final class SceneFile {
         return v;
     }
 
+    /** A whole number in [lo, hi]: generator sizes, bounded so a typo cannot exhaust memory. */
+    private static int bounded(final Section s, final String key, final int otherwise, final int lo, final int hi) {
+        final int v = s.integer(key, otherwise);
+        if (v < lo || v > hi)
+            throw s.error(key, "should be between " + lo + " and " + hi + ", found " + v);
+        return v;
+    }
+
     private Camera camera(final Section c, final int width, final int height) {
         final Point position = c.point("position"), lookAt = c.point("lookAt");
         final Vec3 up = c.has("up") ? c.vector("up") : Vec3.Y;
@@ -242,13 +250,13 @@ public final class SceneFile {
             final TriangleMesh generated;
             switch (generator) {
                 case "bumpy-ball":
-                    generated = Models.bumpyBall(m.integer("rings", 100), m.integer("segments", 100));
+                    generated = Models.bumpyBall(bounded(m, "rings", 100, 3, 4096), bounded(m, "segments", 100, 3, 4096));
                     break;
                 case "pebble":
                     generated = Models.pebble();
                     break;
                 case "octahedron":
-                    generated = SubdividedOctahedron.generate(m.integer("levels", 4), d -> 1);
+                    generated = SubdividedOctahedron.generate(bounded(m, "levels", 4, 0, 8), d -> 1);
                     break;
                 default:
                     throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");

@@ -96,7 +96,13 @@ final class Section {
     float number(final YamlNode v, final String key) {
         if (v.kind != YamlNode.Kind.SCALAR || !v.number)
             throw error(v, key, "should be a number, found " + v.describe(), null);
-        final float f = Float.parseFloat(v.text);
+        final float f;
+        try {
+            f = Float.parseFloat(v.text);
+        } catch (final NumberFormatException e) {
+            // YAML's other number forms (.inf, .nan, 0x10, 1_000) are not taken.
+            throw error(v, key, "should be a plain decimal number, found " + v.text, null);
+        }
         if (!Float.isFinite(f))
             throw error(v, key, "should be a finite number, found " + v.text, null);
         return f;

@@ -82,6 +82,7 @@ class SceneFileTest {
         assertTrue(rejected(HEAD + "objects:\n  - { sphere: { center: [0, 0], radius: 1 }, material: white }\n")
                 .getMessage().contains("'objects.sphere.center': should be a list of 3 numbers"));
         assertTrue(rejected("image: { width: 6.5 }\n").getMessage().contains("should be a whole number"));
+        assertTrue(rejected("image: { width: .inf }\n").getMessage().contains("'image.width': should be a plain decimal number"));
     }
 
     @Test
