@@ -9,7 +9,7 @@ import picocli.CommandLine.Unmatched;
 import raytracer.bench.Bench;
 
 /** {@code bench ...}: the benchmark, with the options of {@code raytracer.bench.Bench}. */
-@Command(name = "bench", versionProvider = Cli.Version.class, mixinStandardHelpOptions = false,
+@Command(name = "bench", versionProvider = Cli.Version.class, mixinStandardHelpOptions = true,
         description = "Runs the benchmark: bench [--quick] [--out DIR] [--scene NAME]... [--regenerate-references]")
 final class BenchCommand implements Callable<Integer> {
 

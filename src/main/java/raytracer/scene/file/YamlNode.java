@@ -51,7 +51,8 @@ final class YamlNode {
             return read(p, file);
         } catch (final JsonProcessingException e) {
             final int line = e.getLocation() == null ? 1 : Math.max(1, e.getLocation().getLineNr());
-            throw new SceneFileException(file, line, "", "not valid YAML: " + e.getOriginalMessage(), e);
+            throw new SceneFileException(file, line, "", "not valid YAML: "
+                    + e.getOriginalMessage().replaceAll("\\s+", " ").strip(), e);
         } catch (final IOException e) {
             throw new SceneFileException(file, 1, "", "cannot be read: " + e.getMessage(), e);
         }

@@ -151,6 +151,37 @@ class SceneFileTest {
         assertTrue(Files.size(png) > 100);
     }
 
+    static Stream<org.junit.jupiter.params.provider.Arguments> brokenScenes() {
+        return Stream.of(
+                org.junit.jupiter.params.provider.Arguments.of("objects: [ { sphere: ", "not valid YAML"),
+                org.junit.jupiter.params.provider.Arguments.of("image: { width: 64, heigth: 48 }",
+                        "'image.heigth': is not a known key"),
+                org.junit.jupiter.params.provider.Arguments.of(
+                        "objects:\n  - { mesh: { file: nowhere.obj }, material: white }", "'objects.mesh.file': the model file"),
+                org.junit.jupiter.params.provider.Arguments.of(
+                        "objects:\n  - { sphere: { center: [0, 0, 0], radius: -1 }, material: white }",
+                        "the sphere radius -1.0 is not positive"),
+                org.junit.jupiter.params.provider.Arguments.of("image: { width: wide }", "'image.width': should be a number"));
+    }
+
+    @ParameterizedTest
+    @MethodSource("brokenScenes")
+    void render_brokenScene_exitsTwoWithTheMessage(final String body, final String message) throws Exception {
+        // A body that brings its own image section replaces the head's.
+        final String head = body.startsWith("image:") ? HEAD.replace("image: { width: 64, height: 48, supersample: 1 }\n", "")
+                : HEAD;
+        final Path scene = write(head + body + "\n");
+        final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
+                new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
+
+        assertEquals(RenderCommand.USAGE, code);
+        assertEquals(1, err.toString(StandardCharsets.UTF_8).lines().count(), err.toString(StandardCharsets.UTF_8));
+        assertTrue(err.toString(StandardCharsets.UTF_8).contains(message), err.toString(StandardCharsets.UTF_8));
+        assertTrue(!Files.exists(dir.resolve("x.png")));
+    }
+
     @Test
     void render_badScene_exitsTwoWithOneLine() throws Exception {
         final Path scene = write("image: { width: 64, heigth: 48 }\n");
