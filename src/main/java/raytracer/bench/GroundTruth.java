@@ -11,7 +11,6 @@ import java.awt.image.WritableRaster;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.concurrent.atomic.AtomicInteger;
 
 import javax.imageio.ImageIO;
@@ -21,6 +20,7 @@ import raytracer.core.SampleGrid;
 import raytracer.core.Scene;
 import raytracer.core.Trace;
 import raytracer.engine.CompiledScene;
+import raytracer.image.AtomicFile;
 import raytracer.math.Color;
 
 /**
@@ -101,16 +101,11 @@ final class GroundTruth {
                     pixel[c] = Math.min(65535, Math.max(0, Math.round(65535 * rgb[3 * (y * width + x) + c])));
                 raster.setPixel(x, y, pixel);
             }
-        final Path dir = file.toAbsolutePath().getParent();
-        Files.createDirectories(dir);
-        final Path temp = Files.createTempFile(dir, ".ground-truth", ".png");
-        try {
+        Files.createDirectories(file.toAbsolutePath().getParent());
+        AtomicFile.write(file, temp -> {
             if (!ImageIO.write(new BufferedImage(model, raster, false, null), "png", temp.toFile()))
                 throw new IOException("no 16-bit PNG writer is available");
-            Files.move(temp, file, StandardCopyOption.REPLACE_EXISTING);
-        } finally {
-            Files.deleteIfExists(temp);
-        }
+        });
     }
 
     static GroundTruth read(final Path file) throws IOException {

@@ -2,10 +2,7 @@ package raytracer.image;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 
 import javax.imageio.ImageIO;
 
@@ -21,27 +18,13 @@ public final class Png {
         return img;
     }
 
-    /**
-     * Writes the image to a temporary file beside the target and then moves it into place, so the
-     * target is either its old self or the complete new image, never a partial file.
-     */
+    /** Writes the image as PNG; the target is either its old self or the complete new image. */
     public static void writeAtomically(final int[] rgb, final int width, final int height, final Path target)
             throws IOException {
-        final Path absolute = target.toAbsolutePath();
-        final Path temp = Files.createTempFile(absolute.getParent(), "." + absolute.getFileName(), ".tmp");
-        // An interrupted program (Ctrl-C, a kill) still removes the temporary file on its way out.
-        temp.toFile().deleteOnExit();
-        try {
-            if (!ImageIO.write(toImage(rgb, width, height), "png", temp.toFile()))
+        AtomicFile.write(target, file -> {
+            if (!ImageIO.write(toImage(rgb, width, height), "png", file.toFile()))
                 throw new IOException("no PNG writer is available");
-            try {
-                Files.move(temp, absolute, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (final AtomicMoveNotSupportedException e) {
-                Files.move(temp, absolute, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(temp);
-        }
+        });
     }
 
     /** The pixels of a PNG file as 0xRRGGBB, row-major. */
