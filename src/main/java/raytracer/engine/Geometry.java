@@ -233,19 +233,25 @@ public final class Geometry {
                     return t;
             }
         }
-        for (final Obj o : unbounded) {
-            final Hit h = o.hit(ray, null, tmin, tmax);
-            if (h.hits()) {
-                tmax = h.getParameter();
-                s.bestKind = OPAQUE;
-                s.bestOpaque = h;
+        for (final Obj o : unbounded)
+            if (opaque(s, o, ray, tmin, tmax)) {
+                tmax = s.bestOpaque.getParameter();
                 if (any)
                     return tmax;
             }
-        }
         if (nodeCount == 0)
             return tmax;
         return searchTree(s, ray, tmin, tmax, any);
+    }
+
+    /** Asks an object the compiler does not know; a hit becomes the best candidate. */
+    private static boolean opaque(final Traversal s, final Obj o, final Ray ray, final float tmin, final float tmax) {
+        final Hit h = o.hit(ray, null, tmin, tmax);
+        if (!h.hits())
+            return false;
+        s.bestKind = OPAQUE;
+        s.bestOpaque = h;
+        return true;
     }
 
     /** The tree part of {@link #search}. */
@@ -312,16 +318,12 @@ public final class Geometry {
                             }
                             break;
                         }
-                        default: {
-                            final Hit h = opaque[index].hit(ray, null, tmin, tmax);
-                            if (h.hits()) {
-                                tmax = h.getParameter();
-                                s.bestKind = OPAQUE;
-                                s.bestOpaque = h;
+                        default:
+                            if (opaque(s, opaque[index], ray, tmin, tmax)) {
+                                tmax = s.bestOpaque.getParameter();
                                 if (any)
                                     return tmax;
                             }
-                        }
                     }
                 }
             }
