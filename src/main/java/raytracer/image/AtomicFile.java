@@ -25,7 +25,13 @@ public final class AtomicFile {
 
     public static void write(final Path target, final Content content) throws IOException {
         final Path absolute = target.toAbsolutePath();
-        final Path temp = Files.createTempFile(absolute.getParent(), "." + absolute.getFileName(), ".tmp");
+        final Path temp;
+        try {
+            temp = Files.createTempFile(absolute.getParent(), "." + absolute.getFileName(), ".tmp");
+        } catch (final IOException e) {
+            throw new IOException("cannot create a temporary file in " + absolute.getParent() + " ("
+                    + e.getClass().getSimpleName() + ")", e);
+        }
         temp.toFile().deleteOnExit();
         try {
             content.writeTo(temp);

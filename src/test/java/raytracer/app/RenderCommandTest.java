@@ -106,6 +106,18 @@ class RenderCommandTest {
     }
 
     @Test
+    void run_outputThatCannotBeWritten_exitsOneAfterRendering() {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")),
+                "skipped: needs Linux's /proc, where no file can be created");
+
+        final int code = run("--width", "32", "--height", "24", "-s", "1", "-o", "/proc/picture.png", "--quiet");
+
+        assertEquals(RenderCommand.FAILED, code);
+        assertTrue(errors().contains("cannot write '/proc/picture.png': cannot create a temporary file in /proc"),
+                errors());
+    }
+
+    @Test
     void run_help_listsTheCommandsAndExitsZero() {
         assertEquals(RenderCommand.OK, run("--help"));
         final String help = out.toString(StandardCharsets.UTF_8);

@@ -133,6 +133,25 @@ class SceneFileTest {
         assertEquals(1, SceneFile.load(scene, dir.resolve("one.obj")).triangles());
     }
 
+    @Test
+    void render_courseYaml_isExactlyTheBuiltInCourseScene() throws Exception {
+        final int[] fromFile = render(new String[] { "render", "scenes/course.yaml", "--width", "160", "--height", "120" });
+        final int[] builtIn = render(new String[] { "--width", "160", "--height", "120" });
+
+        org.junit.jupiter.api.Assertions.assertArrayEquals(builtIn, fromFile);
+    }
+
+    private int[] render(final String[] args) throws Exception {
+        final Path png = dir.resolve("compare.png");
+        final String[] all = java.util.Arrays.copyOf(args, args.length + 3);
+        all[args.length] = "-o";
+        all[args.length + 1] = png.toString();
+        all[args.length + 2] = "--quiet";
+        assertEquals(RenderCommand.OK, RenderCommand.run(all, new PrintStream(new ByteArrayOutputStream()),
+                new PrintStream(new ByteArrayOutputStream())));
+        return raytracer.image.Png.read(png, new int[2]);
+    }
+
     static Stream<Path> shippedScenes() throws Exception {
         return Files.list(Path.of("scenes")).filter(p -> p.toString().endsWith(".yaml")).sorted();
     }
