@@ -79,8 +79,14 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
          * course's scene, this is exactly the course's point.
          */
         private Point pointFromSupport() {
-            if (fromSupport == null)
-                fromSupport = Point.ORIGIN.add(ray.base().sub(supp)).combine(t, ray.dir());
+            if (fromSupport == null) {
+                final Point o = ray.base();
+                final Vec3 d = ray.dir();
+                // ORIGIN.add(o.sub(supp)).combine(t, d), in the same float operations, without the
+                // intermediate objects.
+                fromSupport = new Point(0f + (o.x() - supp.x()) + t * d.x(), 0f + (o.y() - supp.y()) + t * d.y(),
+                        0f + (o.z() - supp.z()) + t * d.z());
+            }
             return fromSupport;
         }
 

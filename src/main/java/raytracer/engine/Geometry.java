@@ -151,11 +151,12 @@ public final class Geometry {
          */
         void prepare(final Ray r) {
             final Point o = r.base();
-            final Vec3 d = r.dir(), inv = r.invDir();
+            final Vec3 d = r.dir();
             ray.set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
-            ix = inv.x();
-            iy = inv.y();
-            iz = inv.z();
+            // As Ray.invDir() computes them, without making the vector.
+            ix = 1.0f / d.x();
+            iy = 1.0f / d.y();
+            iz = 1.0f / d.z();
             nx = ix < 0 ? 3 : 0;
             ny = iy < 0 ? 4 : 1;
             nz = iz < 0 ? 5 : 2;

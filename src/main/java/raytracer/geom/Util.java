@@ -18,8 +18,10 @@ public final class Util {
 
     /** {@link #computePlaneUV} with the basis computed once by the caller. */
     static Vec2 planeUV(final ONB basis, final Point supp, final Point p) {
-        final Vec3 d = p.sub(supp);
-        return new Vec2(d.dot(basis.u()), d.dot(basis.v()));
+        // (p − supp)·u and ·v, as Vec3.dot computes them, without making p − supp.
+        final float x = p.x() - supp.x(), y = p.y() - supp.y(), z = p.z() - supp.z();
+        final Vec3 u = basis.u(), v = basis.v();
+        return new Vec2(x * u.x() + y * u.y() + z * u.z(), x * v.x() + y * v.y() + z * v.z());
     }
 
     /**

@@ -5,13 +5,13 @@ public class Ray {
 
     private final Point base;
     private final Vec3 dir;
-    private final Vec3 invDir;
+    /** Made on first use: many rays never need it (a compiled scene inverts the floats itself). */
+    private Vec3 invDir;
 
     /** Creates a ray; {@code dir} must be a unit vector, as the hit distances are lengths along it. */
     public Ray(final Point base, final Vec3 dir) {
         this.base = base;
         this.dir = dir;
-        this.invDir = dir.inv();
     }
 
     public final Vec3 dir() {
@@ -22,9 +22,15 @@ public class Ray {
         return base;
     }
 
-    /** The component-wise inverse of the direction, for slab tests. */
+    /**
+     * The component-wise inverse of the direction, for slab tests. Computed once; threads that race
+     * to compute it compute the same immutable value.
+     */
     public final Vec3 invDir() {
-        return invDir;
+        Vec3 inv = invDir;
+        if (inv == null)
+            invDir = inv = dir.inv();
+        return inv;
     }
 
     /** base + t·dir */
