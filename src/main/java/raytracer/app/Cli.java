@@ -16,7 +16,7 @@ import picocli.CommandLine.IVersionProvider;
  */
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
         description = "The Prog2 course ray tracer.", subcommands = { RenderCommand.class, BenchCommand.class,
-                InfoCommand.class })
+                InfoCommand.class, CommandLine.HelpCommand.class })
 public final class Cli {
 
     private static final Set<String> FIRST_WORDS = Set.of("render", "bench", "info", "-h", "--help", "-V", "--version",

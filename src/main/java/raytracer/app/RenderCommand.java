@@ -126,7 +126,7 @@ public final class RenderCommand implements Callable<Integer> {
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));
         if (window && !"pfm".equals(format))
-            show(output, job.width, job.height);
+            show(output);
         return OK;
     }
 
@@ -194,7 +194,7 @@ public final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private void show(final Path image, final int w, final int h) {
+    private void show(final Path image) {
         if (GraphicsEnvironment.isHeadless()) {
             err.println("raytracer: no display, so no window; the picture is in " + image);
             return;
@@ -204,7 +204,6 @@ public final class RenderCommand implements Callable<Integer> {
                 final JFrame frame = new JFrame("raytracer: " + image);
                 frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
                 frame.add(new JLabel(new ImageIcon(javax.imageio.ImageIO.read(image.toFile()))));
-                frame.setSize(w, h);
                 frame.pack();
                 frame.setVisible(true);
             } catch (final IOException e) {

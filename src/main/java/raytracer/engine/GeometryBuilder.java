@@ -104,28 +104,22 @@ public final class GeometryBuilder implements GeometrySink {
 
     @Override
     public void sphere(final float cx, final float cy, final float cz, final float r) {
-        final int k = 4 * sphereSource.size();
-        if (k + 4 > spheres.length)
-            spheres = Arrays.copyOf(spheres, 2 * spheres.length);
-        spheres[k] = cx;
-        spheres[k + 1] = cy;
-        spheres[k + 2] = cz;
-        spheres[k + 3] = r;
+        spheres = put(spheres, 4 * sphereSource.size(), cx, cy, cz, r);
         sphereSource.add(source);
     }
 
     @Override
     public void plane(final float sx, final float sy, final float sz, final float nx, final float ny, final float nz) {
-        final int k = 6 * planeSource.size();
-        if (k + 6 > planes.length)
-            planes = Arrays.copyOf(planes, 2 * planes.length);
-        planes[k] = sx;
-        planes[k + 1] = sy;
-        planes[k + 2] = sz;
-        planes[k + 3] = nx;
-        planes[k + 4] = ny;
-        planes[k + 5] = nz;
+        planes = put(planes, 6 * planeSource.size(), sx, sy, sz, nx, ny, nz);
         planeSource.add(source);
+    }
+
+    /** The values stored at {@code at}, in the array or, when it is full, a larger copy. */
+    private static float[] put(final float[] array, final int at, final float... values) {
+        final float[] a = at + values.length > array.length ? Arrays.copyOf(array, 2 * array.length + values.length)
+                : array;
+        System.arraycopy(values, 0, a, at, values.length);
+        return a;
     }
 
     private Geometry finish() {

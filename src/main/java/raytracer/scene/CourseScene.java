@@ -5,6 +5,7 @@ import java.util.List;
 
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
+import raytracer.core.Obj;
 import raytracer.core.PerspectiveCamera;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
@@ -69,22 +70,10 @@ public final class CourseScene {
     }
 
     /**
-     * Builds the scene with the model read from the file, or the bundled model when the file is null,
-     * for an image of the given aspect ratio (the course's 4:3 camera keeps its width), as the course
-     * builds it.
+     * The scene with the model read from the file (the bundled model when the file is null), for an
+     * image of the given aspect ratio (the course's 4:3 camera keeps its width), with everything in
+     * it, camera and light included, moved by offset, and the model held in the given form.
      */
-    public static CourseScene build(final String modelFile, final int width, final int height)
-            throws FileNotFoundException {
-        return build(modelFile, width, height, Vec3.ZERO, ModelForm.COURSE_BVH);
-    }
-
-    /** The same scene with everything in it, camera and light included, moved by offset. */
-    public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset)
-            throws FileNotFoundException {
-        return build(modelFile, width, height, offset, ModelForm.COURSE_BVH);
-    }
-
-    /** The scene moved by offset, with the model held in the given form. */
     public static CourseScene build(final String modelFile, final int width, final int height, final Vec3 offset,
             final ModelForm form) throws FileNotFoundException {
         return build(modelFile == null ? ModelSource.bundled() : ModelSource.file(modelFile), width, height, offset,
@@ -126,12 +115,12 @@ public final class CourseScene {
                 break;
             }
             case COURSE_LIST: {
-                final BVH collector = new BVH();
-                model.addTriangles(collector, green, MODEL_SCALE, translate);
+                final SimpleAccelerator list = new SimpleAccelerator();
+                model.addTriangles(list, green, MODEL_SCALE, translate);
                 t1 = t2 = System.nanoTime();
-                triangles = collector.getObjects().size();
-                bounds = collector.bbox();
-                collector.getObjects().forEach(accel::add);
+                triangles = list.getObjects().size();
+                bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
+                list.getObjects().forEach(accel::add);
                 break;
             }
             default: {

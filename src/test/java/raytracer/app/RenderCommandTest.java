@@ -125,6 +125,12 @@ class RenderCommandTest {
     }
 
     @Test
+    void run_helpCommand_describesASubcommand() {
+        assertEquals(RenderCommand.OK, run("help", "render"));
+        assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));
+    }
+
+    @Test
     void run_renderHelp_listsTheOptions() {
         assertEquals(RenderCommand.OK, run("render", "--help"));
         assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));

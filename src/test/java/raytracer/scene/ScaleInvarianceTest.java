@@ -13,7 +13,8 @@ import raytracer.render.TileRenderer;
 class ScaleInvarianceTest {
 
     private static int[] render(final Vec3 offset) throws Exception {
-        final CourseScene scene = CourseScene.build(null, CourseScene.WIDTH, CourseScene.HEIGHT, offset);
+        final CourseScene scene = CourseScene.build((String) null, CourseScene.WIDTH, CourseScene.HEIGHT, offset,
+                CourseScene.ModelForm.COURSE_BVH);
         return TileRenderer.render(new Renderer(scene.scene(), CourseScene.WIDTH, CourseScene.HEIGHT,
                 CourseScene.SUPERSAMPLE), CourseScene.WIDTH, CourseScene.HEIGHT, 2);
     }
