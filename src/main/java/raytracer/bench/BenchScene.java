@@ -35,10 +35,17 @@ enum BenchScene {
     },
     /** A generated ball of a million triangles in the bunny's place; same camera and light. */
     BIGMESH("bigmesh") {
+        /** Generated once per size: the table, the ground truth and every configuration ask for it. */
+        private final ModelSource[] balls = new ModelSource[2];
+
         @Override
-        ModelSource model(final boolean quick) {
-            final TriangleMesh ball = quick ? Models.bumpyBall(100, 100) : Models.bumpyBall(708, 708);
-            return ModelSource.mesh("bumpy ball (" + ball.triangleCount() + " triangles)", ball);
+        synchronized ModelSource model(final boolean quick) {
+            final int k = quick ? 1 : 0;
+            if (balls[k] == null) {
+                final TriangleMesh ball = quick ? Models.bumpyBall(100, 100) : Models.bumpyBall(708, 708);
+                balls[k] = ModelSource.mesh("bumpy ball (" + ball.triangleCount() + " triangles)", ball);
+            }
+            return balls[k];
         }
     },
     /** The course scene (bundled model) moved by (10⁴, 10⁴, 10⁴), camera and light with it. */
