@@ -3,8 +3,8 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.PlaneKernel;
+import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Constants;
-import raytracer.math.FloatError;
 import raytracer.math.ONB;
 import raytracer.math.Point;
 import raytracer.math.Ray;
@@ -54,7 +54,8 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
         private final Ray ray;
         private final Obj obj;
         private final float t;
-        private Point fromSupport, point;
+        /** The ray's point relative to the support point, then the projected point and its error bound. */
+        private float[] local, surface;
 
         PlaneHit(final Ray ray, final Obj obj, final float t) {
             this.ray = ray;
@@ -78,35 +79,38 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
          * checkerboard's edges by whole ulps of the offset. For a plane through the origin, as in the
          * course's scene, this is exactly the course's point.
          */
-        private Point pointFromSupport() {
-            if (fromSupport == null) {
+        private float[] local() {
+            if (local == null) {
                 final Point o = ray.base();
                 final Vec3 d = ray.dir();
-                // ORIGIN.add(o.sub(supp)).combine(t, d), in the same float operations, without the
-                // intermediate objects.
-                fromSupport = new Point(0f + (o.x() - supp.x()) + t * d.x(), 0f + (o.y() - supp.y()) + t * d.y(),
-                        0f + (o.z() - supp.z()) + t * d.z());
+                final float[] q = new float[3];
+                SurfaceKernel.planeLocal(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), t, supp.x(), supp.y(), supp.z(), q, 0);
+                local = q;
             }
-            return fromSupport;
+            return local;
         }
 
         /** The point projected onto the plane in double, which removes the error of its height. */
+        private float[] surface() {
+            if (surface == null) {
+                final float[] q = local();
+                final float[] f = new float[SurfaceKernel.SIZE];
+                SurfaceKernel.planePoint(q[0], q[1], q[2], supp.x(), supp.y(), supp.z(), n.x(), n.y(), n.z(), f);
+                surface = f;
+            }
+            return surface;
+        }
+
         @Override
         public Point getPoint() {
-            if (point == null) {
-                final Point q = pointFromSupport();
-                final double h = n.x() * (double) q.x() + n.y() * (double) q.y() + n.z() * (double) q.z();
-                point = new Point((float) (supp.x() + (q.x() - h * n.x())), (float) (supp.y() + (q.y() - h * n.y())),
-                        (float) (supp.z() + (q.z() - h * n.z())));
-            }
-            return point;
+            final float[] f = surface();
+            return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
         }
 
         @Override
         public Vec3 getPointError() {
-            final Point q = pointFromSupport();
-            return FloatError.roundedFromDouble(getPoint(), Math.abs(supp.x()) + Math.abs(q.x()),
-                    Math.abs(supp.y()) + Math.abs(q.y()), Math.abs(supp.z()) + Math.abs(q.z()));
+            final float[] f = surface();
+            return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
         }
 
         @Override
@@ -116,7 +120,8 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
 
         @Override
         public Vec2 getUV() {
-            return Util.planeUV(basis, Point.ORIGIN, pointFromSupport());
+            final float[] q = local();
+            return Util.planeUV(basis, Point.ORIGIN, new Point(q[0], q[1], q[2]));
         }
 
         @Override

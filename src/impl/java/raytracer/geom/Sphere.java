@@ -3,8 +3,8 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.SphereKernel;
+import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Constants;
-import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -45,8 +45,8 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
         private final Ray ray;
         private final Obj obj;
         private final float t;
-        private Vec3 normal;
-        private Point point;
+        /** Point, error bound and normal, computed together on first use. */
+        private float[] surface;
 
         SphereHit(final Ray ray, final Obj obj, final float t) {
             this.ray = ray;
@@ -64,40 +64,34 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
             return t;
         }
 
-        /** The ray's point relative to the centre, in double, and its length. */
-        private double[] radial() {
-            final Point o = ray.base();
-            final Vec3 d = ray.dir();
-            final double x = (double) o.x() - c.x() + (double) t * d.x(), y = (double) o.y() - c.y() + (double) t * d.y(),
-                    z = (double) o.z() - c.z() + (double) t * d.z();
-            return new double[] { x, y, z, Math.sqrt(x * x + y * y + z * z) };
+        /** The ray's point projected onto the sphere in double (see {@link SurfaceKernel#sphere}). */
+        private float[] surface() {
+            if (surface == null) {
+                final Point o = ray.base();
+                final Vec3 d = ray.dir();
+                final float[] f = new float[SurfaceKernel.SIZE];
+                SurfaceKernel.sphere(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), t, c.x(), c.y(), c.z(), r, f);
+                surface = f;
+            }
+            return surface;
         }
 
-        /** The ray's point projected onto the sphere: c + r·(p − c)/|p − c|. */
         @Override
         public Point getPoint() {
-            if (point == null) {
-                final double[] v = radial();
-                final double scale = r / v[3];
-                point = new Point((float) (c.x() + v[0] * scale), (float) (c.y() + v[1] * scale),
-                        (float) (c.z() + v[2] * scale));
-            }
-            return point;
+            final float[] f = surface();
+            return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
         }
 
         @Override
         public Vec3 getPointError() {
-            return FloatError.roundedFromDouble(getPoint(), Math.abs(c.x()) + r, Math.abs(c.y()) + r,
-                    Math.abs(c.z()) + r);
+            final float[] f = surface();
+            return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
         }
 
         @Override
         public Vec3 getNormal() {
-            if (normal == null) {
-                final double[] v = radial();
-                normal = new Vec3((float) (v[0] / v[3]), (float) (v[1] / v[3]), (float) (v[2] / v[3]));
-            }
-            return normal;
+            final float[] f = surface();
+            return new Vec3(f[SurfaceKernel.NORMAL], f[SurfaceKernel.NORMAL + 1], f[SurfaceKernel.NORMAL + 2]);
         }
 
         @Override

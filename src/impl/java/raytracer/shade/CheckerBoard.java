@@ -7,7 +7,7 @@ import raytracer.math.Color;
 import raytracer.math.Vec2;
 
 /** Alternates two shaders in squares of side scale over the hit's texture coordinates. */
-class CheckerBoard implements Shader {
+class CheckerBoard implements CompilableShader {
 
     private final Shader a, b;
     private final float scale;
@@ -24,6 +24,11 @@ class CheckerBoard implements Shader {
         final Vec2 uv = hit.getUV();
         final long square = (long) Math.floor(uv.x() / scale) + (long) Math.floor(uv.y() / scale);
         return ((square & 1) == 0 ? a : b).shade(hit, trace);
+    }
+
+    @Override
+    public <T> T describe(final Parts<T> parts) {
+        return parts.checkerBoard(a, b, scale);
     }
 
     @Override

@@ -16,7 +16,7 @@ import raytracer.math.Vec3;
  * of (c_L * c_inner)·k_d·(n·l) + c_L·k_s·max(0, r·l)^shininess, where l is the unit vector to the
  * light and r the viewing direction mirrored at the normal n. Lights have no fall-off.
  */
-class Phong implements Shader {
+class Phong implements CompilableShader {
 
     private final Shader inner;
     private final Color ambient;
@@ -57,6 +57,11 @@ class Phong implements Shader {
                 c = c.add(lc.scale(specular * (float) Math.pow(Math.max(0, r.dot(l)), shininess)));
         }
         return c;
+    }
+
+    @Override
+    public <T> T describe(final Parts<T> parts) {
+        return parts.phong(inner, ambient, diffuse, specular, shininess);
     }
 
     @Override

@@ -10,8 +10,8 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import raytracer.core.Scene;
-import raytracer.engine.CompiledScene;
-import raytracer.engine.Geometry;
+import raytracer.compile.CompiledScene;
+import raytracer.engine.Shapes;
 import raytracer.math.Vec3;
 import raytracer.scene.CourseScene;
 import raytracer.scene.file.SceneFile;
@@ -48,18 +48,20 @@ final class InfoCommand implements Callable<Integer> {
             }
         }
         final long t0 = System.nanoTime();
-        final Scene compiled = CompiledScene.compile(scene);
+        final CompiledScene compiled = CompiledScene.of(scene);
         final long t1 = System.nanoTime();
         out.println("scene: " + (sceneFile == null ? "the course's" : sceneFile));
         out.println("lights: " + scene.getLightSources().size());
-        if (!(compiled instanceof CompiledScene)) {
+        if (compiled == null) {
             out.println("not compilable (a scene class of its own): traced through its own hit");
             return RenderCommand.OK;
         }
-        final Geometry g = ((CompiledScene) compiled).geometry();
+        final Shapes g = compiled.shapes();
         out.printf(Locale.ROOT, "shapes: %d triangles, %d spheres, %d planes, %d other objects%n", g.triangleCount(),
-                g.sphereCount(), g.planeCount(), g.opaqueCount());
-        out.println("bounds: " + g.bbox());
+                g.sphereCount(), g.planeCount(), g.foreignCount());
+        final float[] b = g.bounds();
+        out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s)%s%n", b[0], b[1], b[2], b[3], b[4], b[5],
+                g.unbounded() ? ", and unbounded shapes" : "");
         out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
         out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
                 : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));

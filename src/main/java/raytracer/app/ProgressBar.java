@@ -2,8 +2,8 @@ package raytracer.app;
 
 import java.io.PrintStream;
 import java.util.Locale;
+import java.util.function.LongSupplier;
 
-import raytracer.render.CountingScene;
 import raytracer.render.TileRenderer;
 
 /**
@@ -16,13 +16,13 @@ final class ProgressBar implements TileRenderer.Progress {
     private static final int WIDTH = 30;
 
     private final PrintStream out;
-    private final CountingScene rays;
+    private final LongSupplier rays;
     private final long start;
     private final boolean shown;
     private long lastDraw;
     private boolean drawn;
 
-    private ProgressBar(final PrintStream out, final CountingScene rays, final long start, final boolean shown) {
+    private ProgressBar(final PrintStream out, final LongSupplier rays, final long start, final boolean shown) {
         this.out = out;
         this.rays = rays;
         this.start = start;
@@ -30,7 +30,7 @@ final class ProgressBar implements TileRenderer.Progress {
     }
 
     /** A bar on out when wanted and standard output and error are a terminal; otherwise silent. */
-    static ProgressBar forTerminal(final boolean wanted, final PrintStream out, final CountingScene rays,
+    static ProgressBar forTerminal(final boolean wanted, final PrintStream out, final LongSupplier rays,
             final long start) {
         return new ProgressBar(out, rays, start, wanted && System.console() != null);
     }
@@ -46,7 +46,7 @@ final class ProgressBar implements TileRenderer.Progress {
         final int filled = (int) ((long) WIDTH * done / total);
         final double left = done == 0 ? 0 : seconds * (total - done) / done;
         out.printf(Locale.ROOT, "\r[%s%s] %d/%d tiles, %.1f M rays/s, %.1f s left ", "#".repeat(filled),
-                " ".repeat(WIDTH - filled), done, total, (rays.hitQueries() + rays.occlusionQueries()) / seconds / 1e6,
+                " ".repeat(WIDTH - filled), done, total, rays.getAsLong() / seconds / 1e6,
                 left);
         out.flush();
     }

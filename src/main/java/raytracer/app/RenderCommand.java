@@ -20,11 +20,10 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.engine.CompiledScene;
+import raytracer.compile.CompiledScene;
 import raytracer.image.Pfm;
 import raytracer.image.Png;
 import raytracer.math.Vec3;
-import raytracer.render.CountingScene;
 import raytracer.render.RenderException;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
@@ -92,11 +91,13 @@ public final class RenderCommand implements Callable<Integer> {
         final Job job = load(courseEngine);
         final int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         final long t0 = System.nanoTime();
-        final CountingScene counted = new CountingScene(courseEngine ? job.scene : CompiledScene.compile(job.scene));
+        final Scene compiled = courseEngine ? null : CompiledScene.of(job.scene);
         final long t1 = System.nanoTime();
-        final ProgressBar bar = ProgressBar.forTerminal(!quiet, err, counted, t1);
-        final Renderer plain = new Renderer(counted, job.width, job.height, job.superSample, Renderer.Engine.COURSE);
+        final Renderer plain = new Renderer(compiled != null ? compiled : job.scene, job.width, job.height,
+                job.superSample, courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED);
         final Renderer renderer = adaptive ? plain.adaptive(ADAPTIVE_THRESHOLD) : plain;
+        final ProgressBar bar = ProgressBar.forTerminal(!quiet, err,
+                () -> renderer.primaryRays() + renderer.shadowRays(), t1);
         try {
             if ("pfm".equals(format))
                 Pfm.writeAtomically(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,
@@ -121,7 +122,7 @@ public final class RenderCommand implements Callable<Integer> {
         if (job.skippedFaces > 0)
             out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
                     job.skippedFaces == 1 ? "" : "s", job.skippedFaces == 1 ? "has" : "have");
-        final long rays = counted.hitQueries() + counted.occlusionQueries();
+        final long rays = renderer.primaryRays() + renderer.shadowRays();
         out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));

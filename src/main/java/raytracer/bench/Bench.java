@@ -15,11 +15,10 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 
+import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.engine.CompiledScene;
-import raytracer.engine.Geometry;
-import raytracer.render.CountingScene;
+import raytracer.engine.Shapes;
 import raytracer.render.TileRenderer;
 
 /**
@@ -160,9 +159,9 @@ public final class Bench {
             final long t0 = System.nanoTime();
             final Scene built = config.scene(scene, width, height, quick);
             final Scene traced = config.traced(built);
-            final CountingScene counted = new CountingScene(traced);
             final long t1 = System.nanoTime();
-            final int[] first = TileRenderer.render(config.renderer(counted, width, height), width, height, config.threads());
+            final Renderer cold = config.renderer(traced, width, height);
+            final int[] first = TileRenderer.render(cold, width, height, config.threads());
             final long t2 = System.nanoTime();
             final Renderer warm = config.renderer(traced, width, height);
             // Untimed renders first, so that the JIT has compiled this configuration's code (the linear
@@ -179,7 +178,7 @@ public final class Bench {
             }
             Arrays.sort(times);
             results.add(new Result(scene, scene.modelName(quick), config, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
-                    times[runs / 2], counted.hitQueries(), counted.occlusionQueries(), peakHeapMb(),
+                    times[runs / 2], cold.primaryRays(), cold.shadowRays(), peakHeapMb(),
                     bytesPerTriangle(traced), ErrorStats.of(image, truth)));
         }
         return results;
@@ -223,7 +222,7 @@ public final class Bench {
     private static double bytesPerTriangle(final Scene traced) {
         if (!(traced instanceof CompiledScene))
             return Double.NaN;
-        final Geometry g = ((CompiledScene) traced).geometry();
+        final Shapes g = ((CompiledScene) traced).shapes();
         return g.triangleCount() == 0 ? Double.NaN : (double) g.bytes() / g.triangleCount();
     }
 

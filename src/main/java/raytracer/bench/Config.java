@@ -4,7 +4,7 @@ import java.io.FileNotFoundException;
 
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.engine.CompiledScene;
+import raytracer.compile.CompiledScene;
 import raytracer.scene.CourseScene;
 
 /** One way of rendering: which accelerator or engine, how many samples, how many threads. */
@@ -49,11 +49,12 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
 
     /** The scene as it is traced: compiled for the engine, as it is for the course's path. */
     Scene traced(final Scene scene) {
-        return accelerator.compiled ? CompiledScene.compile(scene) : scene;
+        return accelerator.compiled ? CompiledScene.of(scene) : scene;
     }
 
     Renderer renderer(final Scene traced, final int width, final int height) {
-        final Renderer r = new Renderer(traced, width, height, superSample, Renderer.Engine.COURSE);
+        final Renderer r = new Renderer(traced, width, height, superSample,
+                accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE);
         return adaptive ? r.adaptive(ADAPTIVE_THRESHOLD) : r;
     }
 }

@@ -12,14 +12,13 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
-import raytracer.core.Camera;
 import raytracer.core.SampleGrid;
 import raytracer.core.Scene;
-import raytracer.core.Trace;
-import raytracer.engine.CompiledScene;
+import raytracer.compile.Sampler;
 import raytracer.image.AtomicFile;
 import raytracer.math.Color;
 
@@ -41,21 +40,22 @@ final class GroundTruth {
 
     /** Renders the ground truth with s × s samples per pixel on all cores, through the compiled scene. */
     static GroundTruth render(final Scene scene, final int width, final int height, final int s, final int threads) {
-        final Scene traced = CompiledScene.compile(scene);
-        final Camera camera = scene.getCamera();
+        final Supplier<Sampler> samplers = Sampler.compiled(scene);
         final float[] rgb = new float[3 * width * height];
         final AtomicInteger nextRow = new AtomicInteger();
         final Runnable worker = () -> {
+            final Sampler sampler = samplers.get();
+            final float[] c = new float[3];
             for (int y = nextRow.getAndIncrement(); y < height; y = nextRow.getAndIncrement()) {
                 final SampleGrid grid = new SampleGrid(width, height, s, 0, y);
                 for (int x = 0; x < width; x++, grid.nextPixel()) {
                     double r = 0, g = 0, b = 0;
                     for (int j = 0; j < s; j++)
                         for (int i = 0; i < s; i++) {
-                            final Color c = Trace.primary(traced, camera.cast(grid.x(i), grid.y(j))).shade();
-                            r += c.x();
-                            g += c.y();
-                            b += c.z();
+                            sampler.sample(grid.x(i), grid.y(j), c, 0);
+                            r += c[0];
+                            g += c[1];
+                            b += c[2];
                         }
                     final int k = 3 * (y * width + x);
                     rgb[k] = (float) (r / (s * s));

@@ -44,6 +44,21 @@ public class PerspectiveCamera implements Camera {
         this.down = basis.v().scale(height);
     }
 
+    /** Where the rays start. */
+    public Point position() {
+        return pos;
+    }
+
+    /**
+     * The numbers {@link #cast} computes with, for renderers that cast rays themselves: the position
+     * and the image plane's top-left corner relative to the look-at point, then the across and down
+     * vectors (12 floats).
+     */
+    public float[] frame() {
+        return new float[] { centredPos.x(), centredPos.y(), centredPos.z(), centredCorner.x(), centredCorner.y(),
+                centredCorner.z(), across.x(), across.y(), across.z(), down.x(), down.y(), down.z() };
+    }
+
     /** corner + x·across + y·down − pos, normalised: the course's operations, in the same order. */
     @Override
     public Ray cast(final float x, final float y) {

@@ -1,38 +1,46 @@
 package raytracer.core;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
+import java.util.function.Supplier;
 
-import raytracer.engine.CompiledScene;
+import raytracer.compile.CompiledScene;
+import raytracer.compile.Sampler;
 import raytracer.math.Color;
 
 /**
  * Renders a scene into pixels, a rectangle (a {@link Work} unit) at a time so that rectangles can be
  * rendered in parallel.
  *
- * <p>By default the scene is compiled once, at the first render ({@link Engine#COMPILED}); shaders
- * see the same hits as through the scene itself. {@link Engine#COURSE} renders through the scene's
- * own {@code hit}, as the course did. A scene must not change while a renderer uses it.
+ * <p>By default the scene is compiled once, at the first render, and its samples are traced and
+ * shaded by the engine ({@link Engine#COMPILED}), which gives exactly the course's pixels; samples
+ * that reach a shader or object of the user's own are shaded by that code. {@link Engine#COURSE}
+ * renders every sample through the scene's own {@code hit} and shaders, as the course did. A scene
+ * must not change while a renderer uses it.
  *
  * <p>Each pixel averages superSample² primary rays on the course's grid ({@link SampleGrid}) with
- * the running mean {@code avg(c, n)}.
+ * the running mean {@code avg(c, n)}, clamped as the course's colours are.
  */
 public class Renderer {
 
-    /** How rays find what they hit. */
+    /** How samples are traced and shaded. */
     public enum Engine {
-        /** Through the scene's own {@code hit}, object by object, as the course's renderer does. */
+        /** Through the scene's own {@code hit} and shaders, object by object, as the course's renderer does. */
         COURSE,
-        /** Through the scene compiled into flat arrays ({@link CompiledScene}), where possible. */
+        /** Through the scene compiled for the engine ({@link CompiledScene}), where possible. */
         COMPILED
     }
 
     private final Scene scene;
-    private final Camera camera;
     private final int xRes, yRes, superSample;
     private final Engine engine;
     /** Below this spread of the corner samples a pixel takes no more samples; negative: always all. */
     private final float adaptiveThreshold;
-    private volatile Scene target;
+    private volatile Supplier<Sampler> samplers;
+    private final ThreadLocal<Sampler> sampler = ThreadLocal.withInitial(this::newSampler);
+    /** Every thread's sampler, for the ray counts. */
+    private final List<Sampler> made = new ArrayList<>();
 
     public Renderer(final Scene scene, final int xRes, final int yRes, final int superSample) {
         this(scene, xRes, yRes, superSample, Engine.COMPILED);
@@ -50,8 +58,9 @@ public class Renderer {
             throw new IllegalArgumentException("the resolution " + xRes + "x" + yRes + " is not positive");
         if (superSample <= 0)
             throw new IllegalArgumentException("the supersampling " + superSample + " is not positive");
+        if (engine == null)
+            throw new IllegalArgumentException("the engine is null");
         this.scene = scene;
-        this.camera = scene.getCamera();
         this.xRes = xRes;
         this.yRes = yRes;
         this.superSample = superSample;
@@ -70,17 +79,35 @@ public class Renderer {
         return new Renderer(scene, xRes, yRes, superSample, engine, threshold);
     }
 
-    /** The scene rays are traced in: compiled on first use, unless the course engine was asked for. */
-    private Scene target() {
-        Scene t = target;
-        if (t == null) {
+    /** Nearest-hit rays traced so far by this renderer's threads (camera rays, and any shaders spawn). */
+    public long primaryRays() {
+        synchronized (made) {
+            return made.stream().mapToLong(Sampler::primaryRays).sum();
+        }
+    }
+
+    /** Shadow rays traced so far by this renderer's threads. */
+    public long shadowRays() {
+        synchronized (made) {
+            return made.stream().mapToLong(Sampler::shadowRays).sum();
+        }
+    }
+
+    /** This thread's sampler; the scene is compiled by the first thread that asks. */
+    private Sampler newSampler() {
+        Supplier<Sampler> s = samplers;
+        if (s == null) {
             synchronized (this) {
-                if (target == null)
-                    target = engine == Engine.COMPILED ? CompiledScene.compile(scene) : scene;
-                t = target;
+                if (samplers == null)
+                    samplers = engine == Engine.COMPILED ? Sampler.compiled(scene) : Sampler.course(scene);
+                s = samplers;
             }
         }
-        return t;
+        final Sampler made = s.get();
+        synchronized (this.made) {
+            this.made.add(made);
+        }
+        return made;
     }
 
     /** The pixels of the rectangle at (x, y) of size w × h, row-major, as 0xRRGGBB. */
@@ -99,15 +126,12 @@ public class Renderer {
 
     /** A task that renders the rectangle at (sx, sy) of size w × h. */
     public Callable<Work> render(final int sx, final int sy, final int w, final int h) {
-        if (w < 0 || h < 0)
-            throw new IllegalArgumentException("the work size " + w + "x" + h + " is negative");
+        requireSize(w, h);
         return () -> {
             final Work work = new Work(sx, sy, w, h);
-            final Scene traced = target();
-            final SampleGrid grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
-            for (int y = 0; y < h; y++, grid.nextRow())
-                for (int x = 0; x < w; x++, grid.nextPixel())
-                    work.pixels[y * w + x] = pixel(traced, grid).rgb();
+            final float[] rgb = linear(sx, sy, w, h);
+            for (int i = 0; i < work.pixels.length; i++)
+                work.pixels[i] = Color.rgb(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
             return work;
         };
     }
@@ -118,60 +142,84 @@ public class Renderer {
      * 8 bits.
      */
     public Callable<float[]> renderLinear(final int sx, final int sy, final int w, final int h) {
+        requireSize(w, h);
+        return () -> linear(sx, sy, w, h);
+    }
+
+    private static void requireSize(final int w, final int h) {
         if (w < 0 || h < 0)
             throw new IllegalArgumentException("the work size " + w + "x" + h + " is negative");
-        return () -> {
-            final float[] rgb = new float[3 * w * h];
-            final Scene traced = target();
-            final SampleGrid grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
-            for (int y = 0; y < h; y++, grid.nextRow())
-                for (int x = 0; x < w; x++, grid.nextPixel()) {
-                    final Color c = pixel(traced, grid);
-                    final int k = 3 * (y * w + x);
-                    rgb[k] = c.x();
-                    rgb[k + 1] = c.y();
-                    rgb[k + 2] = c.z();
-                }
-            return rgb;
-        };
     }
 
-    /** The running mean of the pixel's samples. */
-    private Color pixel(final Scene traced, final SampleGrid grid) {
+    private float[] linear(final int sx, final int sy, final int w, final int h) {
+        final float[] rgb = new float[3 * w * h];
+        final Sampler s = sampler.get();
+        final float[] samples = new float[3 * 5];
+        final SampleGrid grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
+        for (int y = 0; y < h; y++, grid.nextRow())
+            for (int x = 0; x < w; x++, grid.nextPixel())
+                pixel(s, grid, samples, rgb, 3 * (y * w + x));
+        return rgb;
+    }
+
+    /** Where the four corner samples go in the scratch array, then the current sample. */
+    private static final int CORNERS = 0, CURRENT = 12;
+
+    /** The running mean of the pixel's samples, into out[at .. at+2]. */
+    private void pixel(final Sampler sampler, final SampleGrid grid, final float[] samples, final float[] out,
+            final int at) {
         final int s = superSample;
-        Color[] corners = null;
+        boolean corners = false;
         if (adaptiveThreshold >= 0 && s >= 3) {
-            corners = new Color[] { sample(traced, grid, 0, 0), sample(traced, grid, s - 1, 0),
-                    sample(traced, grid, 0, s - 1), sample(traced, grid, s - 1, s - 1) };
-            if (spread(corners) <= adaptiveThreshold) {
-                Color mean = Color.BLACK;
-                for (int n = 0; n < 4; n++)
-                    mean = mean.avg(corners[n], n);
-                return mean;
+            sampler.sample(grid.x(0), grid.y(0), samples, CORNERS);
+            sampler.sample(grid.x(s - 1), grid.y(0), samples, CORNERS + 3);
+            sampler.sample(grid.x(0), grid.y(s - 1), samples, CORNERS + 6);
+            sampler.sample(grid.x(s - 1), grid.y(s - 1), samples, CORNERS + 9);
+            if (cornerSpread(samples) <= adaptiveThreshold) {
+                mean(samples, CORNERS, 4, out, at);
+                return;
             }
+            corners = true;
         }
-        Color mean = Color.BLACK;
+        out[at] = out[at + 1] = out[at + 2] = 0;
         int n = 0;
         for (int j = 0; j < s; j++)
-            for (int i = 0; i < s; i++)
-                mean = mean.avg(corners != null && (i == 0 || i == s - 1) && (j == 0 || j == s - 1)
-                        ? corners[(i == 0 ? 0 : 1) + (j == 0 ? 0 : 2)]
-                        : sample(traced, grid, i, j), n++);
-        return mean;
+            for (int i = 0; i < s; i++) {
+                if (corners && (i == 0 || i == s - 1) && (j == 0 || j == s - 1)) {
+                    accumulate(out, at, n++, samples, CORNERS + 3 * ((i == 0 ? 0 : 1) + (j == 0 ? 0 : 2)));
+                } else {
+                    sampler.sample(grid.x(i), grid.y(j), samples, CURRENT);
+                    accumulate(out, at, n++, samples, CURRENT);
+                }
+            }
     }
 
-    private Color sample(final Scene traced, final SampleGrid grid, final int i, final int j) {
-        return Trace.primary(traced, camera.cast(grid.x(i), grid.y(j))).shade();
+    /** The running mean of count colours stored from samples[from]. */
+    private static void mean(final float[] samples, final int from, final int count, final float[] out, final int at) {
+        out[at] = out[at + 1] = out[at + 2] = 0;
+        for (int n = 0; n < count; n++)
+            accumulate(out, at, n, samples, from + 3 * n);
     }
 
-    /** The largest difference between two of the colours in one channel. */
-    private static float spread(final Color[] colours) {
+    /**
+     * Adds the colour at samples[c] to the mean of n colours at mean[at]: the course's
+     * {@code Color.avg(c, n)}, blend(n / (n + 1), c), clamped as a Color is.
+     */
+    private static void accumulate(final float[] mean, final int at, final int n, final float[] samples, final int c) {
+        final float w = n / (n + 1.0f), v = 1 - w;
+        mean[at] = Color.clamp(w * mean[at] + v * samples[c]);
+        mean[at + 1] = Color.clamp(w * mean[at + 1] + v * samples[c + 1]);
+        mean[at + 2] = Color.clamp(w * mean[at + 2] + v * samples[c + 2]);
+    }
+
+    /** The largest difference between two of the four corner colours in one channel. */
+    private static float cornerSpread(final float[] samples) {
         float spread = 0;
         for (int c = 0; c < 3; c++) {
             float lo = 1, hi = 0;
-            for (final Color colour : colours) {
-                lo = Math.min(lo, colour.get(c));
-                hi = Math.max(hi, colour.get(c));
+            for (int k = 0; k < 4; k++) {
+                lo = Math.min(lo, samples[CORNERS + 3 * k + c]);
+                hi = Math.max(hi, samples[CORNERS + 3 * k + c]);
             }
             spread = Math.max(spread, hi - lo);
         }

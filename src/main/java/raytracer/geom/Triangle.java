@@ -26,7 +26,7 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
         this.u = b.sub(a);
         this.v = c.sub(a);
         this.vertices = new float[] { a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), c.x(), c.y(), c.z() };
-        this.normal = TriangleHit.normal(vertices, 0);
+        this.normal = TriangleHit.normal(vertices, 0, 3, 6);
     }
 
     @Override
@@ -48,7 +48,7 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
-        return new TriangleHit(obj, t, u, v, vertices, 0, normal);
+        return new TriangleHit(obj, t, u, v, vertices, 0, 3, 6, normal);
     }
 
     @Override

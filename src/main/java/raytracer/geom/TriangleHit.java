@@ -2,41 +2,50 @@ package raytracer.geom;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
-import raytracer.math.FloatError;
+import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Point;
 import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
 /**
- * A hit on a triangle whose vertices are v[i..i+8]: distance t, barycentric weights (s, r) of the
- * second and third vertex as texture coordinates, and a point interpolated from the vertices (not
- * taken from the ray).
+ * A hit on the triangle whose vertices start at v[a], v[b], v[c]: distance t, barycentric weights
+ * (s, r) of the second and third vertex as texture coordinates, and a point interpolated from the
+ * vertices (not taken from the ray). The vertex array is read, not copied, so it must not change.
  */
 public final class TriangleHit implements Hit {
 
     private final Obj obj;
     private final float t, s, r;
     private final float[] v;
-    private final int i;
-    private final Vec3 normal;
-    private Point point;
+    private final int a, b, c;
+    private Vec3 normal;
+    /** Point and error bound, computed together on first use. */
+    private float[] surface;
 
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int i,
-            final Vec3 normal) {
+    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c, final Vec3 normal) {
         this.obj = obj;
         this.t = t;
         this.s = s;
         this.r = r;
         this.v = v;
-        this.i = i;
+        this.a = a;
+        this.b = b;
+        this.c = c;
         this.normal = normal;
     }
 
-    /** The course's triangle normal: ((c − a) × (b − a)) normalised. */
-    public static Vec3 normal(final float[] v, final int i) {
-        final Vec3 u = new Vec3(v[i + 3] - v[i], v[i + 4] - v[i + 1], v[i + 5] - v[i + 2]);
-        final Vec3 w = new Vec3(v[i + 6] - v[i], v[i + 7] - v[i + 1], v[i + 8] - v[i + 2]);
-        return w.cross(u).normalized();
+    /** A hit whose normal is computed from the vertices when asked for. */
+    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c) {
+        this(obj, t, s, r, v, a, b, c, null);
+    }
+
+    /** The course's triangle normal of the vertices at v[a], v[b], v[c]: ((c − a) × (b − a)) normalised. */
+    public static Vec3 normal(final float[] v, final int a, final int b, final int c) {
+        final float[] n = new float[SurfaceKernel.SIZE];
+        SurfaceKernel.triangleNormal(v, a, b, c, n);
+        return new Vec3(n[SurfaceKernel.NORMAL], n[SurfaceKernel.NORMAL + 1], n[SurfaceKernel.NORMAL + 2]);
     }
 
     @Override
@@ -49,31 +58,32 @@ public final class TriangleHit implements Hit {
         return t;
     }
 
+    private float[] surface() {
+        if (surface == null) {
+            final float[] f = new float[SurfaceKernel.SIZE];
+            SurfaceKernel.trianglePoint(v, a, b, c, s, r, f);
+            surface = f;
+        }
+        return surface;
+    }
+
     /** The barycentric combination of the vertices, in double, so it lies on the triangle's plane. */
     @Override
     public Point getPoint() {
-        if (point == null) {
-            final double w = 1.0 - s - r;
-            point = new Point(combine(w, 0), combine(w, 1), combine(w, 2));
-        }
-        return point;
-    }
-
-    private float combine(final double w, final int k) {
-        return (float) (w * v[i + k] + s * (double) v[i + 3 + k] + r * (double) v[i + 6 + k]);
+        final float[] f = surface();
+        return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
     }
 
     @Override
     public Vec3 getPointError() {
-        return FloatError.roundedFromDouble(getPoint(), magnitude(0), magnitude(1), magnitude(2));
-    }
-
-    private double magnitude(final int k) {
-        return Math.abs(v[i + k]) + Math.abs(v[i + 3 + k]) + Math.abs(v[i + 6 + k]);
+        final float[] f = surface();
+        return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
     }
 
     @Override
     public Vec3 getNormal() {
+        if (normal == null)
+            normal = normal(v, a, b, c);
         return normal;
     }
 

@@ -1,5 +1,6 @@
 package raytracer.geom;
 
+import raytracer.kernel.SurfaceKernel;
 import raytracer.math.ONB;
 import raytracer.math.Point;
 import raytracer.math.Vec2;
@@ -18,10 +19,10 @@ public final class Util {
 
     /** {@link #computePlaneUV} with the basis computed once by the caller. */
     static Vec2 planeUV(final ONB basis, final Point supp, final Point p) {
-        // (p − supp)·u and ·v, as Vec3.dot computes them, without making p − supp.
-        final float x = p.x() - supp.x(), y = p.y() - supp.y(), z = p.z() - supp.z();
         final Vec3 u = basis.u(), v = basis.v();
-        return new Vec2(x * u.x() + y * u.y() + z * u.z(), x * v.x() + y * v.y() + z * v.z());
+        final float[] f = new float[SurfaceKernel.SIZE];
+        SurfaceKernel.planeUV(p.x(), p.y(), p.z(), supp.x(), supp.y(), supp.z(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), f);
+        return new Vec2(f[SurfaceKernel.UV], f[SurfaceKernel.UV + 1]);
     }
 
     /**
@@ -29,8 +30,8 @@ public final class Util {
      * u = φ / 2π, v = (π − θ) / π.
      */
     public static Vec2 computeSphereUV(final Vec3 radial) {
-        final double phi = Math.acos(radial.z());
-        final double theta = Math.atan2(radial.y(), radial.x());
-        return new Vec2((float) (phi / (2 * Math.PI)), (float) ((Math.PI - theta) / Math.PI));
+        final float[] f = new float[SurfaceKernel.SIZE];
+        SurfaceKernel.sphereUV(radial.x(), radial.y(), radial.z(), f);
+        return new Vec2(f[SurfaceKernel.UV], f[SurfaceKernel.UV + 1]);
     }
 }

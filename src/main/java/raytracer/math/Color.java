@@ -22,8 +22,11 @@ public final class Color extends Vec4<Color, Color> {
         return new Color(r, g, b);
     }
 
-    /** Clamps to [0, 1]; NaN becomes 0 so a broken shader shows black, not an exception later. */
-    private static float clamp(final float c) {
+    /**
+     * A channel as a colour holds it: clamped to [0, 1], NaN made 0 so a broken shader shows black,
+     * not an exception later.
+     */
+    public static float clamp(final float c) {
         if (c >= 1)
             return 1;
         return c > 0 ? c : 0;
@@ -31,7 +34,12 @@ public final class Color extends Vec4<Color, Color> {
 
     /** Packs the colour as 0xRRGGBB with (int)(c·255) per channel, as the course does. */
     public int rgb() {
-        return (toByte(x) << 16) | (toByte(y) << 8) | toByte(z);
+        return rgb(x, y, z);
+    }
+
+    /** Packs channels in [0, 1] as 0xRRGGBB with (int)(c·255) each, as {@link #rgb()} does. */
+    public static int rgb(final float r, final float g, final float b) {
+        return (toByte(r) << 16) | (toByte(g) << 8) | toByte(b);
     }
 
     static int toByte(final float c) {

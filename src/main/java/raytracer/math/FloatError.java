@@ -54,7 +54,8 @@ public final class FloatError {
         return new Vec3(bound(p.x(), mx), bound(p.y(), my), bound(p.z(), mz));
     }
 
-    private static float bound(final float c, final double m) {
+    /** One coordinate of {@link #roundedFromDouble}: the bound for coordinate c with input magnitude m. */
+    public static float bound(final float c, final double m) {
         return (float) (gamma(1) * (double) Math.abs(c) + DOUBLE_RELATIVE_ERROR * m) + Float.MIN_VALUE;
     }
 
@@ -75,11 +76,21 @@ public final class FloatError {
      * @param dir   the direction the new ray will take
      */
     public static Point offsetOrigin(final Point p, final Vec3 error, final Vec3 n, final Vec3 dir) {
-        final float side = n.dot(dir) < 0 ? -1 : 1;
-        final float d = side
-                * (Math.abs(n.x()) * error.x() + Math.abs(n.y()) * error.y() + Math.abs(n.z()) * error.z());
-        return new Point(away(p.x() + d * n.x(), side * n.x()), away(p.y() + d * n.y(), side * n.y()),
-                away(p.z() + d * n.z(), side * n.z()));
+        final float[] o = new float[3];
+        offsetOrigin(p.x(), p.y(), p.z(), error.x(), error.y(), error.z(), n.x(), n.y(), n.z(), dir.x(), dir.y(),
+                dir.z(), o, 0);
+        return new Point(o[0], o[1], o[2]);
+    }
+
+    /** {@link #offsetOrigin(Point, Vec3, Vec3, Vec3)} on plain numbers, into {@code out[at .. at+2]}. */
+    public static void offsetOrigin(final float px, final float py, final float pz, final float ex, final float ey,
+            final float ez, final float nx, final float ny, final float nz, final float dx, final float dy,
+            final float dz, final float[] out, final int at) {
+        final float side = nx * dx + ny * dy + nz * dz < 0 ? -1 : 1;
+        final float d = side * (Math.abs(nx) * ex + Math.abs(ny) * ey + Math.abs(nz) * ez);
+        out[at] = away(px + d * nx, side * nx);
+        out[at + 1] = away(py + d * ny, side * ny);
+        out[at + 2] = away(pz + d * nz, side * nz);
     }
 
     /**

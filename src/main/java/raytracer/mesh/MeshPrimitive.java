@@ -2,8 +2,7 @@ package raytracer.mesh;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
-import raytracer.engine.Geometry;
-import raytracer.engine.GeometryBuilder;
+import raytracer.compile.CompiledPrimitive;
 import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
@@ -21,7 +20,7 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     private final TriangleMesh mesh;
     private final BBox bbox;
-    private volatile Geometry geometry;
+    private volatile CompiledPrimitive compiled;
 
     public MeshPrimitive(final TriangleMesh mesh) {
         this.mesh = mesh;
@@ -47,15 +46,15 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-        Geometry g = geometry;
-        if (g == null) {
+        CompiledPrimitive c = compiled;
+        if (c == null) {
             synchronized (this) {
-                if (geometry == null)
-                    geometry = GeometryBuilder.build(this, null);
-                g = geometry;
+                if (compiled == null)
+                    compiled = CompiledPrimitive.of(this);
+                c = compiled;
             }
         }
-        return g.hit(ray, obj, tmin, tmax);
+        return c.hit(ray, obj, tmin, tmax);
     }
 
     @Override
@@ -70,10 +69,7 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
-        final float[] vertices = new float[9];
-        for (int c = 0; c < 3; c++)
-            for (int k = 0; k < 3; k++)
-                vertices[3 * c + k] = mesh.coordinate(mesh.corner(part, c), k);
-        return new TriangleHit(obj, t, u, v, vertices, 0, TriangleHit.normal(vertices, 0));
+        return new TriangleHit(obj, t, u, v, mesh.vertexArray(), 3 * mesh.corner(part, 0), 3 * mesh.corner(part, 1),
+                3 * mesh.corner(part, 2));
     }
 }

@@ -29,6 +29,11 @@ public final class TriangleMesh {
         return triangles.length / 3;
     }
 
+    /** The vertex array itself, vertex v at 3v: for hits that read it. Must not be changed. */
+    float[] vertexArray() {
+        return vertices;
+    }
+
     /** Coordinate k (0 = x, 1 = y, 2 = z) of vertex v. */
     public float coordinate(final int v, final int k) {
         return vertices[3 * v + k];

@@ -6,7 +6,8 @@ import raytracer.core.Trace;
 import raytracer.math.Color;
 
 /** Shades every hit with one colour. */
-public class SingleColor implements Shader {
+// Shader is named although CompilableShader extends it: the course API lists it as a direct interface.
+public class SingleColor implements Shader, CompilableShader {
 
     private final Color color;
 
@@ -17,6 +18,11 @@ public class SingleColor implements Shader {
     @Override
     public Color shade(final Hit hit, final Trace trace) {
         return color;
+    }
+
+    @Override
+    public <T> T describe(final Parts<T> parts) {
+        return parts.color(color);
     }
 
     @Override

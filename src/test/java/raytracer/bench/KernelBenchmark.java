@@ -1,5 +1,6 @@
 package raytracer.bench;
 
+import java.util.List;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 
@@ -11,17 +12,24 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 
+import raytracer.compile.CompiledScene;
 import raytracer.core.Hit;
-import raytracer.engine.Geometry;
-import raytracer.engine.GeometryBuilder;
+import raytracer.core.PerspectiveCamera;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.core.def.StandardScene;
+import raytracer.engine.Query;
 import raytracer.kernel.BoxKernel;
 import raytracer.kernel.PlaneKernel;
 import raytracer.kernel.SphereKernel;
 import raytracer.kernel.TriangleKernel;
+import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
+import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
+import raytracer.shade.SingleColor;
 
 /**
  * Nanoseconds per intersection test of each kernel, over 1,024 seeded rays (about half hits), run by
@@ -41,12 +49,18 @@ public class KernelBenchmark {
     private final TriangleKernel.PreparedRay prepared = new TriangleKernel.PreparedRay();
     private int next;
     /** A closed 32,768-triangle mesh around the rays' targets, compiled, for whole searches. */
-    private Geometry mesh;
+    private CompiledScene mesh;
+    private Query query;
     private Ray[] meshRays;
 
     @Setup
     public void setUp() {
-        mesh = GeometryBuilder.build(new MeshPrimitive(SubdividedOctahedron.generate(6, d -> 3 + 0.3 * d[0] * d[1])), null);
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(new StandardObj(new MeshPrimitive(SubdividedOctahedron.generate(6, d -> 3 + 0.3 * d[0] * d[1])),
+                new SingleColor(Color.WHITE)));
+        mesh = CompiledScene.of(new StandardScene(new PerspectiveCamera(Point.ORIGIN, Vec3.Z, Vec3.Y, 1, 1, 1), List.of(),
+                accel));
+        query = mesh.shapes().query();
         final SplittableRandom aim = new SplittableRandom(2);
         meshRays = new Ray[RAYS];
         for (int i = 0; i < RAYS; i++) {
@@ -93,13 +107,23 @@ public class KernelBenchmark {
     /** A first-blocker search through the compiled mesh: allocates nothing. */
     @Benchmark
     public boolean meshOcclusion() {
-        return mesh.occluded(meshRays[ray() / 6], 0, Float.POSITIVE_INFINITY);
+        final int r = ray();
+        return mesh.shapes().any(query.set(rays[r], rays[r + 1], rays[r + 2] - 10, rays[r + 3], rays[r + 4],
+                rays[r + 5]), 0, Float.POSITIVE_INFINITY);
     }
 
-    /** A nearest-hit search through the compiled mesh; allocates only the hit record it returns. */
+    /** A nearest-hit search through the compiled mesh, as the engine runs it: allocates nothing. */
     @Benchmark
-    public Hit meshNearest() {
-        return mesh.hit(meshRays[ray() / 6], null, 0, Float.POSITIVE_INFINITY);
+    public boolean meshNearest() {
+        final int r = ray();
+        return mesh.shapes().nearest(query.set(rays[r], rays[r + 1], rays[r + 2] - 10, rays[r + 3], rays[r + 4],
+                rays[r + 5]), 0, Float.POSITIVE_INFINITY);
+    }
+
+    /** A nearest-hit query as the course API asks it, with the hit record built for the nearest hit. */
+    @Benchmark
+    public Hit meshCourseHit() {
+        return mesh.hit(meshRays[ray() / 6]);
     }
 
     @Benchmark

@@ -1,7 +1,6 @@
-package raytracer.render;
+package raytracer.compile;
 
 import java.util.Collection;
-import java.util.concurrent.atomic.LongAdder;
 
 import raytracer.core.Camera;
 import raytracer.core.Hit;
@@ -10,24 +9,14 @@ import raytracer.core.Scene;
 import raytracer.math.Color;
 import raytracer.math.Ray;
 
-/** A scene that counts the rays traced through it: nearest-hit queries and occlusion queries. */
-public final class CountingScene implements Scene {
+/** A scene as one thread sees it, counting that thread's queries in plain fields: no contention. */
+final class CountingView implements Scene {
 
     private final Scene scene;
-    private final LongAdder hits = new LongAdder(), occlusions = new LongAdder();
+    long hits, occlusions;
 
-    public CountingScene(final Scene scene) {
+    CountingView(final Scene scene) {
         this.scene = scene;
-    }
-
-    /** Nearest-hit queries so far: primary rays, and any a shader spawns through {@code hit}. */
-    public long hitQueries() {
-        return hits.sum();
-    }
-
-    /** Occlusion queries so far: shadow rays. */
-    public long occlusionQueries() {
-        return occlusions.sum();
     }
 
     @Override
@@ -47,13 +36,13 @@ public final class CountingScene implements Scene {
 
     @Override
     public Hit hit(final Ray ray) {
-        hits.increment();
+        hits++;
         return scene.hit(ray);
     }
 
     @Override
     public boolean occluded(final Ray ray, final float distance) {
-        occlusions.increment();
+        occlusions++;
         return scene.occluded(ray, distance);
     }
 }

@@ -1,20 +1,25 @@
-package raytracer.engine;
+package raytracer.compile;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
 
+import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.core.PerspectiveCamera;
 import raytracer.core.Trace;
 import raytracer.core.def.BVH;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
+import raytracer.core.def.StandardScene;
+import raytracer.engine.Shapes;
 import raytracer.geom.BBox;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
@@ -23,7 +28,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
 
-class GeometryTest {
+class CompiledSceneHitTest {
 
     private static final SingleColor WHITE = new SingleColor(Color.WHITE);
 
@@ -87,14 +92,14 @@ class GeometryTest {
     @Test
     void hit_randomRays_sameHitAsTheCoursePath() {
         final SimpleAccelerator scene = randomScene(1);
-        final Geometry geometry = GeometryBuilder.build(scene);
+        final CompiledScene compiled = compiled(scene);
         final SplittableRandom random = new SplittableRandom(2);
         int hits = 0;
         for (int i = 0; i < 5000; i++) {
             final Ray ray = randomRay(random);
 
             final Hit expected = scene.hit(ray, null, 0, Float.POSITIVE_INFINITY);
-            final Hit actual = geometry.hit(ray, null, 0, Float.POSITIVE_INFINITY);
+            final Hit actual = compiled.hit(ray);
 
             assertEquals(expected.hits(), actual.hits(), "ray " + i);
             if (!expected.hits())
@@ -102,9 +107,10 @@ class GeometryTest {
             hits++;
             assertEquals(expected.getParameter(), actual.getParameter(), "distance of ray " + i);
             assertSame(expected.get(), actual.get(), "object of ray " + i);
-            assertEquals(expected.getPoint(), actual.getPoint(), "point of ray " + i);
-            assertEquals(expected.getNormal(), actual.getNormal(), "normal of ray " + i);
-            assertEquals(expected.getUV(), actual.getUV(), "uv of ray " + i);
+            Bits.assertBitsEqual(expected.getPoint(), actual.getPoint(), "point of ray " + i);
+            Bits.assertBitsEqual(expected.getPointError(), actual.getPointError(), "point error of ray " + i);
+            Bits.assertBitsEqual(expected.getNormal(), actual.getNormal(), "normal of ray " + i);
+            Bits.assertBitsEqual(expected.getUV(), actual.getUV(), "uv of ray " + i);
         }
         assertTrue(hits > 2500, "only " + hits + " hits");
     }
@@ -112,33 +118,38 @@ class GeometryTest {
     @Test
     void occluded_randomSegments_agreesWithTheNearestHit() {
         final SimpleAccelerator scene = randomScene(3);
-        final Geometry geometry = GeometryBuilder.build(scene);
+        final CompiledScene compiled = compiled(scene);
         final SplittableRandom random = new SplittableRandom(4);
         for (int i = 0; i < 5000; i++) {
             final Ray ray = randomRay(random);
             final float distance = (float) random.nextDouble(1, 60);
             final Hit nearest = scene.hit(ray, null, 0, Float.POSITIVE_INFINITY);
 
-            final boolean blocked = geometry.occluded(ray, 0, distance);
+            final boolean blocked = compiled.occluded(ray, distance);
 
-            assertEquals(nearest.hits() && nearest.getParameter() <= distance, blocked, "ray " + i);
+            assertEquals(nearest.hits() && nearest.getParameter() < distance, blocked, "ray " + i);
         }
     }
 
     @Test
-    void build_countsWhatItCompiled() {
-        final Geometry g = GeometryBuilder.build(randomScene(5));
+    void of_randomScene_countsWhatItCompiled() {
+        final Shapes g = compiled(randomScene(5)).shapes();
 
+        // Of the 600 objects, i % 7 == 0 (86) are spheres, the other i % 11 == 0 (47) foreign.
         assertEquals(1, g.planeCount());
-        assertTrue(g.triangleCount() > 400);
-        assertTrue(g.sphereCount() > 50);
-        assertTrue(g.opaqueCount() > 20);
-        assertEquals(BBox.INF, g.bbox());
+        assertEquals(600 - 86 - 47, g.triangleCount());
+        assertEquals(86, g.sphereCount());
+        assertEquals(47, g.foreignCount());
+        assertTrue(g.unbounded());
     }
 
     @Test
     void hit_emptyScene_misses() {
-        assertFalse(GeometryBuilder.build(new SimpleAccelerator()).hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0,
-                Float.POSITIVE_INFINITY).hits());
+        assertFalse(compiled(new SimpleAccelerator()).hit(new Ray(Point.ORIGIN, Vec3.Z)).hits());
+    }
+
+    private static CompiledScene compiled(final SimpleAccelerator accel) {
+        return CompiledScene.of(new StandardScene(new PerspectiveCamera(Point.ORIGIN, Vec3.Z, Vec3.Y, 1, 1, 1),
+                List.of(), accel));
     }
 }

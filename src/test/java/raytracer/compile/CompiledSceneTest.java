@@ -1,7 +1,7 @@
-package raytracer.engine;
+package raytracer.compile;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertInstanceOf;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -31,21 +31,20 @@ class CompiledSceneTest {
     private final List<LightSource> lights = List.of(new PointLightSource(new Point(0, 5, 0), Color.WHITE));
 
     @Test
-    void compile_standardScene_keepsCameraLightsAndBackground() {
+    void of_standardScene_keepsCameraLightsAndBackground() {
         final SimpleAccelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 0, 5), 1), new SingleColor(Color.RED)));
 
-        final Scene compiled = CompiledScene.compile(new StandardScene(camera, lights, accel));
+        final Scene compiled = CompiledScene.of(new StandardScene(camera, lights, accel));
 
-        assertInstanceOf(CompiledScene.class, compiled);
         assertSame(camera, compiled.getCamera());
         assertSame(lights, compiled.getLightSources());
         assertEquals(Color.BLACK, compiled.getBackground());
-        assertEquals(4, compiled.hit(new Ray(Point.ORIGIN, Vec3.Z)).getParameter(), 1e-6);
+        assertEquals(4f, compiled.hit(new Ray(Point.ORIGIN, Vec3.Z)).getParameter());
     }
 
     @Test
-    void compile_otherScene_isReturnedAsItIs() {
+    void of_otherScene_isNotCompiled() {
         final Scene own = new Scene() {
             @Override
             public Color getBackground() {
@@ -68,14 +67,14 @@ class CompiledSceneTest {
             }
         };
 
-        assertSame(own, CompiledScene.compile(own));
+        assertNull(CompiledScene.of(own));
     }
 
     @Test
     void occluded_blockerBeforeOrBeyondTheDistance() {
         final SimpleAccelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 0, 5), 1), new SingleColor(Color.RED)));
-        final Scene compiled = CompiledScene.compile(new StandardScene(camera, lights, accel));
+        final Scene compiled = CompiledScene.of(new StandardScene(camera, lights, accel));
         final Ray ray = new Ray(Point.ORIGIN, Vec3.Z);
 
         assertTrue(compiled.occluded(ray, 4.5f));

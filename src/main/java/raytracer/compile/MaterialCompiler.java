@@ -1,0 +1,82 @@
+package raytracer.compile;
+
+import java.util.IdentityHashMap;
+import java.util.Map;
+
+import raytracer.core.Hit;
+import raytracer.core.Shader;
+import raytracer.core.Trace;
+import raytracer.engine.Materials;
+import raytracer.math.Color;
+import raytracer.shade.CompilableShader;
+
+/**
+ * Turns the course's shaders into engine materials: SingleColor, CheckerBoard and Phong, nested in
+ * any way, each shader object compiled once. A shader the engine cannot evaluate exactly becomes a
+ * foreign material, and so does everything that contains it: a class of its own, a subclass that
+ * shades differently than it describes itself, and Phong when the scene has lights the engine does
+ * not know.
+ */
+final class MaterialCompiler implements CompilableShader.Parts<Integer> {
+
+    private final Materials materials = new Materials();
+    private final Map<Shader, Integer> compiled = new IdentityHashMap<>();
+    private final boolean lightsKnown;
+    private int foreign = -1;
+
+    MaterialCompiler(final boolean lightsKnown) {
+        this.lightsKnown = lightsKnown;
+    }
+
+    Materials materials() {
+        return materials;
+    }
+
+    /** The material of a shader. */
+    int of(final Shader shader) {
+        final Integer known = compiled.get(shader);
+        if (known != null)
+            return known;
+        final int m = shader instanceof CompilableShader && describesItself(shader)
+                ? ((CompilableShader) shader).describe(this)
+                : foreign();
+        compiled.put(shader, m);
+        return m;
+    }
+
+    /** The material of whatever the engine cannot shade. */
+    int foreign() {
+        if (foreign < 0)
+            foreign = materials.foreign();
+        return foreign;
+    }
+
+    /** Whether the class that shades is the class that describes the shading. */
+    private static boolean describesItself(final Shader shader) {
+        try {
+            final Class<?> c = shader.getClass();
+            return c.getMethod("shade", Hit.class, Trace.class).getDeclaringClass() == c
+                    .getMethod("describe", CompilableShader.Parts.class).getDeclaringClass();
+        } catch (final NoSuchMethodException e) {
+            throw new AssertionError("a shader without shade or describe: " + shader, e);
+        }
+    }
+
+    @Override
+    public Integer color(final Color color) {
+        return materials.color(color.x(), color.y(), color.z());
+    }
+
+    @Override
+    public Integer checkerBoard(final Shader a, final Shader b, final float scale) {
+        return materials.checkerBoard(of(a), of(b), scale);
+    }
+
+    @Override
+    public Integer phong(final Shader inner, final Color ambient, final float diffuse, final float specular,
+            final float shininess) {
+        final int in = of(inner);
+        return lightsKnown ? materials.phong(in, ambient.x(), ambient.y(), ambient.z(), diffuse, specular, shininess)
+                : foreign();
+    }
+}

@@ -1,0 +1,143 @@
+package raytracer.compile;
+
+import java.lang.reflect.Method;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Deque;
+import java.util.List;
+
+import raytracer.core.Camera;
+import raytracer.core.LightSource;
+import raytracer.core.Obj;
+import raytracer.core.PerspectiveCamera;
+import raytracer.core.Scene;
+import raytracer.core.def.BVH;
+import raytracer.core.def.PointLightSource;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.core.def.StandardScene;
+import raytracer.engine.EngineScene;
+import raytracer.engine.PinholeCamera;
+import raytracer.engine.Shapes;
+import raytracer.engine.ShapesBuilder;
+import raytracer.geom.BBox;
+import raytracer.geom.FlatPrimitive;
+import raytracer.geom.Primitive;
+import raytracer.math.Color;
+import raytracer.math.Point;
+
+/**
+ * Translates a course scene into the engine's description. The course's containers
+ * (SimpleAccelerator, BVH) are opened and their objects visited in the order their own search tries
+ * them, which numbers the engine's sources so that ties go the same way (see {@link Shapes}). A
+ * {@link StandardObj} with a {@link FlatPrimitive} becomes shapes and a material; any other object
+ * (other classes, and subclasses that may behave differently) stays foreign and answers through its
+ * own {@code hit}. Point lights, the perspective camera and the background become numbers.
+ */
+final class SceneCompiler {
+
+    private final ShapesBuilder shapes = new ShapesBuilder();
+    private final ShapeSink sink = new ShapeSink(shapes);
+    private final MaterialCompiler materials;
+    private final List<Obj> sourceObj = new ArrayList<>();
+    private final List<FlatPrimitive> sourcePrimitive = new ArrayList<>();
+    private int[] sourceMaterial = new int[16];
+
+    private SceneCompiler(final boolean lightsKnown) {
+        this.materials = new MaterialCompiler(lightsKnown);
+    }
+
+    /**
+     * The scene compiled, or null for a scene that is not a {@link StandardScene}, or whose class
+     * searches in a way of its own (declares hit or occluded). The scene must not change afterwards.
+     */
+    static CompiledScene compile(final Scene scene) {
+        if (!(scene instanceof StandardScene) || !keepsQueries(scene.getClass()))
+            return null;
+        boolean lightsKnown = true;
+        final float[] lights = new float[6 * scene.getLightSources().size()];
+        int l = 0;
+        for (final LightSource light : scene.getLightSources()) {
+            lightsKnown &= light.getClass() == PointLightSource.class;
+            final Point p = light.getLocation();
+            final Color c = light.getColor();
+            lights[l++] = p.x();
+            lights[l++] = p.y();
+            lights[l++] = p.z();
+            lights[l++] = c.x();
+            lights[l++] = c.y();
+            lights[l++] = c.z();
+        }
+        final SceneCompiler c = new SceneCompiler(lightsKnown);
+        c.collect(((StandardScene) scene).getAccelerator());
+        final Shapes built = c.shapes.build();
+        final Camera camera = scene.getCamera();
+        final PinholeCamera pinhole = camera != null && camera.getClass() == PerspectiveCamera.class
+                ? new PinholeCamera(point(((PerspectiveCamera) camera).position()), ((PerspectiveCamera) camera).frame())
+                : null;
+        final Color bg = scene.getBackground();
+        final EngineScene engine = new EngineScene(built, c.materials.materials(),
+                Arrays.copyOf(c.sourceMaterial, c.sourceObj.size()), lights, pinhole,
+                new float[] { bg.x(), bg.y(), bg.z() });
+        return new CompiledScene(scene, engine, c.sourceObj.toArray(new Obj[0]),
+                c.sourcePrimitive.toArray(new FlatPrimitive[0]));
+    }
+
+    private static float[] point(final Point p) {
+        return new float[] { p.x(), p.y(), p.z() };
+    }
+
+    /** Whether no class between c and StandardScene (c included) declares its own hit or occluded. */
+    private static boolean keepsQueries(final Class<?> c) {
+        for (Class<?> k = c; k != StandardScene.class; k = k.getSuperclass())
+            for (final Method m : k.getDeclaredMethods())
+                if (m.getName().equals("hit") || m.getName().equals("occluded"))
+                    return false;
+        return true;
+    }
+
+    /** Visits everything reachable from root depth first, each container's objects in list order. */
+    private void collect(final Primitive root) {
+        final Deque<Primitive> pending = new ArrayDeque<>();
+        pending.push(root);
+        while (!pending.isEmpty()) {
+            final Primitive p = pending.pop();
+            if (p.getClass() == SimpleAccelerator.class)
+                pushReversed(((SimpleAccelerator) p).getObjects(), pending);
+            else if (p.getClass() == BVH.class)
+                pushReversed(((BVH) p).getObjects(), pending);
+            else if (p.getClass() == StandardObj.class && ((StandardObj) p).getPrimitive() instanceof FlatPrimitive)
+                flat((StandardObj) p);
+            else
+                foreign(p);
+        }
+    }
+
+    private static void pushReversed(final List<Obj> objects, final Deque<Primitive> pending) {
+        for (int i = objects.size() - 1; i >= 0; i--)
+            pending.push(objects.get(i));
+    }
+
+    private void flat(final StandardObj o) {
+        final FlatPrimitive primitive = (FlatPrimitive) o.getPrimitive();
+        addSource(o, primitive, materials.of(o.getShader()));
+        primitive.flatten(sink);
+    }
+
+    private void foreign(final Primitive p) {
+        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign());
+        final BBox box = p.bbox();
+        shapes.foreign(new ForeignObj(p), new float[] { box.getMin().x(), box.getMin().y(), box.getMin().z(),
+                box.getMax().x(), box.getMax().y(), box.getMax().z() });
+    }
+
+    private void addSource(final Obj obj, final FlatPrimitive primitive, final int material) {
+        final int source = shapes.source();
+        sourceObj.add(obj);
+        sourcePrimitive.add(primitive);
+        if (source == sourceMaterial.length)
+            sourceMaterial = Arrays.copyOf(sourceMaterial, 2 * source);
+        sourceMaterial[source] = material;
+    }
+}

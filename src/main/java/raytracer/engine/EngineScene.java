@@ -1,0 +1,72 @@
+package raytracer.engine;
+
+import raytracer.math.ONB;
+import raytracer.math.Vec3;
+
+/**
+ * Everything a sample needs, as numbers: the shapes, each source's material, point lights, the
+ * camera and the background. Immutable; each render thread traces it with a {@link SampleTracer}
+ * of its own.
+ */
+public final class EngineScene {
+
+    final Shapes shapes;
+    final Materials materials;
+    /** The material of each source of the shapes. */
+    final int[] sourceMaterial;
+    /** Per light: position x, y, z, colour r, g, b. */
+    final float[] lights;
+    /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
+    final float[] planeAxes;
+    final PinholeCamera camera;
+    final float backgroundR, backgroundG, backgroundB;
+
+    /**
+     * @param sourceMaterial the material of each source of the shapes
+     * @param lights         per point light: position x, y, z, colour r, g, b
+     * @param camera         the camera, or null when rays come from elsewhere
+     * @param background     the colour of rays that hit nothing (r, g, b)
+     */
+    public EngineScene(final Shapes shapes, final Materials materials, final int[] sourceMaterial, final float[] lights,
+            final PinholeCamera camera, final float[] background) {
+        if (sourceMaterial.length != shapes.sourceCount())
+            throw new IllegalArgumentException(shapes.sourceCount() + " sources need as many materials, got "
+                    + sourceMaterial.length);
+        for (final int m : sourceMaterial)
+            if (m < 0 || m >= materials.count())
+                throw new IllegalArgumentException("material " + m + " is not one of the " + materials.count() + " defined");
+        if (lights.length % 6 != 0)
+            throw new IllegalArgumentException("lights need 6 numbers each, got " + lights.length);
+        this.shapes = shapes;
+        this.materials = materials;
+        this.sourceMaterial = sourceMaterial.clone();
+        this.lights = lights.clone();
+        this.camera = camera;
+        this.backgroundR = background[0];
+        this.backgroundG = background[1];
+        this.backgroundB = background[2];
+        final float[] p = shapes.planeData();
+        planeAxes = new float[p.length];
+        for (int i = 0; i < p.length; i += 6) {
+            final ONB basis = ONB.fromW(new Vec3(p[i + 3], p[i + 4], p[i + 5]));
+            for (int k = 0; k < 3; k++) {
+                planeAxes[i + k] = basis.u().get(k);
+                planeAxes[i + 3 + k] = basis.v().get(k);
+            }
+        }
+    }
+
+    public Shapes shapes() {
+        return shapes;
+    }
+
+    /** Whether rays can be cast here, or must be given to {@link SampleTracer#trace}. */
+    public boolean hasCamera() {
+        return camera != null;
+    }
+
+    /** A tracer for one thread. */
+    public SampleTracer tracer() {
+        return new SampleTracer(this);
+    }
+}

@@ -1,0 +1,109 @@
+package raytracer.engine;
+
+import raytracer.kernel.TriangleKernel;
+
+/**
+ * One thread's state for searching {@link Shapes}: the prepared ray, the traversal stack, and the
+ * result of the last search (which shape, at what distance, with which surface parameters). Reused
+ * for every ray, so searching allocates nothing; a query must not be shared between threads.
+ */
+public final class Query {
+
+    /** What {@link #kind()} says when nothing was hit. */
+    public static final int NONE = -1;
+
+    final TriangleKernel.PreparedRay ray = new TriangleKernel.PreparedRay();
+    final float[] out = new float[3];
+    final int[] stack;
+    final float[] entries;
+    float ix, iy, iz;
+    int nx, ny, nz;
+
+    int kind = NONE, index;
+    float t, u, v;
+
+    /**
+     * For {@link ForeignShape}s only: the caller's own object for the ray, if it has one (else
+     * null), and what the nearest foreign shape reported about its hit.
+     */
+    public Object rayObject;
+    Object foreignHit, candidate;
+
+    Query(final int depth) {
+        stack = new int[Math.max(1, depth + 1)];
+        entries = new float[stack.length];
+    }
+
+    /** Prepares the ray o + t·d (d of unit length) for the next search. */
+    public Query set(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz) {
+        ray.set(ox, oy, oz, dx, dy, dz);
+        // As the course's Ray.invDir computes them, without making the vector.
+        ix = 1.0f / dx;
+        iy = 1.0f / dy;
+        iz = 1.0f / dz;
+        nx = ix < 0 ? 3 : 0;
+        ny = iy < 0 ? 4 : 1;
+        nz = iz < 0 ? 5 : 2;
+        kind = NONE;
+        foreignHit = null;
+        return this;
+    }
+
+    public float ox() {
+        return ray.ox();
+    }
+
+    public float oy() {
+        return ray.oy();
+    }
+
+    public float oz() {
+        return ray.oz();
+    }
+
+    public float dx() {
+        return ray.dx();
+    }
+
+    public float dy() {
+        return ray.dy();
+    }
+
+    public float dz() {
+        return ray.dz();
+    }
+
+    /** The kind of shape the last search found ({@link Shapes#TRIANGLE} …), or {@link #NONE}. */
+    public int kind() {
+        return kind;
+    }
+
+    /** The found shape's index among the shapes of its kind. */
+    public int index() {
+        return index;
+    }
+
+    /** The distance of the hit found. */
+    public float t() {
+        return t;
+    }
+
+    /** A triangle hit's barycentric weights of its second and third vertex. */
+    public float u() {
+        return u;
+    }
+
+    public float v() {
+        return v;
+    }
+
+    /** What the foreign shape that was found reported (see {@link ForeignShape#hit}). */
+    public Object foreignHit() {
+        return foreignHit;
+    }
+
+    /** Called by a {@link ForeignShape} that hits: what it found, kept if the hit is the nearest. */
+    public void offer(final Object hit) {
+        candidate = hit;
+    }
+}

@@ -1,0 +1,240 @@
+package raytracer.engine;
+
+import raytracer.kernel.SurfaceKernel;
+import raytracer.math.Color;
+import raytracer.math.FloatError;
+
+/**
+ * One thread's tracer of an {@link EngineScene}: a ray in, a colour out, nothing allocated. It
+ * computes what the course's classes compute for the same ray, in the same float operations and
+ * order: the nearest hit (with the course's tie rule, see {@link Shapes}), the hit's surface from
+ * {@link SurfaceKernel}, the course's shaders (colour, checkerboard, Phong with shadow rays from
+ * {@link FloatError#offsetOrigin}), and the clamping wherever the course makes a {@code Color}. A ray
+ * whose hit needs a foreign shape or material is refused, and its caller shades it by the course's
+ * own code.
+ */
+public final class SampleTracer {
+
+    private final EngineScene scene;
+    private final Shapes shapes;
+    private final Materials materials;
+    private final Query primary, shadow;
+    private final float[] surface = new float[SurfaceKernel.SIZE];
+    private final float[] local = new float[3], origin = new float[3];
+    private boolean haveSurface, haveUV;
+    /** The colour of the last ray traced. */
+    private float r, g, b;
+    private long primaryRays, shadowRays;
+
+    SampleTracer(final EngineScene scene) {
+        this.scene = scene;
+        this.shapes = scene.shapes;
+        this.materials = scene.materials;
+        this.primary = shapes.query();
+        this.shadow = shapes.query();
+    }
+
+    /** Traces the camera's ray through image fractions (x, y); see {@link #trace}. */
+    public boolean sample(final float x, final float y) {
+        scene.camera.cast(x, y, primary);
+        return shade();
+    }
+
+    /**
+     * Traces the ray o + t·d (d of unit length) and shades what it hits; afterwards {@link #red()},
+     * {@link #green()} and {@link #blue()} give the colour.
+     *
+     * @return false (and no colour) when the hit needs a shape or material the engine does not know
+     */
+    public boolean trace(final float ox, final float oy, final float oz, final float dx, final float dy,
+            final float dz) {
+        primary.set(ox, oy, oz, dx, dy, dz);
+        return shade();
+    }
+
+    public float red() {
+        return r;
+    }
+
+    public float green() {
+        return g;
+    }
+
+    public float blue() {
+        return b;
+    }
+
+    /** Camera rays traced to a colour so far. */
+    public long primaryRays() {
+        return primaryRays;
+    }
+
+    /** Shadow rays traced so far. */
+    public long shadowRays() {
+        return shadowRays;
+    }
+
+    private boolean shade() {
+        final Query q = primary;
+        if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY)) {
+            primaryRays++;
+            r = scene.backgroundR;
+            g = scene.backgroundG;
+            b = scene.backgroundB;
+            return true;
+        }
+        if (q.kind == Shapes.FOREIGN)
+            return false;
+        final int m = scene.sourceMaterial[shapes.source(q.kind, q.index)];
+        if (materials.isForeign(m))
+            return false;
+        primaryRays++;
+        haveSurface = false;
+        haveUV = false;
+        evaluate(m);
+        return true;
+    }
+
+    private void evaluate(final int m) {
+        switch (materials.kind(m)) {
+            case Materials.COLOR:
+                r = materials.param(m, 0);
+                g = materials.param(m, 1);
+                b = materials.param(m, 2);
+                return;
+            case Materials.CHECKER: {
+                uv();
+                final float scale = materials.param(m, 0);
+                final long square = (long) Math.floor(surface[SurfaceKernel.UV] / scale)
+                        + (long) Math.floor(surface[SurfaceKernel.UV + 1] / scale);
+                evaluate((square & 1) == 0 ? materials.first(m) : materials.second(m));
+                return;
+            }
+            default:
+                phong(m);
+        }
+    }
+
+    /**
+     * ambient + Σ over unblocked lights with n·l > 0 of (c_L·c_inner)·k_d·(n·l) +
+     * c_L·k_s·max(0, r·l)^shininess, each product and sum clamped as the course's colours clamp.
+     */
+    private void phong(final int m) {
+        float cr = materials.param(m, 0), cg = materials.param(m, 1), cb = materials.param(m, 2);
+        final float diffuse = materials.param(m, 3), specular = materials.param(m, 4),
+                shininess = materials.param(m, 5);
+        if (diffuse == 0 && specular == 0) {
+            r = cr;
+            g = cg;
+            b = cb;
+            return;
+        }
+        evaluate(materials.first(m));
+        final float br = r, bg = g, bb = b;
+        surface();
+        final float[] s = surface;
+        final float px = s[SurfaceKernel.POINT], py = s[SurfaceKernel.POINT + 1], pz = s[SurfaceKernel.POINT + 2];
+        final float ex = s[SurfaceKernel.ERROR], ey = s[SurfaceKernel.ERROR + 1], ez = s[SurfaceKernel.ERROR + 2];
+        final float nx = s[SurfaceKernel.NORMAL], ny = s[SurfaceKernel.NORMAL + 1], nz = s[SurfaceKernel.NORMAL + 2];
+        final Query q = primary;
+        final float dx = q.dx(), dy = q.dy(), dz = q.dz();
+        final float k = 2 * (dx * nx + dy * ny + dz * nz);
+        final float rx = dx - k * nx, ry = dy - k * ny, rz = dz - k * nz;
+        final float[] lights = scene.lights;
+        for (int i = 0; i < lights.length; i += 6) {
+            final float tx = lights[i] - px, ty = lights[i + 1] - py, tz = lights[i + 2] - pz;
+            final float inv = 1 / SurfaceKernel.length(tx, ty, tz);
+            final float lx = inv * tx, ly = inv * ty, lz = inv * tz;
+            final float cos = nx * lx + ny * ly + nz * lz;
+            if (!(cos > 0))
+                continue;
+            FloatError.offsetOrigin(px, py, pz, ex, ey, ez, nx, ny, nz, lx, ly, lz, origin, 0);
+            final float distance = SurfaceKernel.length(lights[i] - origin[0], lights[i + 1] - origin[1],
+                    lights[i + 2] - origin[2]);
+            shadowRays++;
+            if (shapes.any(shadow.set(origin[0], origin[1], origin[2], lx, ly, lz), 0, Math.nextDown(distance)))
+                continue;
+            final float lr = lights[i + 3], lg = lights[i + 4], lb = lights[i + 5];
+            final float f = diffuse * cos;
+            cr = Color.clamp(cr + Color.clamp(f * Color.clamp(lr * br)));
+            cg = Color.clamp(cg + Color.clamp(f * Color.clamp(lg * bg)));
+            cb = Color.clamp(cb + Color.clamp(f * Color.clamp(lb * bb)));
+            if (specular != 0) {
+                final float w = specular * (float) Math.pow(Math.max(0, rx * lx + ry * ly + rz * lz), shininess);
+                cr = Color.clamp(cr + Color.clamp(w * lr));
+                cg = Color.clamp(cg + Color.clamp(w * lg));
+                cb = Color.clamp(cb + Color.clamp(w * lb));
+            }
+        }
+        r = cr;
+        g = cg;
+        b = cb;
+    }
+
+    /** The hit's point, its error bound and its normal, into surface (once per ray). */
+    private void surface() {
+        if (haveSurface)
+            return;
+        haveSurface = true;
+        final Query q = primary;
+        final int i = q.index;
+        switch (q.kind) {
+            case Shapes.TRIANGLE: {
+                final float[] v = shapes.triangleVertices();
+                final int k = 9 * i;
+                SurfaceKernel.trianglePoint(v, k, k + 3, k + 6, q.u, q.v, surface);
+                SurfaceKernel.triangleNormal(v, k, k + 3, k + 6, surface);
+                return;
+            }
+            case Shapes.SPHERE: {
+                final float[] c = shapes.sphereData();
+                final int k = 4 * i;
+                SurfaceKernel.sphere(q.ox(), q.oy(), q.oz(), q.dx(), q.dy(), q.dz(), q.t, c[k], c[k + 1], c[k + 2],
+                        c[k + 3], surface);
+                return;
+            }
+            default: {
+                final float[] p = shapes.planeData();
+                final int k = 6 * i;
+                planeLocal(p, k);
+                SurfaceKernel.planePoint(local[0], local[1], local[2], p[k], p[k + 1], p[k + 2], p[k + 3], p[k + 4],
+                        p[k + 5], surface);
+                surface[SurfaceKernel.NORMAL] = p[k + 3];
+                surface[SurfaceKernel.NORMAL + 1] = p[k + 4];
+                surface[SurfaceKernel.NORMAL + 2] = p[k + 5];
+            }
+        }
+    }
+
+    /** The hit's texture coordinates, into surface (once per ray). */
+    private void uv() {
+        if (haveUV)
+            return;
+        haveUV = true;
+        final Query q = primary;
+        switch (q.kind) {
+            case Shapes.TRIANGLE:
+                surface[SurfaceKernel.UV] = q.u;
+                surface[SurfaceKernel.UV + 1] = q.v;
+                return;
+            case Shapes.SPHERE:
+                surface();
+                SurfaceKernel.sphereUV(surface[SurfaceKernel.NORMAL], surface[SurfaceKernel.NORMAL + 1],
+                        surface[SurfaceKernel.NORMAL + 2], surface);
+                return;
+            default: {
+                final int k = 6 * q.index;
+                planeLocal(shapes.planeData(), k);
+                final float[] a = scene.planeAxes;
+                SurfaceKernel.planeUV(local[0], local[1], local[2], 0f, 0f, 0f, a[k], a[k + 1], a[k + 2], a[k + 3],
+                        a[k + 4], a[k + 5], surface);
+            }
+        }
+    }
+
+    /** The primary ray's point relative to the support point of the plane at p[k]. */
+    private void planeLocal(final float[] p, final int k) {
+        final Query q = primary;
+        SurfaceKernel.planeLocal(q.ox(), q.oy(), q.oz(), q.dx(), q.dy(), q.dz(), q.t, p[k], p[k + 1], p[k + 2], local, 0);
+    }
+}

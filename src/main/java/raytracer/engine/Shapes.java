@@ -1,0 +1,355 @@
+package raytracer.engine;
+
+import raytracer.accel.FlatBvh;
+import raytracer.kernel.BoxKernel;
+import raytracer.kernel.PlaneKernel;
+import raytracer.kernel.SphereKernel;
+import raytracer.kernel.TriangleKernel;
+
+/**
+ * A scene's shapes in flat arrays: triangles and spheres (and bounded foreign shapes) in the leaf
+ * order of one {@link FlatBvh}, planes and unbounded foreign shapes aside, tested first so that
+ * their distance bounds the tree search. Immutable once built; searched through a per-thread
+ * {@link Query}, which makes a search allocate nothing.
+ *
+ * <p><b>The tie rule.</b> The nearest hit wins; of hits at exactly the same distance, the one of
+ * the later source wins, and within a source the later part. That is the rule of the course's
+ * searches, which try objects in list order and let a hit at the current best distance replace it,
+ * when sources are numbered in that order ({@link ShapesBuilder}).
+ */
+public final class Shapes {
+
+    /** Kinds of shapes, as {@link Query#kind()} reports them. */
+    public static final int TRIANGLE = 0, SPHERE = 1, FOREIGN = 2, PLANE = 3;
+    private static final int KIND_SHIFT = 30, INDEX_MASK = (1 << KIND_SHIFT) - 1;
+    /** Floats per tree node: the box, then the node's child and info words of {@link FlatBvh} as float bits. */
+    private static final int NODE = 8;
+    private static final int NONE = Query.NONE;
+
+    /** Triangles in leaf order, 9 floats each, with their source and part number. */
+    private final float[] triangles;
+    private final int[] triangleSource, trianglePart;
+    /** Spheres in leaf order (centre, radius). */
+    private final float[] spheres;
+    private final int[] sphereSource, spherePart;
+    /** Foreign shapes in the order they were added; the tree's leaves and the unbounded list name them. */
+    private final ForeignShape[] foreign;
+    private final int[] foreignSource, foreignPart, unboundedForeign;
+    /** Planes (support point, normal). */
+    private final float[] planes;
+    private final int[] planeSource, planePart;
+    /** Leaf entries: kind in the top bits, index into that kind's arrays below. */
+    private final int[] items;
+    private final float[] nodes;
+    private final int nodeCount, depth;
+    private final int sourceCount;
+
+    Shapes(final ShapesBuilder b, final FlatBvh bvh, final int[] boundedForeign) {
+        final int nt = b.triangleCount(), ns = b.sphereCount(), n = bvh == null ? 0 : bvh.order.length;
+        triangles = new float[9 * nt];
+        triangleSource = new int[nt];
+        trianglePart = new int[nt];
+        spheres = new float[4 * ns];
+        sphereSource = new int[ns];
+        spherePart = new int[ns];
+        items = new int[n];
+        // Each kind in leaf order, so that a leaf's shapes are neighbours in memory.
+        int t = 0, s = 0;
+        for (int i = 0; i < n; i++) {
+            final int k = bvh.order[i];
+            if (k < nt) {
+                System.arraycopy(b.triangles(), 9 * k, triangles, 9 * t, 9);
+                triangleSource[t] = b.triangleSource()[k];
+                trianglePart[t] = b.trianglePart()[k];
+                items[i] = item(TRIANGLE, t++);
+            } else if (k < nt + ns) {
+                System.arraycopy(b.spheres(), 4 * (k - nt), spheres, 4 * s, 4);
+                sphereSource[s] = b.sphereSource()[k - nt];
+                spherePart[s] = b.spherePart()[k - nt];
+                items[i] = item(SPHERE, s++);
+            } else {
+                items[i] = item(FOREIGN, boundedForeign[k - nt - ns]);
+            }
+        }
+        foreign = b.foreign();
+        foreignSource = b.foreignSource();
+        foreignPart = b.foreignPart();
+        final boolean[] bounded = b.foreignBounded();
+        int unbounded = 0;
+        for (final boolean x : bounded)
+            if (!x)
+                unbounded++;
+        unboundedForeign = new int[unbounded];
+        for (int f = 0, u = 0; f < bounded.length; f++)
+            if (!bounded[f])
+                unboundedForeign[u++] = f;
+        planes = b.planes();
+        planeSource = b.planeSource();
+        planePart = b.planePart();
+        nodeCount = bvh == null ? 0 : bvh.nodes;
+        nodes = new float[NODE * nodeCount];
+        for (int i = 0; i < nodeCount; i++) {
+            System.arraycopy(bvh.bounds, 6 * i, nodes, NODE * i, 6);
+            nodes[NODE * i + 6] = Float.intBitsToFloat(bvh.child[i]);
+            nodes[NODE * i + 7] = Float.intBitsToFloat(bvh.info[i]);
+        }
+        depth = bvh == null ? 0 : bvh.depth;
+        sourceCount = b.sources();
+    }
+
+    private static int item(final int kind, final int index) {
+        return kind << KIND_SHIFT | index;
+    }
+
+    /** A query sized for this tree, for one thread. */
+    public Query query() {
+        return new Query(depth);
+    }
+
+    public int triangleCount() {
+        return triangleSource.length;
+    }
+
+    public int sphereCount() {
+        return sphereSource.length;
+    }
+
+    public int planeCount() {
+        return planeSource.length;
+    }
+
+    public int foreignCount() {
+        return foreign.length;
+    }
+
+    public int sourceCount() {
+        return sourceCount;
+    }
+
+    public int nodeCount() {
+        return nodeCount;
+    }
+
+    public int depth() {
+        return depth;
+    }
+
+    /** Whether some shape is unbounded (a plane, or a foreign shape without a finite box). */
+    public boolean unbounded() {
+        return planes.length > 0 || unboundedForeign.length > 0;
+    }
+
+    /** The box around the bounded shapes (min x, y, z, max x, y, z); empty (min > max) without any. */
+    public float[] bounds() {
+        if (nodeCount == 0)
+            return new float[] { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
+                    Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
+        final float[] b = new float[6];
+        System.arraycopy(nodes, 0, b, 0, 6);
+        return b;
+    }
+
+    /** Bytes held by the arrays (object headers and the foreign shapes themselves aside). */
+    public long bytes() {
+        return 4L * (triangles.length + triangleSource.length + trianglePart.length + spheres.length
+                + sphereSource.length + spherePart.length + planes.length + planeSource.length + planePart.length
+                + items.length + nodes.length + foreignSource.length + foreignPart.length + unboundedForeign.length
+                + foreign.length);
+    }
+
+    // What the found shape is; arguments are a query's kind and index.
+
+    /** The source of shape index of the kind. */
+    public int source(final int kind, final int index) {
+        switch (kind) {
+            case TRIANGLE:
+                return triangleSource[index];
+            case SPHERE:
+                return sphereSource[index];
+            case PLANE:
+                return planeSource[index];
+            default:
+                return foreignSource[index];
+        }
+    }
+
+    /** The part number of shape index of the kind within its source. */
+    public int part(final int kind, final int index) {
+        switch (kind) {
+            case TRIANGLE:
+                return trianglePart[index];
+            case SPHERE:
+                return spherePart[index];
+            case PLANE:
+                return planePart[index];
+            default:
+                return foreignPart[index];
+        }
+    }
+
+    /** The vertices of the triangles, 9 floats each; triangle i starts at 9i. Read only. */
+    public float[] triangleVertices() {
+        return triangles;
+    }
+
+    /** The spheres, 4 floats each (centre, radius). Read only. */
+    public float[] sphereData() {
+        return spheres;
+    }
+
+    /** The planes, 6 floats each (support point, unit normal). Read only. */
+    public float[] planeData() {
+        return planes;
+    }
+
+    /** Whether a candidate at the best distance so far replaces the best (the tie rule above). */
+    private boolean outranks(final Query q, final int kind, final int index) {
+        if (q.kind == NONE)
+            return true;
+        final int s = source(kind, index), best = source(q.kind, q.index);
+        return s != best ? s > best : part(kind, index) > part(q.kind, q.index);
+    }
+
+    /** Records a candidate as the best so far. */
+    private static void take(final Query q, final int kind, final int index, final float t) {
+        q.kind = kind;
+        q.index = index;
+        q.t = t;
+    }
+
+    /**
+     * Searches the nearest hit at a distance in [tmin, tmax] (see the tie rule above); afterwards
+     * the query says what was found. Returns whether anything was.
+     */
+    public boolean nearest(final Query q, final float tmin, final float tmax) {
+        search(q, tmin, tmax, false);
+        return q.kind != NONE;
+    }
+
+    /** Whether anything is hit at a distance in [tmin, tmax]; stops at the first hit found. */
+    public boolean any(final Query q, final float tmin, final float tmax) {
+        search(q, tmin, tmax, true);
+        return q.kind != NONE;
+    }
+
+    private void search(final Query q, final float tmin, float tmax, final boolean any) {
+        q.kind = NONE;
+        q.foreignHit = null;
+        final TriangleKernel.PreparedRay r = q.ray;
+        for (int p = 0, i = 0; p < planes.length; p += 6, i++) {
+            final float t = PlaneKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), planes[p], planes[p + 1],
+                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], tmin, tmax);
+            if (t < tmax || t == tmax && outranks(q, PLANE, i)) {
+                take(q, PLANE, i, t);
+                tmax = t;
+                if (any)
+                    return;
+            }
+        }
+        for (final int f : unboundedForeign)
+            if (foreign(q, f, tmin, tmax)) {
+                tmax = q.t;
+                if (any)
+                    return;
+            }
+        if (nodeCount > 0)
+            searchTree(q, tmin, tmax, any);
+    }
+
+    /** Asks a foreign shape; a hit that is the nearest so far becomes the best candidate. */
+    private boolean foreign(final Query q, final int f, final float tmin, final float tmax) {
+        q.candidate = null;
+        final float t = foreign[f].hit(q, tmin, tmax);
+        if (!(t >= tmin && t <= tmax) || t == tmax && !outranks(q, FOREIGN, f))
+            return false;
+        take(q, FOREIGN, f, t);
+        q.foreignHit = q.candidate;
+        return true;
+    }
+
+    private float entry(final int node, final Query q, final float tmin, final float tmax) {
+        return BoxKernel.entry(nodes, NODE * node, q.nx, q.ny, q.nz, q.ray.ox(), q.ray.oy(), q.ray.oz(), q.ix, q.iy, q.iz,
+                tmin, tmax);
+    }
+
+    /** The tree part of {@link #search}. */
+    private void searchTree(final Query q, final float tmin, float tmax, final boolean any) {
+        final TriangleKernel.PreparedRay r = q.ray;
+        final int[] stack = q.stack;
+        final float[] entries = q.entries;
+        final float[] out = q.out;
+        if (entry(0, q, tmin, tmax) == BoxKernel.MISS)
+            return;
+        // Every node on the stack (and the current one) has a box the ray enters; children are tested
+        // before they are visited, the nearer first, and a kept one is dropped once tmax passes it.
+        // A node entered exactly at tmax is still visited: it may hold a tie that outranks the best.
+        int top = 0;
+        int node = 0;
+        while (true) {
+            final int c = Float.floatToRawIntBits(nodes[NODE * node + 6]);
+            if (c >= 0) {
+                final int first = node + 1;
+                final float tFirst = entry(first, q, tmin, tmax);
+                final float tSecond = entry(c, q, tmin, tmax);
+                if (tFirst != BoxKernel.MISS) {
+                    if (tSecond != BoxKernel.MISS) {
+                        final boolean firstNearer = tFirst <= tSecond;
+                        stack[top] = firstNearer ? c : first;
+                        entries[top++] = firstNearer ? tSecond : tFirst;
+                        node = firstNearer ? first : c;
+                    } else {
+                        node = first;
+                    }
+                    continue;
+                }
+                if (tSecond != BoxKernel.MISS) {
+                    node = c;
+                    continue;
+                }
+            } else {
+                for (int i = -1 - c, end = i + Float.floatToRawIntBits(nodes[NODE * node + 7]); i < end; i++) {
+                    final int item = items[i];
+                    final int index = item & INDEX_MASK;
+                    switch (item >>> KIND_SHIFT) {
+                        case TRIANGLE:
+                            if (TriangleKernel.intersect(r, triangles, 9 * index, tmin, tmax, out)) {
+                                final float t = out[TriangleKernel.T];
+                                if (t < tmax || outranks(q, TRIANGLE, index)) {
+                                    take(q, TRIANGLE, index, t);
+                                    q.u = out[TriangleKernel.U];
+                                    q.v = out[TriangleKernel.V];
+                                    tmax = t;
+                                    if (any)
+                                        return;
+                                }
+                            }
+                            break;
+                        case SPHERE: {
+                            final int k = 4 * index;
+                            final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(),
+                                    spheres[k], spheres[k + 1], spheres[k + 2], spheres[k + 3], tmin, tmax);
+                            if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
+                                take(q, SPHERE, index, t);
+                                tmax = t;
+                                if (any)
+                                    return;
+                            }
+                            break;
+                        }
+                        default:
+                            if (foreign(q, index, tmin, tmax)) {
+                                tmax = q.t;
+                                if (any)
+                                    return;
+                            }
+                    }
+                }
+            }
+            do {
+                if (top == 0)
+                    return;
+                node = stack[--top];
+            } while (entries[top] > tmax);
+        }
+    }
+}

@@ -1,0 +1,124 @@
+package raytracer.kernel;
+
+import raytracer.math.FloatError;
+
+/**
+ * What a shader needs to know about a hit, computed from the shape's numbers and the ray: the point
+ * on the surface with its error bound, the normal, the texture coordinates. The course's hit
+ * classes and the render engine both compute them here, so they get the same bits by construction.
+ *
+ * <p>Results go into a caller's array at fixed places ({@link #POINT}, {@link #ERROR},
+ * {@link #NORMAL}, {@link #UV}), so that a renderer can reuse one array for every hit.
+ */
+public final class SurfaceKernel {
+
+    /** Where the point (x, y, z), its per-coordinate error bound, the unit normal and (u, v) go. */
+    public static final int POINT = 0, ERROR = 3, NORMAL = 6, UV = 9;
+    /** The length of an array that holds all of them. */
+    public static final int SIZE = 11;
+
+    private SurfaceKernel() {
+    }
+
+    /**
+     * The point with barycentric weights (s, r) of vertices b and c on the triangle whose vertices
+     * start at v[a], v[b], v[c], combined in double so that it lies on the triangle's plane, and its
+     * error bound.
+     */
+    public static void trianglePoint(final float[] v, final int a, final int b, final int c, final float s,
+            final float r, final float[] out) {
+        final double w = 1.0 - s - r;
+        for (int k = 0; k < 3; k++) {
+            final float p = (float) (w * v[a + k] + s * (double) v[b + k] + r * (double) v[c + k]);
+            out[POINT + k] = p;
+            out[ERROR + k] = FloatError.bound(p, Math.abs(v[a + k]) + Math.abs(v[b + k]) + Math.abs(v[c + k]));
+        }
+    }
+
+    /** The course's triangle normal ((c − a) × (b − a)) normalised, as its vector operations round it. */
+    public static void triangleNormal(final float[] v, final int a, final int b, final int c, final float[] out) {
+        final float ux = v[b] - v[a], uy = v[b + 1] - v[a + 1], uz = v[b + 2] - v[a + 2];
+        final float wx = v[c] - v[a], wy = v[c + 1] - v[a + 1], wz = v[c + 2] - v[a + 2];
+        normalize(wy * uz - wz * uy, wz * ux - wx * uz, wx * uy - wy * ux, out, NORMAL);
+    }
+
+    /** x, y, z scaled by 1/length as {@code Vec3.normalized} rounds it, into out[at .. at+2]. */
+    public static void normalize(final float x, final float y, final float z, final float[] out, final int at) {
+        final float inv = 1 / length(x, y, z);
+        out[at] = inv * x;
+        out[at + 1] = inv * y;
+        out[at + 2] = inv * z;
+    }
+
+    /** The length as {@code Vec3.norm} computes it. */
+    public static float length(final float x, final float y, final float z) {
+        final float s = x * x + y * y + z * z;
+        return s == 1 ? 1 : (float) Math.sqrt(s);
+    }
+
+    /**
+     * The hit of the ray o + t·d on the sphere of centre c and radius r: the ray's point projected
+     * onto the sphere in double, its error bound, and the normal from the same radial vector.
+     */
+    public static void sphere(final float ox, final float oy, final float oz, final float dx, final float dy,
+            final float dz, final float t, final float cx, final float cy, final float cz, final float r,
+            final float[] out) {
+        final double x = (double) ox - cx + (double) t * dx, y = (double) oy - cy + (double) t * dy,
+                z = (double) oz - cz + (double) t * dz;
+        final double length = Math.sqrt(x * x + y * y + z * z);
+        final double scale = r / length;
+        out[POINT] = (float) (cx + x * scale);
+        out[POINT + 1] = (float) (cy + y * scale);
+        out[POINT + 2] = (float) (cz + z * scale);
+        out[ERROR] = FloatError.bound(out[POINT], Math.abs(cx) + r);
+        out[ERROR + 1] = FloatError.bound(out[POINT + 1], Math.abs(cy) + r);
+        out[ERROR + 2] = FloatError.bound(out[POINT + 2], Math.abs(cz) + r);
+        out[NORMAL] = (float) (x / length);
+        out[NORMAL + 1] = (float) (y / length);
+        out[NORMAL + 2] = (float) (z / length);
+    }
+
+    /** Spherical coordinates of the unit normal n: u = acos(n_z) / 2π, v = (π − atan2(n_y, n_x)) / π. */
+    public static void sphereUV(final float nx, final float ny, final float nz, final float[] out) {
+        final double phi = Math.acos(nz);
+        final double theta = Math.atan2(ny, nx);
+        out[UV] = (float) (phi / (2 * Math.PI));
+        out[UV + 1] = (float) ((Math.PI - theta) / Math.PI);
+    }
+
+    /**
+     * The ray's point at distance t relative to the plane's support point s, computed as the course
+     * computes base + t·dir (in float) but in the support point's frame; into out[at .. at+2].
+     */
+    public static void planeLocal(final float ox, final float oy, final float oz, final float dx, final float dy,
+            final float dz, final float t, final float sx, final float sy, final float sz, final float[] out,
+            final int at) {
+        out[at] = 0f + (ox - sx) + t * dx;
+        out[at + 1] = 0f + (oy - sy) + t * dy;
+        out[at + 2] = 0f + (oz - sz) + t * dz;
+    }
+
+    /**
+     * The point q (relative to the support point s, from {@link #planeLocal}) projected onto the
+     * plane with unit normal n in double, which removes the error of its height, and its bound.
+     */
+    public static void planePoint(final float qx, final float qy, final float qz, final float sx, final float sy,
+            final float sz, final float nx, final float ny, final float nz, final float[] out) {
+        final double h = nx * (double) qx + ny * (double) qy + nz * (double) qz;
+        out[POINT] = (float) (sx + (qx - h * nx));
+        out[POINT + 1] = (float) (sy + (qy - h * ny));
+        out[POINT + 2] = (float) (sz + (qz - h * nz));
+        out[ERROR] = FloatError.bound(out[POINT], Math.abs(sx) + Math.abs(qx));
+        out[ERROR + 1] = FloatError.bound(out[POINT + 1], Math.abs(sy) + Math.abs(qy));
+        out[ERROR + 2] = FloatError.bound(out[POINT + 2], Math.abs(sz) + Math.abs(qz));
+    }
+
+    /** The coordinates of q − s along the texture axes u and w, as {@code Vec3.dot} computes them. */
+    public static void planeUV(final float qx, final float qy, final float qz, final float sx, final float sy,
+            final float sz, final float ux, final float uy, final float uz, final float wx, final float wy,
+            final float wz, final float[] out) {
+        final float x = qx - sx, y = qy - sy, z = qz - sz;
+        out[UV] = x * ux + y * uy + z * uz;
+        out[UV + 1] = x * wx + y * wy + z * wz;
+    }
+}
