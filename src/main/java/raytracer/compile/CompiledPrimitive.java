@@ -2,6 +2,7 @@ package raytracer.compile;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.engine.PartOrder;
 import raytracer.engine.Query;
 import raytracer.engine.Shapes;
 import raytracer.engine.ShapesBuilder;
@@ -29,11 +30,14 @@ public final class CompiledPrimitive {
     public static CompiledPrimitive of(final FlatPrimitive primitive) {
         final ShapesBuilder b = new ShapesBuilder();
         b.source();
+        final PartOrder order = CourseBvhOrder.of(primitive);
+        if (order != null)
+            b.partOrder(order);
         primitive.flatten(new ShapeSink(b));
         return new CompiledPrimitive(primitive, b.build());
     }
 
-    /** The nearest hit in [tmin, tmax]; of equal distances, the later part's (see {@link Shapes}). */
+    /** The nearest hit in [tmin, tmax]; of equal distances, the one the tie rule picks (see {@link Shapes}). */
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
         final Point o = ray.base();
         final Vec3 d = ray.dir();

@@ -18,6 +18,7 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.engine.EngineScene;
+import raytracer.engine.PartOrder;
 import raytracer.engine.PinholeCamera;
 import raytracer.engine.Shapes;
 import raytracer.engine.ShapesBuilder;
@@ -122,6 +123,9 @@ final class SceneCompiler {
     private void flat(final StandardObj o) {
         final FlatPrimitive primitive = (FlatPrimitive) o.getPrimitive();
         addSource(o, primitive, materials.of(o.getShader()));
+        final PartOrder order = CourseBvhOrder.of(primitive);
+        if (order != null)
+            shapes.partOrder(order);
         primitive.flatten(sink);
     }
 

@@ -13,9 +13,10 @@ import raytracer.kernel.TriangleKernel;
  * {@link Query}, which makes a search allocate nothing.
  *
  * <p><b>The tie rule.</b> The nearest hit wins; of hits at exactly the same distance, the one of
- * the later source wins, and within a source the later part. That is the rule of the course's
- * searches, which try objects in list order and let a hit at the current best distance replace it,
- * when sources are numbered in that order ({@link ShapesBuilder}).
+ * the later source wins, and within a source the later part (in the source's {@link PartOrder},
+ * if it has one). That is the rule of the course's searches, which try objects in list order and
+ * let a hit at the current best distance replace it, when sources are numbered in that order
+ * ({@link ShapesBuilder}).
  */
 public final class Shapes {
 
@@ -43,6 +44,8 @@ public final class Shapes {
     private final float[] nodes;
     private final int nodeCount, depth;
     private final int sourceCount;
+    /** Per source, the order its parts win ties in; null: their numbering. */
+    private final PartOrder[] partOrders;
 
     Shapes(final ShapesBuilder b, final FlatBvh bvh, final int[] boundedForeign) {
         final int nt = b.triangleCount(), ns = b.sphereCount(), n = bvh == null ? 0 : bvh.order.length;
@@ -95,6 +98,7 @@ public final class Shapes {
         }
         depth = bvh == null ? 0 : bvh.depth;
         sourceCount = b.sources();
+        partOrders = b.partOrders();
     }
 
     private static int item(final int kind, final int index) {
@@ -207,7 +211,11 @@ public final class Shapes {
         if (q.kind == NONE)
             return true;
         final int s = source(kind, index), best = source(q.kind, q.index);
-        return s != best ? s > best : part(kind, index) > part(q.kind, q.index);
+        if (s != best)
+            return s > best;
+        final PartOrder order = partOrders[s];
+        return order == null ? part(kind, index) > part(q.kind, q.index)
+                : order.rank(part(kind, index)) > order.rank(part(q.kind, q.index));
     }
 
     /** Records a candidate as the best so far. */

@@ -22,6 +22,7 @@ public final class ShapesBuilder {
     private boolean[] foreignBounded = new boolean[4];
     private int foreignCount;
     private int sources = 0, part;
+    private PartOrder[] partOrders = new PartOrder[16];
 
     /** A float array that grows by whole records. */
     private static final class Growing {
@@ -49,6 +50,14 @@ public final class ShapesBuilder {
     public int source() {
         part = 0;
         return sources++;
+    }
+
+    /** Makes the current source's parts win ties in the given order instead of their numbering. */
+    public void partOrder(final PartOrder order) {
+        requireSource();
+        if (sources > partOrders.length)
+            partOrders = Arrays.copyOf(partOrders, Math.max(sources, 2 * partOrders.length));
+        partOrders[sources - 1] = order;
     }
 
     /** The number of sources started. */
@@ -241,5 +250,9 @@ public final class ShapesBuilder {
 
     int sources() {
         return sources;
+    }
+
+    PartOrder[] partOrders() {
+        return Arrays.copyOf(partOrders, sources);
     }
 }
