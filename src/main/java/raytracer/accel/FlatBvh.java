@@ -3,16 +3,24 @@ package raytracer.accel;
 import java.util.Arrays;
 
 /**
- * A bounding volume hierarchy in flat arrays, built with the binned surface area heuristic (Wald,
- * "On fast Construction of SAH-based Bounding Volume Hierarchies", 2007).
+ * A bounding volume hierarchy in one flat array, in the layout a traversal reads. Up to
+ * {@link #MORTON_ITEMS} items it is built with the binned surface area heuristic (Wald, "On fast
+ * Construction of SAH-based Bounding Volume Hierarchies", 2007); from there on, where the build
+ * would take longer than rendering, from the Morton codes of the items' centres (Lauterbach et al.,
+ * "Fast BVH Construction on GPUs", 2009), in time linear in the items.
  *
  * <p>Nodes are stored in depth-first order, so an inner node's first child directly follows it.
- * Node i has the box {@code bounds[6i .. 6i+5]} (min x, y, z, max x, y, z). For an inner node,
- * {@code child[i]} is its second child and {@code info[i]} the split axis; for a leaf,
- * {@code child[i]} is −1 − (its first position in {@link #order}) and {@code info[i]} its item count.
- * The builder uses a work list, not recursion, so any input depth is safe.
+ * Node i takes {@link #NODE} floats from {@code nodes[NODE·i]}: its box (min x, y, z, max x, y,
+ * z), then two ints as float bits: for an inner node its second child and the split axis, for a
+ * leaf −1 − (its first position in {@link #order}) and its item count. A node and its first child
+ * are usually in one cache line. The builders use work lists, not recursion, so any depth is safe.
  */
 public final class FlatBvh {
+
+    /** Floats per node. */
+    public static final int NODE = 8;
+    /** From this many items on, the tree is built from Morton codes. */
+    public static final int MORTON_ITEMS = 200_000;
 
     private static final int BINS = 16;
     /** Leaves never hold more items than this. */
@@ -24,31 +32,46 @@ public final class FlatBvh {
 
     /** Item indices in leaf order. */
     public final int[] order;
-    public final float[] bounds;
-    public final int[] child;
-    public final int[] info;
+    /** The nodes, {@link #NODE} floats each (see above). */
+    public final float[] nodes;
     /** The number of nodes. */
-    public final int nodes;
+    public final int nodeCount;
     /** The depth of the deepest leaf (the root has depth 1). */
     public final int depth;
 
-    private FlatBvh(final int[] order, final float[] bounds, final int[] child, final int[] info, final int nodes,
-            final int depth) {
+    FlatBvh(final int[] order, final float[] nodes, final int depth) {
         this.order = order;
-        this.bounds = bounds;
-        this.child = child;
-        this.info = info;
         this.nodes = nodes;
+        this.nodeCount = nodes.length / NODE;
         this.depth = depth;
     }
 
+    private int word(final int node, final int k) {
+        return Float.floatToRawIntBits(nodes[NODE * node + 6 + k]);
+    }
+
     public boolean isLeaf(final int node) {
-        return child[node] < 0;
+        return word(node, 0) < 0;
+    }
+
+    /** An inner node's second child (its first is node + 1). */
+    public int secondChild(final int node) {
+        return word(node, 0);
     }
 
     /** The first position in {@link #order} of a leaf's items. */
     public int first(final int leaf) {
-        return -1 - child[leaf];
+        return -1 - word(leaf, 0);
+    }
+
+    /** The number of a leaf's items. */
+    public int count(final int leaf) {
+        return word(leaf, 1);
+    }
+
+    /** Coordinate k of the node's box: 0–2 its minimum, 3–5 its maximum. */
+    public float bound(final int node, final int k) {
+        return nodes[NODE * node + k];
     }
 
     /**
@@ -56,7 +79,7 @@ public final class FlatBvh {
      * max x, y, z) for item k.
      */
     public static FlatBvh build(final float[] boxes, final int n) {
-        return new Builder(boxes, n).build();
+        return n >= MORTON_ITEMS ? MortonBuilder.build(boxes, n) : new Builder(boxes, n).build();
     }
 
     private static final class Builder {
@@ -138,8 +161,13 @@ public final class FlatBvh {
             } else {
                 run();
             }
-            return new FlatBvh(order, Arrays.copyOf(bounds, 6 * nodes), Arrays.copyOf(child, nodes),
-                    Arrays.copyOf(info, nodes), nodes, depth);
+            final float[] packed = new float[NODE * nodes];
+            for (int i = 0; i < nodes; i++) {
+                System.arraycopy(bounds, 6 * i, packed, NODE * i, 6);
+                packed[NODE * i + 6] = Float.intBitsToFloat(child[i]);
+                packed[NODE * i + 7] = Float.intBitsToFloat(info[i]);
+            }
+            return new FlatBvh(order, packed, depth);
         }
 
         /** Takes task k of another builder as this builder's only task, as its root. */

@@ -23,8 +23,8 @@ public final class Shapes {
     /** Kinds of shapes, as {@link Query#kind()} reports them. */
     public static final int TRIANGLE = 0, SPHERE = 1, FOREIGN = 2, PLANE = 3;
     private static final int KIND_SHIFT = 30, INDEX_MASK = (1 << KIND_SHIFT) - 1;
-    /** Floats per tree node: the box, then the node's child and info words of {@link FlatBvh} as float bits. */
-    private static final int NODE = 8;
+    /** Floats per tree node (see {@link FlatBvh}). */
+    private static final int NODE = FlatBvh.NODE;
     private static final int NONE = Query.NONE;
 
     /** Triangles in leaf order, 9 floats each, with their source and part number. */
@@ -89,13 +89,8 @@ public final class Shapes {
         planes = b.planes();
         planeSource = b.planeSource();
         planePart = b.planePart();
-        nodeCount = bvh == null ? 0 : bvh.nodes;
-        nodes = new float[NODE * nodeCount];
-        for (int i = 0; i < nodeCount; i++) {
-            System.arraycopy(bvh.bounds, 6 * i, nodes, NODE * i, 6);
-            nodes[NODE * i + 6] = Float.intBitsToFloat(bvh.child[i]);
-            nodes[NODE * i + 7] = Float.intBitsToFloat(bvh.info[i]);
-        }
+        nodeCount = bvh == null ? 0 : bvh.nodeCount;
+        nodes = bvh == null ? new float[0] : bvh.nodes;
         depth = bvh == null ? 0 : bvh.depth;
         sourceCount = b.sources();
         partOrders = b.partOrders();

@@ -29,7 +29,12 @@ class FlatBvhTest {
 
     @Test
     void build_largeInput_builtOnTwoThreads_isAsConsistent() {
-        assertLeavesPartitionTheItems(300_000);
+        assertLeavesPartitionTheItems(150_000);
+    }
+
+    @Test
+    void build_veryLargeInput_builtFromMortonCodes_isAsConsistent() {
+        assertLeavesPartitionTheItems(FlatBvh.MORTON_ITEMS + 1);
     }
 
     private static void assertLeavesPartitionTheItems(final int n) {
@@ -38,16 +43,16 @@ class FlatBvhTest {
         final FlatBvh bvh = FlatBvh.build(boxes, n);
 
         final int[] seen = new int[n];
-        for (int node = 0; node < bvh.nodes; node++) {
+        for (int node = 0; node < bvh.nodeCount; node++) {
             if (!bvh.isLeaf(node))
                 continue;
-            assertTrue(bvh.info[node] <= FlatBvh.MAX_LEAF, "leaf of " + bvh.info[node]);
-            for (int i = bvh.first(node); i < bvh.first(node) + bvh.info[node]; i++) {
+            assertTrue(bvh.count(node) <= FlatBvh.MAX_LEAF, "leaf of " + bvh.count(node));
+            for (int i = bvh.first(node); i < bvh.first(node) + bvh.count(node); i++) {
                 final int k = bvh.order[i];
                 seen[k]++;
                 for (int a = 0; a < 3; a++) {
-                    assertTrue(bvh.bounds[6 * node + a] <= boxes[6 * k + a]);
-                    assertTrue(bvh.bounds[6 * node + 3 + a] >= boxes[6 * k + 3 + a]);
+                    assertTrue(bvh.bound(node, a) <= boxes[6 * k + a]);
+                    assertTrue(bvh.bound(node, 3 + a) >= boxes[6 * k + 3 + a]);
                 }
             }
         }
@@ -61,27 +66,35 @@ class FlatBvhTest {
     }
 
     private static void assertChildrenEnclosed(final FlatBvh bvh) {
-        for (int node = 0; node < bvh.nodes; node++) {
+        for (int node = 0; node < bvh.nodeCount; node++) {
             if (bvh.isLeaf(node))
                 continue;
-            for (final int c : new int[] { node + 1, bvh.child[node] })
+            for (final int c : new int[] { node + 1, bvh.secondChild(node) })
                 for (int a = 0; a < 3; a++) {
-                    assertTrue(bvh.bounds[6 * node + a] <= bvh.bounds[6 * c + a]);
-                    assertTrue(bvh.bounds[6 * node + 3 + a] >= bvh.bounds[6 * c + 3 + a]);
+                    assertTrue(bvh.bound(node, a) <= bvh.bound(c, a));
+                    assertTrue(bvh.bound(node, 3 + a) >= bvh.bound(c, 3 + a));
                 }
         }
     }
 
     @Test
     void build_identicalBoxes_terminatesWithSmallLeaves() {
-        final int n = 1000;
+        assertIdenticalBoxesBalanced(1000, 12);
+    }
+
+    @Test
+    void build_veryManyIdenticalBoxes_terminatesWithSmallLeaves() {
+        assertIdenticalBoxesBalanced(FlatBvh.MORTON_ITEMS, 18);
+    }
+
+    private static void assertIdenticalBoxesBalanced(final int n, final int maxDepth) {
         final float[] boxes = new float[6 * n];
         for (int k = 0; k < n; k++)
             System.arraycopy(new float[] { 0, 0, 0, 1, 1, 1 }, 0, boxes, 6 * k, 6);
 
         final FlatBvh bvh = FlatBvh.build(boxes, n);
 
-        assertTrue(bvh.depth <= 12, "depth " + bvh.depth);
+        assertTrue(bvh.depth <= maxDepth, "depth " + bvh.depth);
         assertEquals(n, Arrays.stream(bvh.order).distinct().count());
     }
 }
