@@ -117,8 +117,10 @@ public final class Bench {
         final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
         Files.createDirectories(out);
         final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
-        final String md = Report.markdown(results, kernels, objSpeed, quick, bench.width, bench.height, bench.runs,
-                (System.nanoTime() - start) / 1e9);
+        System.err.println("bench: whole command-line renders, each in a fresh JVM");
+        final ProcessTimes processes = ProcessTimes.measure(out, quick);
+        final String md = Report.markdown(results, kernels, objSpeed, processes, quick, bench.width, bench.height,
+                bench.runs, (System.nanoTime() - start) / 1e9);
         Files.writeString(out.resolve("results.md"), md);
         Files.writeString(out.resolve("results.csv"), Report.csv(results));
         Report.plot(results, out.resolve("time-vs-error.png"));

@@ -22,7 +22,7 @@ final class Report {
     }
 
     static String markdown(final List<Bench.Result> results, final List<KernelAccuracy.Row> kernels,
-            final ObjSpeed objSpeed, final boolean quick, final int width, final int height, final int runs, final double seconds) {
+            final ObjSpeed objSpeed, final ProcessTimes processes, final boolean quick, final int width, final int height, final int runs, final double seconds) {
         final StringBuilder b = new StringBuilder();
         b.append("# Benchmark: render time against error\n\n");
         b.append(String.format(Locale.ROOT,
@@ -71,6 +71,9 @@ final class Report {
                     k.kernel(), k.rays(), k.medianError(), k.maxError(), 100 * k.falseMisses(), 100 * k.falseHits()));
         b.append("\nNanoseconds per kernel call come from JMH: `mvn -B -ntp test-compile exec:exec@jmh`.\n");
         b.append(String.format(Locale.ROOT, "%n## OBJ reading%n%n%s%n", objSpeed.describe()));
+        b.append(String.format(Locale.ROOT, "%n## Whole command-line renders%n%nEach a fresh JVM, "
+                + "`java -cp <this class path> raytracer.core.def.Main ARGS --quiet -o …`, timed from start to exit%s.%n%n%s",
+                quick ? " (quick mode: indicative only)" : "", processes.markdown()));
         return b.toString();
     }
 

@@ -20,6 +20,8 @@ class BenchTest {
         assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
         assertTrue(md.contains("compiled engine, adaptive | 3×3"), md);
         assertTrue(md.contains("| triangle | project (watertight)"), md);
+        assertTrue(md.contains("| course scene, bundled model (`--width 160 --height 120`) | 1 |"), md);
+        assertTrue(!md.contains("failed:"), md);
         assertTrue(Files.readString(out.resolve("results.csv")).lines().count() > 4);
         assertTrue(Files.size(out.resolve("time-vs-error.png")) > 1000);
     }
