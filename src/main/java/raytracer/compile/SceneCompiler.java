@@ -27,6 +27,7 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
+import raytracer.mesh.TwoSided;
 
 /**
  * Translates a course scene into the engine's description. The course's containers
@@ -44,6 +45,7 @@ final class SceneCompiler {
     private final List<Obj> sourceObj = new ArrayList<>();
     private final List<FlatPrimitive> sourcePrimitive = new ArrayList<>();
     private int[] sourceMaterial = new int[16];
+    private boolean[] sourceTwoSided = new boolean[16];
 
     private SceneCompiler(final boolean lightsKnown) {
         this.materials = new MaterialCompiler(lightsKnown);
@@ -79,7 +81,8 @@ final class SceneCompiler {
                 : null;
         final Color bg = scene.getBackground();
         final EngineScene engine = new EngineScene(built, c.materials.materials(),
-                Arrays.copyOf(c.sourceMaterial, c.sourceObj.size()), lights, pinhole,
+                Arrays.copyOf(c.sourceMaterial, c.sourceObj.size()), Arrays.copyOf(c.sourceTwoSided, c.sourceObj.size()),
+                lights, pinhole,
                 new float[] { bg.x(), bg.y(), bg.z() });
         return new CompiledScene(scene, engine, c.sourceObj.toArray(new Obj[0]),
                 c.sourcePrimitive.toArray(new FlatPrimitive[0]));
@@ -120,28 +123,35 @@ final class SceneCompiler {
             pending.push(objects.get(i));
     }
 
+    /** A shaded flat primitive; a two-sided one becomes its inner primitive's shapes, flagged. */
     private void flat(final StandardObj o) {
         final FlatPrimitive primitive = (FlatPrimitive) o.getPrimitive();
-        addSource(o, primitive, materials.of(o.getShader()));
-        final PartOrder order = CourseBvhOrder.of(primitive);
+        FlatPrimitive shaped = primitive;
+        while (shaped instanceof TwoSided)
+            shaped = ((TwoSided) shaped).inner();
+        addSource(o, primitive, materials.of(o.getShader()), shaped != primitive);
+        final PartOrder order = CourseBvhOrder.of(shaped);
         if (order != null)
             shapes.partOrder(order);
-        primitive.flatten(sink);
+        shaped.flatten(sink);
     }
 
     private void foreign(final Primitive p) {
-        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign());
+        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign(), false);
         final BBox box = p.bbox();
         shapes.foreign(new ForeignObj(p), new float[] { box.getMin().x(), box.getMin().y(), box.getMin().z(),
                 box.getMax().x(), box.getMax().y(), box.getMax().z() });
     }
 
-    private void addSource(final Obj obj, final FlatPrimitive primitive, final int material) {
+    private void addSource(final Obj obj, final FlatPrimitive primitive, final int material, final boolean twoSided) {
         final int source = shapes.source();
         sourceObj.add(obj);
         sourcePrimitive.add(primitive);
-        if (source == sourceMaterial.length)
+        if (source == sourceMaterial.length) {
             sourceMaterial = Arrays.copyOf(sourceMaterial, 2 * source);
+            sourceTwoSided = Arrays.copyOf(sourceTwoSided, 2 * source);
+        }
         sourceMaterial[source] = material;
+        sourceTwoSided[source] = twoSided;
     }
 }

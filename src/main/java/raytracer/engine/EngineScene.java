@@ -14,6 +14,8 @@ public final class EngineScene {
     final Materials materials;
     /** The material of each source of the shapes. */
     final int[] sourceMaterial;
+    /** Whether a source is seen from both sides: its normal turned to face the ray (see {@link SampleTracer}). */
+    final boolean[] twoSided;
     /** Per light: position x, y, z, colour r, g, b. */
     final float[] lights;
     /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
@@ -23,15 +25,16 @@ public final class EngineScene {
 
     /**
      * @param sourceMaterial the material of each source of the shapes
+     * @param twoSided       whether each source is seen from both sides
      * @param lights         per point light: position x, y, z, colour r, g, b
      * @param camera         the camera, or null when rays come from elsewhere
      * @param background     the colour of rays that hit nothing (r, g, b)
      */
-    public EngineScene(final Shapes shapes, final Materials materials, final int[] sourceMaterial, final float[] lights,
-            final PinholeCamera camera, final float[] background) {
-        if (sourceMaterial.length != shapes.sourceCount())
-            throw new IllegalArgumentException(shapes.sourceCount() + " sources need as many materials, got "
-                    + sourceMaterial.length);
+    public EngineScene(final Shapes shapes, final Materials materials, final int[] sourceMaterial,
+            final boolean[] twoSided, final float[] lights, final PinholeCamera camera, final float[] background) {
+        if (sourceMaterial.length != shapes.sourceCount() || twoSided.length != shapes.sourceCount())
+            throw new IllegalArgumentException(shapes.sourceCount() + " sources need as many materials and sides, got "
+                    + sourceMaterial.length + " and " + twoSided.length);
         for (final int m : sourceMaterial)
             if (m < 0 || m >= materials.count())
                 throw new IllegalArgumentException("material " + m + " is not one of the " + materials.count() + " defined");
@@ -40,6 +43,7 @@ public final class EngineScene {
         this.shapes = shapes;
         this.materials = materials;
         this.sourceMaterial = sourceMaterial.clone();
+        this.twoSided = twoSided.clone();
         this.lights = lights.clone();
         this.camera = camera;
         this.backgroundR = background[0];

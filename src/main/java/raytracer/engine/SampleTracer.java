@@ -22,6 +22,8 @@ public final class SampleTracer {
     private final float[] surface = new float[SurfaceKernel.SIZE];
     private final float[] local = new float[3], origin = new float[3];
     private boolean haveSurface, haveUV;
+    /** The source of the primary ray's hit. */
+    private int source;
     /** The colour of the last ray traced. */
     private float r, g, b;
     private long primaryRays, shadowRays;
@@ -85,7 +87,8 @@ public final class SampleTracer {
         }
         if (q.kind == Shapes.FOREIGN)
             return false;
-        final int m = scene.sourceMaterial[shapes.source(q.kind, q.index)];
+        source = shapes.source(q.kind, q.index);
+        final int m = scene.sourceMaterial[source];
         if (materials.isForeign(m))
             return false;
         primaryRays++;
@@ -135,9 +138,14 @@ public final class SampleTracer {
         final float[] s = surface;
         final float px = s[SurfaceKernel.POINT], py = s[SurfaceKernel.POINT + 1], pz = s[SurfaceKernel.POINT + 2];
         final float ex = s[SurfaceKernel.ERROR], ey = s[SurfaceKernel.ERROR + 1], ez = s[SurfaceKernel.ERROR + 2];
-        final float nx = s[SurfaceKernel.NORMAL], ny = s[SurfaceKernel.NORMAL + 1], nz = s[SurfaceKernel.NORMAL + 2];
         final Query q = primary;
         final float dx = q.dx(), dy = q.dy(), dz = q.dz();
+        float nx = s[SurfaceKernel.NORMAL], ny = s[SurfaceKernel.NORMAL + 1], nz = s[SurfaceKernel.NORMAL + 2];
+        if (scene.twoSided[source] && SurfaceKernel.facesAway(nx, ny, nz, dx, dy, dz)) {
+            nx = -nx;
+            ny = -ny;
+            nz = -nz;
+        }
         final float k = 2 * (dx * nx + dy * ny + dz * nz);
         final float rx = dx - k * nx, ry = dy - k * ny, rz = dz - k * nz;
         final float[] lights = scene.lights;

@@ -42,6 +42,15 @@ public final class SurfaceKernel {
         normalize(wy * uz - wz * uy, wz * ux - wx * uz, wx * uy - wy * ux, out, NORMAL);
     }
 
+    /**
+     * Whether the normal n faces away from a ray of direction d (n·d &gt; 0): a two-sided surface then
+     * reports −n, the normal on the side the ray comes from.
+     */
+    public static boolean facesAway(final float nx, final float ny, final float nz, final float dx, final float dy,
+            final float dz) {
+        return nx * dx + ny * dy + nz * dz > 0;
+    }
+
     /** x, y, z scaled by 1/length as {@code Vec3.normalized} rounds it, into out[at .. at+2]. */
     public static void normalize(final float x, final float y, final float z, final float[] out, final int at) {
         final float inv = 1 / length(x, y, z);

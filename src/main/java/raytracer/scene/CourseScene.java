@@ -16,6 +16,7 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.geom.BBox;
+import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
 import raytracer.math.Point;
@@ -23,13 +24,15 @@ import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
+import raytracer.mesh.TwoSided;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
 /**
  * The course's reference scene: a checkerboard floor, a yellow triangle, a blue and a red Phong
  * sphere and a green Phong model (the Stanford bunny in the course) in a BVH, lit by one white
- * point light. Built exactly as the course's Main builds it.
+ * point light. Built as the course's Main builds it, except that the model is seen from both sides
+ * ({@link TwoSided}), so that a user's model is lit however its faces are wound.
  */
 public final class CourseScene {
 
@@ -108,7 +111,7 @@ public final class CourseScene {
                 skipped = read.degenerateFaces();
                 t1 = System.nanoTime();
                 final MeshPrimitive primitive = new MeshPrimitive(mesh);
-                accel.add(new StandardObj(primitive, green));
+                accel.add(new StandardObj(new TwoSided(primitive), green));
                 t2 = t1;
                 triangles = mesh.triangleCount();
                 bounds = primitive.bbox();
@@ -116,7 +119,7 @@ public final class CourseScene {
             }
             case COURSE_LIST: {
                 final SimpleAccelerator list = new SimpleAccelerator();
-                model.addTriangles(list, green, MODEL_SCALE, translate);
+                addTwoSided(model, list, green, translate);
                 t1 = t2 = System.nanoTime();
                 triangles = list.getObjects().size();
                 bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
@@ -125,7 +128,7 @@ public final class CourseScene {
             }
             default: {
                 final BVH bvh = new BVH();
-                model.addTriangles(bvh, green, MODEL_SCALE, translate);
+                addTwoSided(model, bvh, green, translate);
                 t1 = System.nanoTime();
                 triangles = bvh.getObjects().size();
                 bvh.buildBVH();
@@ -139,6 +142,18 @@ public final class CourseScene {
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
         return new CourseScene(new StandardScene(camera, lights, accel), triangles, skipped, bounds, t1 - t0, t2 - t1);
+    }
+
+    /**
+     * The model's triangles as OBJReader reads them (a StandardObj per triangle, in file order), each
+     * seen from both sides, added to accel.
+     */
+    private static void addTwoSided(final ModelSource model, final Accelerator accel, final Shader shader,
+            final Vec3 translate) throws FileNotFoundException {
+        final SimpleAccelerator read = new SimpleAccelerator();
+        model.addTriangles(read, shader, MODEL_SCALE, translate);
+        for (final Obj o : read.getObjects())
+            accel.add(new StandardObj(new TwoSided((FlatPrimitive) ((StandardObj) o).getPrimitive()), shader));
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {

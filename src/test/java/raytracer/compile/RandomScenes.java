@@ -20,6 +20,7 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.geom.BBox;
+import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeomFactory;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
@@ -28,6 +29,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
+import raytracer.mesh.TwoSided;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
@@ -35,7 +37,7 @@ import raytracer.shade.SingleColor;
  * Seeded random course scenes for comparing the engines: spheres, triangles, planes, meshes and
  * objects of a user's own class, in lists and BVHs in random orders, shaded by nested colours,
  * checkerboards and Phong materials and by shaders of a user's own, under one to three lights.
- * Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
+ * Triangles and meshes are one- or two-sided. Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
  * edge in the plane x = 0 that the camera's centre column of samples runs along.
  */
 final class RandomScenes {
@@ -111,9 +113,11 @@ final class RandomScenes {
                     break;
                 }
                 case 2:
-                case 3:
-                    objects.add(new StandardObj(GeomFactory.createTriangle(point(r, 4), point(r, 4), point(r, 4)), shader));
+                case 3: {
+                    final FlatPrimitive t = (FlatPrimitive) GeomFactory.createTriangle(point(r, 4), point(r, 4), point(r, 4));
+                    objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(t) : t, shader));
                     break;
+                }
                 case 4: // a triangle lying in the floor
                     objects.add(new StandardObj(GeomFactory.createTriangle(floor(r), floor(r), floor(r)), shader));
                     break;
@@ -131,8 +135,9 @@ final class RandomScenes {
                 case 7: {
                     final Point c = point(r, 3);
                     final float size = (float) r.nextDouble(0.5, 2);
-                    objects.add(new StandardObj(new MeshPrimitive(SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
-                            .transformed(size, c.x(), c.y(), c.z())), shader));
+                    final MeshPrimitive mesh = new MeshPrimitive(SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
+                            .transformed(size, c.x(), c.y(), c.z()));
+                    objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(mesh) : mesh, shader));
                     break;
                 }
                 default:

@@ -31,6 +31,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.TwoSided;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
@@ -225,14 +226,15 @@ public final class SceneFile {
             }
             default:
                 return mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
-                        "model"));
+                        "model", "two-sided"));
         }
     }
 
     private Primitive mesh(final Section m) {
         final float scale = m.number("scale", 1);
         final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
-        final boolean model = m.has("model") && Boolean.parseBoolean(m.string("model"));
+        final boolean model = m.flag("model", false);
+        final boolean twoSided = m.flag("two-sided", true);
         final TriangleMesh mesh;
         if (m.has("file") || (model && modelOverride != null)) {
             final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
@@ -265,7 +267,7 @@ public final class SceneFile {
         }
         m.done();
         triangles += mesh.triangleCount();
-        return new MeshPrimitive(mesh);
+        return twoSided ? new TwoSided(new MeshPrimitive(mesh)) : new MeshPrimitive(mesh);
     }
 
     /** A material: the name of one under materials, or a definition in place. */

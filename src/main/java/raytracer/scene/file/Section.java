@@ -93,6 +93,16 @@ final class Section {
         return v.text;
     }
 
+    /** A yes-or-no key: true or false, as YAML writes them; anything else is an error naming the key. */
+    boolean flag(final String key, final boolean otherwise) {
+        if (!has(key))
+            return otherwise;
+        final YamlNode v = get(key);
+        if (v.kind != YamlNode.Kind.SCALAR || !(v.text.equals("true") || v.text.equals("false")))
+            throw error(v, key, "should be true or false, found " + v.describe(), null);
+        return v.text.equals("true");
+    }
+
     float number(final YamlNode v, final String key) {
         if (v.kind != YamlNode.Kind.SCALAR || !v.number)
             throw error(v, key, "should be a number, found " + v.describe(), null);
