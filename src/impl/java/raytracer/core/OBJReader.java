@@ -8,16 +8,14 @@ import java.io.InputStream;
 import java.io.UncheckedIOException;
 
 import raytracer.core.def.Accelerator;
-import raytracer.core.def.StandardObj;
-import raytracer.geom.GeomFactory;
-import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.mesh.CourseTriangles;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.ObjSyntaxException;
 import raytracer.mesh.TriangleMesh;
 
 /**
- * Reads the triangles of an OBJ file into an accelerator, each as a {@link StandardObj} with the
+ * Reads the triangles of an OBJ file into an accelerator, each as a {@link raytracer.core.def.StandardObj} with the
  * given shader. Vertex v is placed at v·scale + translate. The file is read completely first: if it
  * is broken, an {@link ObjSyntaxException} names the file (or "stream") and line, and nothing is
  * added to the accelerator.
@@ -66,13 +64,6 @@ public class OBJReader {
     }
 
     private static void addAll(final TriangleMesh mesh, final Accelerator accelerator, final Shader shader) {
-        final Point[] points = new Point[mesh.vertexCount()];
-        for (int v = 0; v < points.length; v++)
-            points[v] = new Point(mesh.coordinate(v, 0), mesh.coordinate(v, 1), mesh.coordinate(v, 2));
-        for (int t = 0; t < mesh.triangleCount(); t++)
-            accelerator.add(new StandardObj(
-                    GeomFactory.createTriangle(points[mesh.corner(t, 0)], points[mesh.corner(t, 1)],
-                            points[mesh.corner(t, 2)]),
-                    shader));
+        CourseTriangles.add(mesh, accelerator, shader, triangle -> triangle);
     }
 }

@@ -8,12 +8,16 @@ import java.util.Arrays;
 
 /**
  * Reads the geometry of a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and
- * {@code f} faces; everything else ({@code vt vn o g s usemtl mtllib l p}, unknown statements,
- * comments) is ignored. Face corners may be written {@code v}, {@code v/vt}, {@code v//vn} or
- * {@code v/vt/vn}; only the vertex index is used, 1-based or negative (relative to the vertices so
- * far). Polygons with more than three corners are split into a fan; faces of zero area are skipped
- * and counted. Lines may end in CRLF, fields may be separated by any blanks, a comment may follow a
- * statement, and a backslash at the end of a line (not a comment line) continues it on the next.
+ * {@code f} faces; {@code vt} and {@code vn} lines are checked (their count of numbers, and that
+ * the numbers are finite) but not kept; everything else ({@code o g s usemtl mtllib l p}, unknown
+ * statements, comments) is ignored. Face corners may be written {@code v}, {@code v/vt},
+ * {@code v//vn} or {@code v/vt/vn}; only the vertex index is used, 1-based or negative (relative to
+ * the vertices so far). Polygons with more than three corners are split into a fan; faces of zero
+ * area are skipped and counted. A UTF-8 byte-order mark is skipped; lines may end in LF, CRLF or a
+ * lone CR; fields may be separated by any blanks, a comment may follow a statement, and a
+ * backslash at the end of a line (not a comment line) continues it on the next. Numbers are
+ * decimal ({@code -1.5}, {@code 2e-3}); anything else in a number ({@code 1.#QNAN}, {@code 2.5f})
+ * is an error, never a number cut short.
  *
  * <p>The whole input is read before anything is returned, so a broken file yields an
  * {@link ObjSyntaxException} (naming the input, the line and its text) and no partial mesh. The
@@ -63,11 +67,23 @@ public final class ObjParser {
      */
     public static TriangleMesh parse(final InputStream in, final String source, final float scale, final float tx,
             final float ty, final float tz) {
-        return read(in, source, scale, tx, ty, tz).mesh();
+        return parsed(in, source, scale, tx, ty, tz).mesh();
     }
 
-    /** As {@link #parse}, also reporting the faces skipped for having no area. */
+    /**
+     * A model to render: as {@link #parse}, also reporting the faces skipped for having no area, and
+     * rejecting an input without a face to render ("has no faces").
+     */
     public static Result read(final InputStream in, final String source, final float scale, final float tx,
+            final float ty, final float tz) {
+        final Result r = parsed(in, source, scale, tx, ty, tz);
+        if (r.mesh().triangleCount() == 0)
+            throw new ObjSyntaxException(source, r.degenerateFaces() == 0 ? "has no faces"
+                    : "has no faces with an area (" + r.degenerateFaces() + " without)");
+        return r;
+    }
+
+    private static Result parsed(final InputStream in, final String source, final float scale, final float tx,
             final float ty, final float tz) {
         final byte[] bytes;
         try {
@@ -75,14 +91,26 @@ public final class ObjParser {
         } catch (final IOException e) {
             throw new UncheckedIOException(source + ": cannot be read: " + e.getMessage(), e);
         }
+        endLonelyCarriageReturns(bytes);
         final ObjParser p = new ObjParser(source, bytes, scale, tx, ty, tz);
         p.parseAll();
         return new Result(new TriangleMesh(Arrays.copyOf(p.vertices, p.vertexValues),
                 Arrays.copyOf(p.triangles, p.triangleValues)), p.degenerate);
     }
 
+    /** A CR not followed by LF ends a line (old Mac files): it becomes LF, in place. */
+    private static void endLonelyCarriageReturns(final byte[] in) {
+        for (int i = 0; i < in.length; i++)
+            if (in[i] == '\r' && (i + 1 == in.length || in[i + 1] != '\n'))
+                in[i] = '\n';
+    }
+
+    private static final byte[] BYTE_ORDER_MARK = { (byte) 0xEF, (byte) 0xBB, (byte) 0xBF };
+
     private void parseAll() {
         line = 1;
+        if (in.length >= 3 && in[0] == BYTE_ORDER_MARK[0] && in[1] == BYTE_ORDER_MARK[1] && in[2] == BYTE_ORDER_MARK[2])
+            pos = 3;
         while (pos < in.length) {
             statementLine = line;
             statementStart = pos;
@@ -94,12 +122,18 @@ public final class ObjParser {
             final byte first = in[pos];
             if (first == '#') {
                 skipRestOfLine();
-            } else if (first == 'v' && isBlank(pos + 1)) {
+            } else if (first == 'v' && endsField(pos + 1)) {
                 pos++;
                 vertex();
-            } else if (first == 'f' && isBlank(pos + 1)) {
+            } else if (first == 'f' && endsField(pos + 1)) {
                 pos++;
                 face();
+            } else if (first == 'v' && pos + 1 < in.length && (in[pos + 1] == 't' || in[pos + 1] == 'n')
+                    && endsField(pos + 2)) {
+                final boolean normal = in[pos + 1] == 'n';
+                pos += 2;
+                numbers(normal ? 3 : 1, 3, normal ? "a vertex normal needs 3 numbers"
+                        : "a texture coordinate needs 1 to 3 numbers");
             } else {
                 skipStatement();
             }
@@ -118,6 +152,21 @@ public final class ObjParser {
         vertices[vertexValues++] = x;
         vertices[vertexValues++] = y;
         vertices[vertexValues++] = z;
+    }
+
+    /** A statement of min to max finite numbers, checked and dropped; problem says what is wrong otherwise. */
+    private void numbers(final int min, final int max, final String problem) {
+        int count = 0;
+        while (true) {
+            skipBlanks();
+            if (atEnd())
+                break;
+            if (++count > max)
+                throw error(problem + ", found more");
+            number();
+        }
+        if (count < min)
+            throw error(problem + ", found " + count);
     }
 
     private void face() {
@@ -190,17 +239,50 @@ public final class ObjParser {
         final int start = pos;
         while (!endsField(pos))
             pos++;
+        // A '#' right after the number is no comment but part of it, as in 1.#QNAN or 1.#INF.
+        if (pos < in.length && in[pos] == '#') {
+            while (pos < in.length && !isBlank(pos) && in[pos] != '\n')
+                pos++;
+            throw error("\"" + text(start, pos) + "\" is not a number");
+        }
         final float fast = fastFloat(start, pos);
         if (fast == fast)
             return checkFinite(fast, start);
         final String token = text(start, pos);
-        final float value;
-        try {
-            value = Float.parseFloat(token);
-        } catch (final NumberFormatException e) {
+        if (!decimal(start, pos))
             throw error("\"" + token + "\" is not a number");
+        return checkFinite(Float.parseFloat(token), start);
+    }
+
+    /**
+     * Whether in[start, end) is a decimal number: sign, digits with at most one point (at least one
+     * digit), then perhaps an exponent. Float.parseFloat also takes forms no OBJ exporter means
+     * (2.5f, 0x1p3, NaN, Infinity); they are not numbers here.
+     */
+    private boolean decimal(final int start, final int end) {
+        int i = start;
+        if (i < end && (in[i] == '-' || in[i] == '+'))
+            i++;
+        int digits = 0;
+        boolean point = false;
+        for (; i < end && (in[i] >= '0' && in[i] <= '9' || in[i] == '.' && !point); i++)
+            if (in[i] == '.')
+                point = true;
+            else
+                digits++;
+        if (digits == 0)
+            return false;
+        if (i < end && (in[i] == 'e' || in[i] == 'E')) {
+            i++;
+            if (i < end && (in[i] == '-' || in[i] == '+'))
+                i++;
+            final int first = i;
+            while (i < end && in[i] >= '0' && in[i] <= '9')
+                i++;
+            if (i == first)
+                return false;
         }
-        return checkFinite(value, start);
+        return i == end;
     }
 
     private float checkFinite(final float value, final int start) {

@@ -14,12 +14,19 @@ public final class ObjSyntaxException extends IllegalArgumentException {
         this.line = line;
     }
 
+    /** A problem of the whole input, not of one line ({@link #line()} is 0). */
+    public ObjSyntaxException(final String source, final String problem) {
+        super(source + ": " + problem);
+        this.source = source;
+        this.line = 0;
+    }
+
     /** The file name, or "stream". */
     public String source() {
         return source;
     }
 
-    /** The 1-based line number. */
+    /** The 1-based line number; 0 for a problem of the whole input. */
     public int line() {
         return line;
     }

@@ -16,11 +16,11 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.geom.BBox;
-import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.mesh.CourseTriangles;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
@@ -61,7 +61,7 @@ public final class CourseScene {
 
     /** How the model is held. */
     public enum ModelForm {
-        /** The course's way: a {@code StandardObj} per triangle, read by OBJReader into a course BVH. */
+        /** The course's way: a {@code StandardObj} per triangle, as OBJReader makes them, in a course BVH. */
         COURSE_BVH,
         /** A {@code StandardObj} per triangle, straight in the scene's SimpleAccelerator: no tree at all. */
         COURSE_LIST,
@@ -119,7 +119,9 @@ public final class CourseScene {
             }
             case COURSE_LIST: {
                 final SimpleAccelerator list = new SimpleAccelerator();
-                addTwoSided(model, list, green, translate);
+                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
+                skipped = read.degenerateFaces();
+                CourseTriangles.add(read.mesh(), list, green, TwoSided::new);
                 t1 = t2 = System.nanoTime();
                 triangles = list.getObjects().size();
                 bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
@@ -128,7 +130,9 @@ public final class CourseScene {
             }
             default: {
                 final BVH bvh = new BVH();
-                addTwoSided(model, bvh, green, translate);
+                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
+                skipped = read.degenerateFaces();
+                CourseTriangles.add(read.mesh(), bvh, green, TwoSided::new);
                 t1 = System.nanoTime();
                 triangles = bvh.getObjects().size();
                 bvh.buildBVH();
@@ -142,18 +146,6 @@ public final class CourseScene {
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
         return new CourseScene(new StandardScene(camera, lights, accel), triangles, skipped, bounds, t1 - t0, t2 - t1);
-    }
-
-    /**
-     * The model's triangles as OBJReader reads them (a StandardObj per triangle, in file order), each
-     * seen from both sides, added to accel.
-     */
-    private static void addTwoSided(final ModelSource model, final Accelerator accel, final Shader shader,
-            final Vec3 translate) throws FileNotFoundException {
-        final SimpleAccelerator read = new SimpleAccelerator();
-        model.addTriangles(read, shader, MODEL_SCALE, translate);
-        for (final Obj o : read.getObjects())
-            accel.add(new StandardObj(new TwoSided((FlatPrimitive) ((StandardObj) o).getPrimitive()), shader));
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {

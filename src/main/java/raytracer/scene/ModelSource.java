@@ -7,12 +7,6 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 
-import raytracer.core.OBJReader;
-import raytracer.core.Shader;
-import raytracer.core.def.Accelerator;
-import raytracer.core.def.StandardObj;
-import raytracer.geom.GeomFactory;
-import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
@@ -28,10 +22,6 @@ public abstract class ModelSource {
 
     /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
     abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
-
-    /** Adds the model's triangles to the accelerator as the course does: a StandardObj per triangle. */
-    abstract void addTriangles(Accelerator accel, Shader shader, float scale, Vec3 translate)
-            throws FileNotFoundException;
 
     public static ModelSource file(final String path) {
         return new Obj(path) {
@@ -68,20 +58,10 @@ public abstract class ModelSource {
                 return new ObjParser.Result(mesh.transformed(scale, translate.x(), translate.y(), translate.z()), 0);
             }
 
-            @Override
-            void addTriangles(final Accelerator accel, final Shader shader, final float scale, final Vec3 translate) {
-                final TriangleMesh m = mesh(scale, translate).mesh();
-                final Point[] p = new Point[m.vertexCount()];
-                for (int v = 0; v < p.length; v++)
-                    p[v] = new Point(m.coordinate(v, 0), m.coordinate(v, 1), m.coordinate(v, 2));
-                for (int t = 0; t < m.triangleCount(); t++)
-                    accel.add(new StandardObj(
-                            GeomFactory.createTriangle(p[m.corner(t, 0)], p[m.corner(t, 1)], p[m.corner(t, 2)]), shader));
-            }
         };
     }
 
-    /** An OBJ input, read with the course's OBJReader or the flat parser; both report errors alike. */
+    /** An OBJ input, read by the flat parser, its errors naming the input. */
     private abstract static class Obj extends ModelSource {
         private final String name;
 
@@ -107,16 +87,5 @@ public abstract class ModelSource {
             }
         }
 
-        @Override
-        void addTriangles(final Accelerator accel, final Shader shader, final float scale, final Vec3 translate)
-                throws FileNotFoundException {
-            try (InputStream in = open()) {
-                OBJReader.read(in, accel, shader, scale, translate);
-            } catch (final FileNotFoundException e) {
-                throw e;
-            } catch (final IOException e) {
-                throw new UncheckedIOException(name + ": cannot be read: " + e.getMessage(), e);
-            }
-        }
     }
 }

@@ -19,6 +19,26 @@ class ObjParserTest {
         return ObjParser.read(new ByteArrayInputStream(bytes), "test.obj", 1, 0, 0, 0);
     }
 
+    /** Vertices alone: parsed as OBJReader parses, where a file without faces is no error. */
+    private static TriangleMesh parse(final String text) {
+        return ObjParser.parse(new ByteArrayInputStream(text.getBytes(StandardCharsets.UTF_8)), "test.obj", 1, 0, 0, 0);
+    }
+
+    @Test
+    void read_noFaces_isAnError() {
+        final ObjSyntaxException e = assertThrows(ObjSyntaxException.class, () -> read("v 0 0 0\n"));
+
+        assertEquals("test.obj: has no faces", e.getMessage());
+    }
+
+    @Test
+    void read_onlyFacesWithoutArea_isAnError() {
+        final ObjSyntaxException e = assertThrows(ObjSyntaxException.class,
+                () -> read("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"));
+
+        assertEquals("test.obj: has no faces with an area (1 without)", e.getMessage());
+    }
+
     @Test
     void read_tabsRepeatedSpacesAndCrlf_areBlanks() {
         final TriangleMesh m = read("v\t0  0\t 0\r\nv 1 0 0\r\nv   0 1 0 \r\nf\t1   2\t3\r\n").mesh();
@@ -39,7 +59,7 @@ class ObjParserTest {
 
     @Test
     void read_backslashInComment_doesNotContinue() {
-        final TriangleMesh m = read("# a comment \\\nv 0 0 0\n").mesh();
+        final TriangleMesh m = parse("# a comment \\\nv 0 0 0\n");
 
         assertEquals(1, m.vertexCount());
     }
@@ -74,11 +94,58 @@ class ObjParserTest {
         for (final String n : numbers)
             obj.append("v ").append(n).append(" 0 0\n");
 
-        final TriangleMesh m = read(obj.toString()).mesh();
+        final TriangleMesh m = parse(obj.toString());
 
         // The parser places v at v·scale + translate, here v·1 + 0 (which turns −0 into +0).
         for (int i = 0; i < numbers.length; i++)
             assertEquals(Float.floatToIntBits(Float.parseFloat(numbers[i]) * 1f + 0f),
                     Float.floatToIntBits(m.coordinate(i, 0)), numbers[i]);
+    }
+
+    @Test
+    void read_byteOrderMark_isSkipped() {
+        final byte[] text = "v 5 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n".getBytes(StandardCharsets.UTF_8);
+        final byte[] withMark = new byte[text.length + 3];
+        withMark[0] = (byte) 0xEF;
+        withMark[1] = (byte) 0xBB;
+        withMark[2] = (byte) 0xBF;
+        System.arraycopy(text, 0, withMark, 3, text.length);
+
+        final TriangleMesh m = read(withMark).mesh();
+
+        assertEquals(3, m.vertexCount());
+        assertEquals(5, m.coordinate(0, 0));
+    }
+
+    @Test
+    void read_carriageReturnsAlone_endLines() {
+        final TriangleMesh m = read("# old Mac\rv 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r").mesh();
+
+        assertEquals(3, m.vertexCount());
+        assertEquals(1, m.triangleCount());
+    }
+
+    @Test
+    void read_carriageReturnAlone_countsAsALineInMessages() {
+        final ObjSyntaxException e = assertThrows(ObjSyntaxException.class, () -> read("v 0 0 0\rv 1 0 x\r"));
+
+        assertEquals(2, e.line());
+    }
+
+    @Test
+    void read_numberFollowedByJunk_isAnErrorNotAShorterNumber() {
+        for (final String junk : new String[] { "1.#QNAN", "1.#INF", "2.5abc", "2.5f", "0x1p3", "1e", "--1", "." }) {
+            final ObjSyntaxException e = assertThrows(ObjSyntaxException.class,
+                    () -> read("v 0 0 " + junk + "\n"), junk);
+
+            assertTrue(e.getMessage().contains("\"" + junk + "\" is not a number"), e.getMessage());
+        }
+    }
+
+    @Test
+    void read_textureCoordinatesAndNormals_areCheckedLikeVertices() {
+        assertEquals(1, parse("vt 0.5\nvt 0 1\nvt 0 1 0\nvn 0 0 1\nv 0 0 0\n").vertexCount());
+        for (final String bad : new String[] { "vt", "vt 0 0 0 0", "vn 0 0", "vn 0 0 1 1", "vn 0 1e999 0", "vt nan" })
+            assertThrows(ObjSyntaxException.class, () -> read(bad + "\n"), bad);
     }
 }

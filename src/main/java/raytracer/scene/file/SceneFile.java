@@ -240,8 +240,10 @@ public final class SceneFile {
             final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
             // The override replaces whatever the scene names as its model.
             m.skip("file", "generate", "levels", "rings", "segments");
+            if (Files.isDirectory(file))
+                throw m.error("file", "the model file " + file + " is a directory, not a file");
             try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
-                mesh = ObjParser.parse(in, file.toString(), scale, translate.x(), translate.y(), translate.z());
+                mesh = ObjParser.read(in, file.toString(), scale, translate.x(), translate.y(), translate.z()).mesh();
             } catch (final NoSuchFileException e) {
                 throw m.error("file", "the model file " + file + " does not exist");
             } catch (final IOException e) {
