@@ -177,7 +177,7 @@ public final class RenderCommand implements Callable<Integer> {
     private Job load(final boolean courseEngine) throws UsageException {
         final long t0 = System.nanoTime();
         if (sceneFile != null) {
-            final SceneFile.Loaded s = SceneFile.load(sceneFile, model);
+            final SceneFile.Loaded s = SceneFile.load(sceneFile, model, width, height);
             final int w = width != null ? width : s.width(), h = height != null ? height : s.height();
             return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)", w,
                     h, superSample != null ? superSample : s.superSample(), System.nanoTime() - t0, 0, 0);

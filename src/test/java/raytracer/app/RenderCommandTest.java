@@ -152,4 +152,16 @@ class RenderCommandTest {
         assertTrue(info.contains("8193 triangles, 2 spheres, 1 planes"), info);
         assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
     }
+
+    @Test
+    void run_courseSceneFileAtAnotherAspect_equalsTheBuiltInSceneAtThatSize() throws Exception {
+        final Path file = dir.resolve("file.png"), builtIn = dir.resolve("built-in.png");
+
+        assertEquals(RenderCommand.OK, run("scenes/course.yaml", "--width", "64", "--height", "96", "-o", file.toString(),
+                "--quiet"), errors());
+        assertEquals(RenderCommand.OK, run("--width", "64", "--height", "96", "-o", builtIn.toString(), "--quiet"),
+                errors());
+
+        assertArrayEquals(Png.read(builtIn, new int[2]), Png.read(file, new int[2]));
+    }
 }

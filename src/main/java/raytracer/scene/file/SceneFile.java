@@ -60,10 +60,15 @@ public final class SceneFile {
     private final Set<String> resolving = new HashSet<>();
     private int objects, triangles;
 
-    private SceneFile(final Path file, final Path modelOverride) {
+    private final Integer widthOverride, heightOverride;
+
+    private SceneFile(final Path file, final Path modelOverride, final Integer widthOverride,
+            final Integer heightOverride) {
         this.name = file.toString();
         this.dir = file.toAbsolutePath().getParent();
         this.modelOverride = modelOverride;
+        this.widthOverride = widthOverride;
+        this.heightOverride = heightOverride;
     }
 
     /**
@@ -71,6 +76,16 @@ public final class SceneFile {
      * {@code model: true}.
      */
     public static Loaded load(final Path file, final Path modelOverride) {
+        return load(file, modelOverride, null, null);
+    }
+
+    /**
+     * Loads the scene file for an image of the given size where it is not null (instead of the
+     * file's): the camera then follows the new aspect ratio, keeping its vertical field of view
+     * ({@code fov}) or, for the course's {@code distance}/{@code width}/{@code height} cameras, its
+     * width, as the built-in course scene does.
+     */
+    public static Loaded load(final Path file, final Path modelOverride, final Integer width, final Integer height) {
         final YamlNode root;
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
             root = YamlNode.read(in, file.toString());
@@ -79,19 +94,21 @@ public final class SceneFile {
         } catch (final IOException e) {
             throw new SceneFileException(file.toString(), 1, "", "cannot be read: " + e.getMessage(), e);
         }
-        return new SceneFile(file, modelOverride).build(root);
+        return new SceneFile(file, modelOverride, width, height).build(root);
     }
 
     private Loaded build(final YamlNode rootNode) {
         final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
                 "accelerator");
         final Section image = root.section("image", "width", "height", "supersample", "background");
-        final int width = positive(image, "width", 640), height = positive(image, "height", 480);
+        final int fileWidth = positive(image, "width", 640), fileHeight = positive(image, "height", 480);
+        final int width = widthOverride != null ? widthOverride : fileWidth;
+        final int height = heightOverride != null ? heightOverride : fileHeight;
         final int superSample = positive(image, "supersample", 2);
         final Color background = image.has("background") ? image.color("background") : Color.BLACK;
         image.done();
         final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
-                "fov"), width, height);
+                "fov"), width, height, width * fileHeight != height * fileWidth);
         final List<LightSource> lights = new ArrayList<>();
         if (root.has("lights"))
             for (final YamlNode l : root.list("lights")) {
@@ -129,7 +146,8 @@ public final class SceneFile {
         return v;
     }
 
-    private Camera camera(final Section c, final int width, final int height) {
+    /** The camera for an image of width × height; reshaped: of another aspect ratio than the file's. */
+    private Camera camera(final Section c, final int width, final int height, final boolean reshaped) {
         final Point position = c.point("position"), lookAt = c.point("lookAt");
         final Vec3 up = c.has("up") ? c.vector("up") : Vec3.Y;
         if (c.has("fov")) {
@@ -142,7 +160,8 @@ public final class SceneFile {
         }
         final float distance = c.number("distance"), w = c.number("width"), h = c.number("height");
         c.done();
-        return new PerspectiveCamera(position, lookAt, up, distance, w, h);
+        // As the built-in course scene's camera: the width kept, the height following the image.
+        return new PerspectiveCamera(position, lookAt, up, distance, w, reshaped ? w * height / width : h);
     }
 
     private Accelerator accelerator(final Section s, final String key) {
