@@ -21,6 +21,7 @@ import picocli.CommandLine.Parameters;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
 import raytracer.compile.CompiledScene;
+import raytracer.image.AtomicFile;
 import raytracer.image.Pfm;
 import raytracer.image.Png;
 import raytracer.math.Vec3;
@@ -47,10 +48,13 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--model", paramLabel = "FILE",
             description = "OBJ model in the bunny's place (in a scene file: the mesh marked model: true)")
     Path model;
-    @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write (default: render.png)")
+    @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write, .png or .pfm, or - for standard output (default: render.png)")
     Path output = Path.of("render.png");
-    @Option(names = "--format", paramLabel = "F", description = "png (8-bit, default) or pfm (linear float)")
+    @Option(names = "--format", paramLabel = "F",
+            description = "png (8-bit) or pfm (linear float); default: what the output's name says")
     String format;
+    /** The format that is written, decided by {@link #check}. */
+    private String imageFormat;
     @Option(names = "--width", paramLabel = "N", description = "image width (default: 640, or the scene's)")
     Integer width;
     @Option(names = "--height", paramLabel = "N", description = "image height (default: 480, or the scene's)")
@@ -98,13 +102,22 @@ public final class RenderCommand implements Callable<Integer> {
         final Renderer renderer = adaptive ? plain.adaptive(ADAPTIVE_THRESHOLD) : plain;
         final ProgressBar bar = ProgressBar.forTerminal(!quiet, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
+        final boolean toStdout = isStdout();
         try {
-            if ("pfm".equals(format))
-                Pfm.writeAtomically(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,
-                        job.height, output);
-            else
-                Png.writeAtomically(TileRenderer.render(renderer, job.width, job.height, threadCount, bar), job.width,
-                        job.height, output);
+            if ("pfm".equals(imageFormat)) {
+                final float[] rgb = TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar);
+                if (toStdout)
+                    Pfm.write(rgb, job.width, job.height, out);
+                else
+                    Pfm.writeAtomically(rgb, job.width, job.height, output);
+            } else {
+                final int[] rgb = TileRenderer.render(renderer, job.width, job.height, threadCount, bar);
+                if (toStdout)
+                    Png.write(rgb, job.width, job.height, out);
+                else
+                    Png.writeAtomically(rgb, job.width, job.height, output);
+            }
+            out.flush();
         } catch (final RenderException e) {
             bar.finish();
             err.println("raytracer: " + e.getMessage());
@@ -116,17 +129,20 @@ public final class RenderCommand implements Callable<Integer> {
         }
         bar.finish();
         final long compileNanos = t1 - t0, renderNanos = System.nanoTime() - t1;
-        out.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d threads, %s engine%n", output, job.what,
+        // With the picture on standard output, the report goes to standard error.
+        final PrintStream report = toStdout ? err : out;
+        report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d threads, %s engine%n",
+                toStdout ? "standard output" : output, job.what,
                 job.width, job.height, job.superSample, adaptive ? " (adaptive)" : "", threadCount,
                 courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
-            out.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
+            report.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
                     job.skippedFaces == 1 ? "" : "s", job.skippedFaces == 1 ? "has" : "have");
         final long rays = renderer.primaryRays() + renderer.shadowRays();
-        out.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
+        report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));
-        if (window && !"pfm".equals(format))
+        if (window && !toStdout && !"pfm".equals(imageFormat))
             show(output);
         return OK;
     }
@@ -139,8 +155,7 @@ public final class RenderCommand implements Callable<Integer> {
         range("--threads", threads, 1024);
         if (!engine.equals("compiled") && !engine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
-        if (format != null && !format.equals("png") && !format.equals("pfm"))
-            throw new UsageException("option '--format' takes 'png' or 'pfm', got '" + format + "'");
+        imageFormat = format(format == null ? null : format.toLowerCase(Locale.ROOT));
         final long w = width == null ? 640 : width, h = height == null ? 480 : height,
                 s = superSample == null ? 2 : superSample;
         if (w * h * s * s > MAX_SAMPLES)
@@ -148,14 +163,64 @@ public final class RenderCommand implements Callable<Integer> {
                     + " samples, more than the limit of " + MAX_SAMPLES);
         readable(sceneFile, "scene");
         readable(model, "model");
-        final Path dir = output.toAbsolutePath().getParent();
+        if (!isStdout())
+            writable();
+        return engine.equals("course");
+    }
+
+    private boolean isStdout() {
+        return output.toString().equals("-");
+    }
+
+    /** Whether the output is something other than a file, such as a FIFO or a device: its name says no format. */
+    private boolean isDevice() {
+        try {
+            final Path target = AtomicFile.followLinks(output.toAbsolutePath());
+            return Files.exists(target) && !Files.isRegularFile(target) && !Files.isDirectory(target);
+        } catch (final IOException e) {
+            return false;
+        }
+    }
+
+    /**
+     * The format to write: the one --format names (asked, lower case), which the output's name must
+     * not contradict, or the one the name's extension says; standard output takes PNG by default.
+     */
+    private String format(final String asked) throws UsageException {
+        if (asked != null && !asked.equals("png") && !asked.equals("pfm"))
+            throw new UsageException("option '--format' takes 'png' or 'pfm', got '" + format + "'");
+        if (isStdout() || isDevice())
+            return asked != null ? asked : "png";
+        final String name = output.getFileName().toString().toLowerCase(Locale.ROOT);
+        final String named = name.endsWith(".png") ? "png" : name.endsWith(".pfm") ? "pfm" : null;
+        if (named == null && asked == null)
+            throw new UsageException("cannot tell which format to write to '" + output
+                    + "': name it .png or .pfm, or give --format png or pfm");
+        if (named != null && asked != null && !named.equals(asked))
+            throw new UsageException("option '--format " + asked + "' contradicts the output name '" + output + "'");
+        return asked != null ? asked : named;
+    }
+
+    /** Whether the output can be written: through links to their target; a FIFO or device as it is. */
+    private void writable() throws UsageException {
+        final Path target;
+        try {
+            target = AtomicFile.followLinks(output.toAbsolutePath());
+        } catch (final IOException e) {
+            throw new UsageException("cannot write '" + output + "': " + e.getMessage());
+        }
+        if (Files.isDirectory(target))
+            throw new UsageException("cannot write '" + output + "': it is a directory");
+        if (Files.exists(target) && !Files.isRegularFile(target)) {
+            if (!Files.isWritable(target))
+                throw new UsageException("cannot write '" + output + "': permission denied");
+            return;
+        }
+        final Path dir = target.getParent();
         if (!Files.isDirectory(dir))
             throw new UsageException("cannot write '" + output + "': the directory " + dir + " does not exist");
-        if (Files.isDirectory(output))
-            throw new UsageException("cannot write '" + output + "': it is a directory");
         if (!Files.isWritable(dir))
             throw new UsageException("cannot write '" + output + "': the directory " + dir + " is not writable");
-        return engine.equals("course");
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {

@@ -102,8 +102,8 @@ final class GroundTruth {
                 raster.setPixel(x, y, pixel);
             }
         Files.createDirectories(file.toAbsolutePath().getParent());
-        AtomicFile.write(file, temp -> {
-            if (!ImageIO.write(new BufferedImage(model, raster, false, null), "png", temp.toFile()))
+        AtomicFile.write(file, out -> {
+            if (!ImageIO.write(new BufferedImage(model, raster, false, null), "png", out))
                 throw new IOException("no 16-bit PNG writer is available");
         });
     }

@@ -1,52 +1,90 @@
 package raytracer.image;
 
+import java.io.BufferedOutputStream;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
-import java.nio.file.attribute.PosixFilePermissions;
+import java.util.concurrent.ThreadLocalRandom;
 
 /**
  * Writes a file so that it is either its old self or complete: into a temporary file beside it,
  * moved into place at the end. An interrupted program (Ctrl-C, a kill) removes the temporary file on
- * its way out; a failed write leaves the target untouched.
+ * its way out; a failed write leaves the target untouched. A symbolic link is followed and its
+ * target written (the link stays); something that is not a regular file (a FIFO, a device) is
+ * written into directly, never replaced. A new file gets the permissions the user's umask gives;
+ * a replaced one keeps its own.
  */
 public final class AtomicFile {
 
-    /** Writes the content into the given (temporary) file. */
+    /** Writes the content to the stream. */
     public interface Content {
-        void writeTo(Path file) throws IOException;
+        void writeTo(OutputStream out) throws IOException;
     }
+
+    /** Symbolic links followed at most, as the system's own limit on loops. */
+    private static final int MAX_LINKS = 40;
 
     private AtomicFile() {
     }
 
     public static void write(final Path target, final Content content) throws IOException {
-        final Path absolute = target.toAbsolutePath();
-        final Path temp;
-        try {
-            temp = Files.createTempFile(absolute.getParent(), "." + absolute.getFileName(), ".tmp");
-        } catch (final IOException e) {
-            throw new IOException("cannot create a temporary file in " + absolute.getParent() + " ("
-                    + e.getClass().getSimpleName() + ")", e);
+        final Path file = followLinks(target.toAbsolutePath());
+        if (Files.exists(file) && !Files.isRegularFile(file)) {
+            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file, StandardOpenOption.WRITE),
+                    1 << 16)) {
+                content.writeTo(out);
+            }
+            return;
         }
+        final Path temp = createTemp(file);
         temp.toFile().deleteOnExit();
         try {
-            content.writeTo(temp);
-            // Temporary files are private to their owner; the result should be an ordinary file.
+            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(temp), 1 << 16)) {
+                content.writeTo(out);
+            }
             final PosixFileAttributeView posix = Files.getFileAttributeView(temp, PosixFileAttributeView.class);
-            if (posix != null)
-                posix.setPermissions(Files.exists(absolute) ? Files.getPosixFilePermissions(absolute)
-                        : PosixFilePermissions.fromString("rw-r--r--"));
+            if (posix != null && Files.exists(file))
+                posix.setPermissions(Files.getPosixFilePermissions(file));
             try {
-                Files.move(temp, absolute, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+                Files.move(temp, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             } catch (final AtomicMoveNotSupportedException e) {
-                Files.move(temp, absolute, StandardCopyOption.REPLACE_EXISTING);
+                Files.move(temp, file, StandardCopyOption.REPLACE_EXISTING);
             }
         } finally {
             Files.deleteIfExists(temp);
+        }
+    }
+
+    /** The file a chain of symbolic links ends at (which need not exist yet). */
+    public static Path followLinks(final Path path) throws IOException {
+        Path p = path;
+        for (int hops = 0; Files.isSymbolicLink(p); hops++) {
+            if (hops == MAX_LINKS)
+                throw new IOException("too many levels of symbolic links at " + path);
+            p = p.getParent().resolve(Files.readSymbolicLink(p)).normalize();
+        }
+        return p;
+    }
+
+    /** A new empty file beside target, created with the default (umask) permissions, unlike createTempFile's. */
+    private static Path createTemp(final Path target) throws IOException {
+        while (true) {
+            final Path temp = target.resolveSibling(
+                    "." + target.getFileName() + "." + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".tmp");
+            try {
+                return Files.createFile(temp);
+            } catch (final FileAlreadyExistsException e) {
+                // Another name, then.
+            } catch (final IOException e) {
+                throw new IOException("cannot create a temporary file in " + target.getParent() + " ("
+                        + e.getClass().getSimpleName() + ")", e);
+            }
         }
     }
 }

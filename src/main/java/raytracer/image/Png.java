@@ -1,13 +1,11 @@
 package raytracer.image;
 
 import java.awt.image.BufferedImage;
-import java.io.BufferedOutputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.zip.CRC32;
 import java.util.zip.Deflater;
@@ -24,11 +22,7 @@ public final class Png {
     /** Writes the image as PNG; the target is either its old self or the complete new image. */
     public static void writeAtomically(final int[] rgb, final int width, final int height, final Path target)
             throws IOException {
-        AtomicFile.write(target, file -> {
-            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16)) {
-                write(rgb, width, height, out);
-            }
-        });
+        AtomicFile.write(target, out -> write(rgb, width, height, out));
     }
 
     private static final byte[] SIGNATURE = { (byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };

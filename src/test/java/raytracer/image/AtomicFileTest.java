@@ -2,12 +2,16 @@ package raytracer.image;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
+import java.util.concurrent.CompletableFuture;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -17,14 +21,18 @@ class AtomicFileTest {
     @TempDir
     Path dir;
 
-    @Test
-    void write_newFile_isAnOrdinaryReadableFile() throws Exception {
-        final Path target = dir.resolve("new.txt");
+    private static AtomicFile.Content text(final String s) {
+        return out -> out.write(s.getBytes(StandardCharsets.UTF_8));
+    }
 
-        AtomicFile.write(target, f -> Files.writeString(f, "content"));
+    @Test
+    void write_newFile_hasThePermissionsTheUmaskGives() throws Exception {
+        final Path target = dir.resolve("new.txt"), plain = Files.createFile(dir.resolve("plain.txt"));
+
+        AtomicFile.write(target, text("content"));
 
         assertEquals("content", Files.readString(target));
-        assertEquals("rw-r--r--", PosixFilePermissions.toString(Files.getPosixFilePermissions(target)));
+        assertEquals(Files.getPosixFilePermissions(plain), Files.getPosixFilePermissions(target));
     }
 
     @Test
@@ -33,7 +41,7 @@ class AtomicFileTest {
         Files.writeString(target, "old");
         Files.setPosixFilePermissions(target, PosixFilePermissions.fromString("rw-rw----"));
 
-        AtomicFile.write(target, f -> Files.writeString(f, "new"));
+        AtomicFile.write(target, text("new"));
 
         assertEquals("new", Files.readString(target));
         assertEquals("rw-rw----", PosixFilePermissions.toString(Files.getPosixFilePermissions(target)));
@@ -44,8 +52,8 @@ class AtomicFileTest {
         final Path target = dir.resolve("kept.txt");
         Files.writeString(target, "kept");
 
-        assertThrows(IOException.class, () -> AtomicFile.write(target, f -> {
-            Files.writeString(f, "half");
+        assertThrows(IOException.class, () -> AtomicFile.write(target, out -> {
+            out.write("half".getBytes(StandardCharsets.UTF_8));
             throw new IOException("disk full");
         }));
 
@@ -53,5 +61,34 @@ class AtomicFileTest {
         try (var files = Files.list(dir)) {
             assertEquals(List.of(target), files.toList());
         }
+    }
+
+    @Test
+    void write_throughASymbolicLink_writesItsTargetAndKeepsTheLink() throws Exception {
+        final Path real = dir.resolve("real.txt"), link = Files.createSymbolicLink(dir.resolve("link.txt"), real.getFileName());
+
+        AtomicFile.write(link, text("through the link"));
+
+        assertTrue(Files.isSymbolicLink(link));
+        assertEquals("through the link", Files.readString(real));
+    }
+
+    @Test
+    void write_intoAFifo_writesIntoItAndKeepsIt() throws Exception {
+        final Path fifo = dir.resolve("fifo");
+        assumeTrue(new ProcessBuilder("mkfifo", fifo.toString()).start().waitFor() == 0,
+                () -> AtomicFileTest.class.getSimpleName() + ": mkfifo is not available, so FIFOs are not tried");
+        final CompletableFuture<String> read = CompletableFuture.supplyAsync(() -> {
+            try {
+                return Files.readString(fifo);
+            } catch (final IOException e) {
+                throw new IllegalStateException(e);
+            }
+        });
+
+        AtomicFile.write(fifo, text("into the pipe"));
+
+        assertEquals("into the pipe", read.get());
+        assertTrue(!Files.isRegularFile(fifo) && Files.exists(fifo), "still a FIFO");
     }
 }
