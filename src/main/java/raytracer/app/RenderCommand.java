@@ -26,6 +26,7 @@ import raytracer.image.Pfm;
 import raytracer.image.Png;
 import raytracer.math.Vec3;
 import raytracer.render.RenderException;
+import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
 import raytracer.scene.file.SceneFile;
@@ -39,9 +40,6 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** The spread of a pixel's corner samples (0–1 scale) below which --adaptive takes no more. */
     static final float ADAPTIVE_THRESHOLD = 2 / 255f;
-    /** Beyond this many samples an image takes longer than anyone waits. */
-    private static final long MAX_SAMPLES = 1L << 32;
-    private static final int MAX_SIDE = 1 << 15;
 
     @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (see the README)")
     Path sceneFile;
@@ -149,18 +147,19 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** Checks the options before any work; returns whether the course engine was asked for. */
     private boolean check() throws UsageException {
-        range("--width", width, MAX_SIDE);
-        range("--height", height, MAX_SIDE);
-        range("--supersample", superSample, 64);
+        range("--width", width, RenderLimits.MAX_SIDE);
+        range("--height", height, RenderLimits.MAX_SIDE);
+        range("--supersample", superSample, RenderLimits.MAX_SUPERSAMPLE);
         range("--threads", threads, 1024);
         if (!engine.equals("compiled") && !engine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
         imageFormat = format(format == null ? null : format.toLowerCase(Locale.ROOT));
         final long w = width == null ? 640 : width, h = height == null ? 480 : height,
                 s = superSample == null ? 2 : superSample;
-        if (w * h * s * s > MAX_SAMPLES)
-            throw new UsageException("the image " + w + "x" + h + " at supersample " + s + " needs " + w * h * s * s
-                    + " samples, more than the limit of " + MAX_SAMPLES);
+        final String tooBig = RenderLimits.image(w, h, s, "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES
+                : RenderLimits.PNG_BYTES);
+        if (tooBig != null)
+            throw new UsageException(tooBig);
         readable(sceneFile, "scene");
         readable(model, "model");
         if (!isStdout())
@@ -242,10 +241,10 @@ public final class RenderCommand implements Callable<Integer> {
     private Job load(final boolean courseEngine) throws UsageException {
         final long t0 = System.nanoTime();
         if (sceneFile != null) {
-            final SceneFile.Loaded s = SceneFile.load(sceneFile, model, width, height);
-            final int w = width != null ? width : s.width(), h = height != null ? height : s.height();
-            return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)", w,
-                    h, superSample != null ? superSample : s.superSample(), System.nanoTime() - t0, 0, 0);
+            final SceneFile.Loaded s = SceneFile.load(sceneFile, model, new SceneFile.Image(width, height, superSample,
+                    "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES : RenderLimits.PNG_BYTES));
+            return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)",
+                    s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0, 0);
         }
         final int w = width != null ? width : 640, h = height != null ? height : 480;
         try {

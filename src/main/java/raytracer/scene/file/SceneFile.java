@@ -32,6 +32,7 @@ import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.TwoSided;
+import raytracer.render.RenderLimits;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
@@ -60,15 +61,24 @@ public final class SceneFile {
     private final Set<String> resolving = new HashSet<>();
     private int objects, triangles;
 
-    private final Integer widthOverride, heightOverride;
+    private final Image image;
+    /** A generated ball of at most this many quads (two triangles each): 4 million triangles. */
+    private static final long MAX_BALL_QUADS = 2_000_000;
 
-    private SceneFile(final Path file, final Path modelOverride, final Integer widthOverride,
-            final Integer heightOverride) {
+    /**
+     * What the command line says of the image, in place of the file's where not null, and the bytes
+     * a pixel of the output format takes ({@link RenderLimits}).
+     */
+    public record Image(Integer width, Integer height, Integer superSample, int bytesPerPixel) {
+        /** The file's image, as a PNG. */
+        public static final Image AS_WRITTEN = new Image(null, null, null, RenderLimits.PNG_BYTES);
+    }
+
+    private SceneFile(final Path file, final Path modelOverride, final Image image) {
         this.name = file.toString();
         this.dir = file.toAbsolutePath().getParent();
         this.modelOverride = modelOverride;
-        this.widthOverride = widthOverride;
-        this.heightOverride = heightOverride;
+        this.image = image;
     }
 
     /**
@@ -76,16 +86,16 @@ public final class SceneFile {
      * {@code model: true}.
      */
     public static Loaded load(final Path file, final Path modelOverride) {
-        return load(file, modelOverride, null, null);
+        return load(file, modelOverride, Image.AS_WRITTEN);
     }
 
     /**
-     * Loads the scene file for an image of the given size where it is not null (instead of the
-     * file's): the camera then follows the new aspect ratio, keeping its vertical field of view
+     * Loads the scene file for the image the command line asks for: where it gives another size
+     * than the file's, the camera follows the new aspect ratio, keeping its vertical field of view
      * ({@code fov}) or, for the course's {@code distance}/{@code width}/{@code height} cameras, its
-     * width, as the built-in course scene does.
+     * width, as the built-in course scene does. The image must stay within {@link RenderLimits}.
      */
-    public static Loaded load(final Path file, final Path modelOverride, final Integer width, final Integer height) {
+    public static Loaded load(final Path file, final Path modelOverride, final Image image) {
         final YamlNode root;
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
             root = YamlNode.read(in, file.toString());
@@ -94,19 +104,24 @@ public final class SceneFile {
         } catch (final IOException e) {
             throw new SceneFileException(file.toString(), 1, "", "cannot be read: " + e.getMessage(), e);
         }
-        return new SceneFile(file, modelOverride, width, height).build(root);
+        return new SceneFile(file, modelOverride, image).build(root);
     }
 
     private Loaded build(final YamlNode rootNode) {
         final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
                 "accelerator");
-        final Section image = root.section("image", "width", "height", "supersample", "background");
-        final int fileWidth = positive(image, "width", 640), fileHeight = positive(image, "height", 480);
-        final int width = widthOverride != null ? widthOverride : fileWidth;
-        final int height = heightOverride != null ? heightOverride : fileHeight;
-        final int superSample = positive(image, "supersample", 2);
-        final Color background = image.has("background") ? image.color("background") : Color.BLACK;
-        image.done();
+        final Section section = root.section("image", "width", "height", "supersample", "background");
+        final int fileWidth = bounded(section, "width", 640, 1, RenderLimits.MAX_SIDE);
+        final int fileHeight = bounded(section, "height", 480, 1, RenderLimits.MAX_SIDE);
+        final int width = image.width() != null ? image.width() : fileWidth;
+        final int height = image.height() != null ? image.height() : fileHeight;
+        final int fileSuperSample = bounded(section, "supersample", 2, 1, RenderLimits.MAX_SUPERSAMPLE);
+        final int superSample = image.superSample() != null ? image.superSample() : fileSuperSample;
+        final String tooBig = RenderLimits.image(width, height, superSample, image.bytesPerPixel());
+        if (tooBig != null)
+            throw root.error("image", tooBig);
+        final Color background = section.has("background") ? section.color("background") : Color.BLACK;
+        section.done();
         final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
                 "fov"), width, height, width * fileHeight != height * fileWidth);
         final List<LightSource> lights = new ArrayList<>();
@@ -129,13 +144,6 @@ public final class SceneFile {
         root.done();
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
                 triangles);
-    }
-
-    private static int positive(final Section s, final String key, final int otherwise) {
-        final int v = s.integer(key, otherwise);
-        if (v <= 0 || v > 1 << 15)
-            throw s.error(key, "should be between 1 and 32768, found " + v);
-        return v;
     }
 
     /** A whole number in [lo, hi]: generator sizes, bounded so a typo cannot exhaust memory. */
@@ -273,7 +281,11 @@ public final class SceneFile {
             final TriangleMesh generated;
             switch (generator) {
                 case "bumpy-ball":
-                    generated = Models.bumpyBall(bounded(m, "rings", 100, 3, 4096), bounded(m, "segments", 100, 3, 4096));
+                    final int rings = bounded(m, "rings", 100, 3, 4096), segments = bounded(m, "segments", 100, 3, 4096);
+                    if ((long) rings * segments > MAX_BALL_QUADS)
+                        throw m.error("segments", rings + " rings of " + segments + " segments make "
+                                + 2L * rings * segments + " triangles, more than the limit of " + 2 * MAX_BALL_QUADS);
+                    generated = Models.bumpyBall(rings, segments);
                     break;
                 case "pebble":
                     generated = Models.pebble();
