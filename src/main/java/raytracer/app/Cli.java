@@ -3,11 +3,14 @@ package raytracer.app;
 import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
+import java.util.Map;
 import java.util.Set;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.IVersionProvider;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Model.OptionSpec;
 
 /**
  * The command line: {@code render} (the default when no subcommand is named), {@code bench} and
@@ -19,8 +22,8 @@ import picocli.CommandLine.IVersionProvider;
                 InfoCommand.class, CommandLine.HelpCommand.class })
 public final class Cli {
 
-    private static final Set<String> FIRST_WORDS = Set.of("render", "bench", "info", "-h", "--help", "-V", "--version",
-            "help");
+    /** Words that are the top-level command's own when they come first. */
+    private static final Set<String> OWN_OPTIONS = Set.of("-h", "--help", "-V", "--version");
 
     /** The version, from the jar's manifest when there is one. */
     static final class Version implements IVersionProvider {
@@ -35,7 +38,6 @@ public final class Cli {
     }
 
     public static int run(final String[] args, final PrintStream out, final PrintStream err) {
-        final String[] full = args.length > 0 && FIRST_WORDS.contains(args[0]) ? args : prepend("render", args);
         final CommandLine cli = new CommandLine(new Cli(), new CommandLine.IFactory() {
             @Override
             public <K> K create(final Class<K> type) throws Exception {
@@ -60,7 +62,34 @@ public final class Cli {
             err.println("raytracer: failed: " + e);
             return RenderCommand.FAILED;
         });
-        return cli.execute(full);
+        return cli.execute(subcommandFirst(cli, args));
+    }
+
+    /**
+     * The arguments with the subcommand first: where one is named after some render options
+     * ({@code --quiet render x.yaml}) it is moved to the front; where none is named, render is.
+     */
+    private static String[] subcommandFirst(final CommandLine cli, final String[] args) {
+        if (args.length > 0 && OWN_OPTIONS.contains(args[0]))
+            return args;
+        final Map<String, CommandLine> subcommands = cli.getSubcommands();
+        final CommandSpec render = subcommands.get("render").getCommandSpec();
+        for (int i = 0; i < args.length; i++) {
+            final String a = args[i];
+            if (subcommands.containsKey(a)) {
+                final String[] moved = new String[args.length];
+                moved[0] = a;
+                System.arraycopy(args, 0, moved, 1, i);
+                System.arraycopy(args, i + 1, moved, i + 1, args.length - i - 1);
+                return moved;
+            }
+            if (!a.startsWith("-") || a.equals("--"))
+                break;
+            final OptionSpec option = a.contains("=") ? null : render.findOption(a);
+            if (option != null && option.arity().max() > 0)
+                i++;
+        }
+        return prepend("render", args);
     }
 
     private static String[] prepend(final String first, final String[] rest) {

@@ -65,7 +65,7 @@ public final class RenderCommand implements Callable<Integer> {
     Integer threads;
     @Option(names = "--engine", paramLabel = "E", description = "compiled (default) or course")
     String engine = "compiled";
-    @Option(names = "--quiet", description = "no progress bar (it only appears on a terminal anyway)")
+    @Option(names = "--quiet", description = "print nothing but errors and warnings (no progress bar, no report)")
     boolean quiet;
     @Option(names = "--window", description = "also show the picture in a window, when a display exists")
     boolean window;
@@ -127,12 +127,13 @@ public final class RenderCommand implements Callable<Integer> {
         }
         bar.finish();
         final long compileNanos = t1 - t0, renderNanos = System.nanoTime() - t1;
+        if (quiet)
+            return finish(toStdout);
         // With the picture on standard output, the report goes to standard error.
         final PrintStream report = toStdout ? err : out;
-        report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d threads, %s engine%n",
-                toStdout ? "standard output" : output, job.what,
-                job.width, job.height, job.superSample, adaptive ? " (adaptive)" : "", threadCount,
-                courseEngine ? "course" : "compiled");
+        report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s engine%n",
+                toStdout ? "standard output" : output, job.what, job.width, job.height, job.superSample,
+                adaptive ? " (adaptive)" : "", threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
                     job.skippedFaces == 1 ? "" : "s", job.skippedFaces == 1 ? "has" : "have");
@@ -140,6 +141,11 @@ public final class RenderCommand implements Callable<Integer> {
         report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));
+        return finish(toStdout);
+    }
+
+    /** Shows the picture if asked to; the exit code of a render that succeeded. */
+    private int finish(final boolean toStdout) {
         if (window && !toStdout && !"pfm".equals(imageFormat))
             show(output);
         return OK;
@@ -241,8 +247,14 @@ public final class RenderCommand implements Callable<Integer> {
     private Job load(final boolean courseEngine) throws UsageException {
         final long t0 = System.nanoTime();
         if (sceneFile != null) {
+            if (sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
+                throw new UsageException("'" + sceneFile + "' is an OBJ model, not a scene: render it with --model "
+                        + sceneFile);
             final SceneFile.Loaded s = SceneFile.load(sceneFile, model, new SceneFile.Image(width, height, superSample,
                     "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES : RenderLimits.PNG_BYTES));
+            if (model != null && !s.modelReplaced())
+                err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
+                        + " is not used");
             return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)",
                     s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0, 0);
         }

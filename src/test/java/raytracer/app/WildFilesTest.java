@@ -105,7 +105,7 @@ class WildFilesTest {
         final Path model = file("flat.obj", (TETRAHEDRON + "f 1 1 2\n").getBytes(StandardCharsets.US_ASCII));
 
         assertEquals(RenderCommand.OK, run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
-                "course", "-o", dir.resolve("flat.png").toString(), "--quiet"));
+                "course", "-o", dir.resolve("flat.png").toString()));
 
         assertTrue(out.toString(StandardCharsets.UTF_8).contains("skipped 1 face of the model that has no area"),
                 out.toString(StandardCharsets.UTF_8));

@@ -50,7 +50,8 @@ import raytracer.shade.SingleColor;
 public final class SceneFile {
 
     /** A loaded scene and how it wants to be rendered. */
-    public record Loaded(Scene scene, int width, int height, int superSample, int objects, int triangles) {
+    public record Loaded(Scene scene, int width, int height, int superSample, int objects, int triangles,
+            boolean modelReplaced) {
     }
 
     private final String name;
@@ -60,6 +61,8 @@ public final class SceneFile {
     private final Map<String, Shader> materials = new HashMap<>();
     private final Set<String> resolving = new HashSet<>();
     private int objects, triangles;
+    /** Whether the model override replaced a mesh marked model: true. */
+    private boolean modelReplaced;
 
     private final Image image;
     /** A generated ball of at most this many quads (two triangles each): 4 million triangles. */
@@ -110,7 +113,9 @@ public final class SceneFile {
     private Loaded build(final YamlNode rootNode) {
         final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
                 "accelerator");
-        final Section section = root.section("image", "width", "height", "supersample", "background");
+        // Without an image section, the course's image: 640 × 480 at supersample 2.
+        final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "background")
+                : Section.empty(name, "image");
         final int fileWidth = bounded(section, "width", 640, 1, RenderLimits.MAX_SIDE);
         final int fileHeight = bounded(section, "height", 480, 1, RenderLimits.MAX_SIDE);
         final int width = image.width() != null ? image.width() : fileWidth;
@@ -143,7 +148,7 @@ public final class SceneFile {
             ((BVH) accel).buildBVH();
         root.done();
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
-                triangles);
+                triangles, modelReplaced);
     }
 
     /** A whole number in [lo, hi]: generator sizes, bounded so a typo cannot exhaust memory. */
@@ -158,6 +163,11 @@ public final class SceneFile {
     private Camera camera(final Section c, final int width, final int height, final boolean reshaped) {
         final Point position = c.point("position"), lookAt = c.point("lookAt");
         final Vec3 up = c.has("up") ? c.vector("up") : Vec3.Y;
+        final Vec3 gaze = lookAt.sub(position);
+        if (!(gaze.sdot() > 0))
+            throw c.error("lookAt", "is the camera's position: the camera looks nowhere");
+        if (!(up.cross(gaze).sdot() > 0))
+            throw c.error("up", "is parallel to the view (or zero): it says nothing about which way is up");
         if (c.has("fov")) {
             final float fov = c.number("fov");
             if (!(fov > 0 && fov < 180))
@@ -263,6 +273,10 @@ public final class SceneFile {
         final boolean model = m.flag("model", false);
         final boolean twoSided = m.flag("two-sided", true);
         final TriangleMesh mesh;
+        if (m.has("file") && m.has("generate"))
+            throw m.error("generate", "a mesh is read from a file or generated, not both");
+        if (model && modelOverride != null)
+            modelReplaced = true;
         if (m.has("file") || (model && modelOverride != null)) {
             final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
             // The override replaces whatever the scene names as its model.

@@ -30,6 +30,11 @@ final class Section {
         this.allowed = new TreeSet<>(List.of(allowed));
     }
 
+    /** A section the file leaves out: every key has its default. */
+    static Section empty(final String file, final String path) {
+        return new Section(file, path, YamlNode.emptyMap(1));
+    }
+
     SceneFileException error(final String key, final String problem) {
         final Integer line = node.keyLines.get(key);
         return new SceneFileException(file, line == null ? node.line : line, qualified(key), problem, null);

@@ -12,6 +12,7 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
+import com.fasterxml.jackson.dataformat.yaml.YAMLParser;
 
 /**
  * A YAML document as a tree that remembers the line of every value, so that errors can name it.
@@ -42,13 +43,22 @@ final class YamlNode {
         this.list = list;
     }
 
+    /** An empty mapping, for a section a file leaves out. */
+    static YamlNode emptyMap(final int line) {
+        return new YamlNode(Kind.MAP, line, null, false, Map.of(), Map.of(), null);
+    }
+
     /** Reads one document; YAML syntax errors become SceneFileExceptions naming file and line. */
     static YamlNode read(final InputStream in, final String file) {
         try (JsonParser p = new YAMLFactory().createParser(in)) {
             final JsonToken first = p.nextToken();
             if (first == null)
                 throw new SceneFileException(file, 1, "", "the file is empty", null);
-            return read(p, file);
+            final YamlNode root = read(p, file);
+            if (p.nextToken() != null)
+                throw new SceneFileException(file, p.currentTokenLocation().getLineNr(), "",
+                        "holds more than one YAML document; a scene is one", null);
+            return root;
         } catch (final JsonProcessingException e) {
             final int line = e.getLocation() == null ? 1 : Math.max(1, e.getLocation().getLineNr());
             throw new SceneFileException(file, line, "", "not valid YAML: "
@@ -84,6 +94,10 @@ final class YamlNode {
             case VALUE_NULL:
                 return new YamlNode(Kind.NULL, line, null, false, null, null, null);
             default:
+                // The streaming parser hands an alias (*name) over as its name; it is refused, never read as that text.
+                if (p instanceof YAMLParser && ((YAMLParser) p).isCurrentAlias())
+                    throw new SceneFileException(file, line, "", "the alias *" + p.getText()
+                            + " is not supported here; write the value out", null);
                 return new YamlNode(Kind.SCALAR, line, p.getText(), p.currentToken().isNumeric(), null, null, null);
         }
     }

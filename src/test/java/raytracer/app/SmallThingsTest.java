@@ -1,0 +1,132 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The command line's manners: quiet when asked, options in any place, short clear words for common slips. */
+class SmallThingsTest {
+
+    private static final String CAMERA = "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }\n";
+
+    @TempDir
+    Path dir;
+
+    private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+
+    private int run(final String... args) {
+        return Cli.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+    }
+
+    private String errors() {
+        return err.toString(StandardCharsets.UTF_8);
+    }
+
+    private Path scene(final String text) throws Exception {
+        return Files.writeString(dir.resolve("scene.yaml"), text);
+    }
+
+    @Test
+    void run_quietBeforeTheSubcommand_rendersAndPrintsNothing() throws Exception {
+        final Path png = dir.resolve("q.png");
+
+        assertEquals(RenderCommand.OK, run("--quiet", "render", "--width", "8", "--height", "6", "-o", png.toString()),
+                errors());
+
+        assertTrue(Files.exists(png));
+        assertEquals("", out.toString(StandardCharsets.UTF_8) + errors());
+    }
+
+    @Test
+    void run_oneThread_isSingular() {
+        assertEquals(RenderCommand.OK, run("--width", "8", "--height", "6", "-t", "1", "-o", dir.resolve("t.png").toString()),
+                errors());
+
+        assertTrue(out.toString(StandardCharsets.UTF_8).contains(", 1 thread, "), out.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void run_objFileAsScene_suggestsModel() throws Exception {
+        final Path obj = Files.writeString(dir.resolve("bunny.obj"), "v 0 0 0\n".repeat(1000));
+
+        assertEquals(RenderCommand.USAGE, run(obj.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertEquals(1, errors().lines().count(), errors());
+        assertTrue(errors().contains("render it with --model"), errors());
+        assertTrue(errors().length() < 200, errors());
+    }
+
+    @Test
+    void run_cameraAtItsLookAtPoint_exitsTwoNamingTheKey() throws Exception {
+        final Path s = scene("camera: { position: [1, 2, 3], lookAt: [1, 2, 3], fov: 40 }\nobjects: []\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("'camera.lookAt'"), errors());
+    }
+
+    @Test
+    void run_upAlongTheView_exitsTwoNamingTheKey() throws Exception {
+        final Path s = scene("camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 0, 2], fov: 40 }\nobjects: []\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("'camera.up'"), errors());
+    }
+
+    @Test
+    void run_modelForASceneWithoutModelMesh_warns() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n");
+        final Path model = Files.writeString(dir.resolve("m.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+
+        assertEquals(RenderCommand.OK, run(s.toString(), "--model", model.toString(), "--width", "8", "--height", "6",
+                "-o", dir.resolve("w.png").toString(), "--quiet"), errors());
+
+        assertTrue(errors().contains("warning:") && errors().contains("is not used"), errors());
+    }
+
+    @Test
+    void run_yamlAlias_isRefusedNamingIt() throws Exception {
+        final Path s = scene(CAMERA + "materials:\n  red: &r { color: [1, 0, 0] }\n"
+                + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: *r }\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("the alias *r"), errors());
+    }
+
+    @Test
+    void run_twoYamlDocuments_isAnError() throws Exception {
+        final Path s = scene(CAMERA + "objects: []\n---\n" + CAMERA + "objects: []\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("more than one YAML document"), errors());
+    }
+
+    @Test
+    void run_meshWithFileAndGenerator_isAnError() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: a.obj, generate: pebble } }\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("'objects.mesh.generate': a mesh is read from a file or generated, not both"),
+                errors());
+    }
+
+    @Test
+    void info_sceneWithoutImageSection_describesIt() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n");
+
+        assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
+    }
+}
