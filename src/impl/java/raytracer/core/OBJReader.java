@@ -64,6 +64,7 @@ public class OBJReader {
     }
 
     private static void addAll(final TriangleMesh mesh, final Accelerator accelerator, final Shader shader) {
-        CourseTriangles.add(mesh, accelerator, shader, triangle -> triangle);
+        // The course's triangles are flat: the file's normals are not theirs to use.
+        CourseTriangles.add(mesh.flat(), accelerator, shader, triangle -> triangle);
     }
 }

@@ -38,8 +38,8 @@ class Phong implements CompilableShader {
         if (diffuse == 0 && specular == 0)
             return c;
         final Color base = inner.shade(hit, trace);
-        final Point p = hit.getPoint();
-        final Vec3 n = hit.getNormal();
+        final Point p = hit.getPoint(), shadowFrom = hit.getShadowPoint();
+        final Vec3 n = hit.getNormal(), surface = hit.getGeometricNormal();
         final Vec3 error = hit.getPointError();
         final Vec3 r = trace.getRay().dir().reflect(n);
         final Scene scene = trace.getScene();
@@ -48,7 +48,7 @@ class Phong implements CompilableShader {
             final float cos = n.dot(l);
             if (!(cos > 0))
                 continue;
-            final Point origin = FloatError.offsetOrigin(p, error, n, l);
+            final Point origin = FloatError.offsetOrigin(shadowFrom, error, surface, l);
             if (scene.occluded(new Ray(origin, l), light.getLocation().sub(origin).norm()))
                 continue;
             final Color lc = light.getColor();

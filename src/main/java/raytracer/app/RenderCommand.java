@@ -29,6 +29,7 @@ import raytracer.render.RenderException;
 import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
+import raytracer.scene.ModelSource;
 import raytracer.scene.file.SceneFile;
 
 /** {@code render [SCENE]}: renders a scene file, or the course scene, to an image file. */
@@ -61,6 +62,10 @@ public final class RenderCommand implements Callable<Integer> {
     Integer superSample;
     @Option(names = "--adaptive", description = "take a pixel's other samples only where its 4 corner samples differ")
     boolean adaptive;
+    @Option(names = "--smooth", negatable = true,
+            description = "shade meshes smooth (--smooth; without vn normals they are computed) or flat (--no-smooth);"
+                    + " default: smooth where the file has vn normals")
+    Boolean smooth;
     @Option(names = { "-t", "--threads" }, paramLabel = "N", description = "render threads (default: all cores)")
     Integer threads;
     @Option(names = "--engine", paramLabel = "E", description = "compiled (default) or course")
@@ -251,7 +256,7 @@ public final class RenderCommand implements Callable<Integer> {
                 throw new UsageException("'" + sceneFile + "' is an OBJ model, not a scene: render it with --model "
                         + sceneFile);
             final SceneFile.Loaded s = SceneFile.load(sceneFile, model, new SceneFile.Image(width, height, superSample,
-                    "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES : RenderLimits.PNG_BYTES));
+                    "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES : RenderLimits.PNG_BYTES, smooth));
             if (model != null && !s.modelReplaced())
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
@@ -260,8 +265,8 @@ public final class RenderCommand implements Callable<Integer> {
         }
         final int w = width != null ? width : 640, h = height != null ? height : 480;
         try {
-            final CourseScene scene = CourseScene.build(model == null ? null : model.toString(), w, h, Vec3.ZERO,
-                    courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH);
+            final CourseScene scene = CourseScene.build(model == null ? ModelSource.bundled() : ModelSource.file(model.toString()),
+                    w, h, Vec3.ZERO, courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
             final int n = scene.modelTriangles();
             return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
                     : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")", w, h,

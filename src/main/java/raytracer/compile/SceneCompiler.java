@@ -17,6 +17,7 @@ import raytracer.core.def.PointLightSource;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
+import raytracer.engine.CornerNormals;
 import raytracer.engine.EngineScene;
 import raytracer.engine.PartOrder;
 import raytracer.engine.PinholeCamera;
@@ -27,6 +28,8 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
+import raytracer.mesh.MeshPrimitive;
+import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 
 /**
@@ -44,6 +47,7 @@ final class SceneCompiler {
     private final MaterialCompiler materials;
     private final List<Obj> sourceObj = new ArrayList<>();
     private final List<FlatPrimitive> sourcePrimitive = new ArrayList<>();
+    private final List<CornerNormals> sourceNormals = new ArrayList<>();
     private int[] sourceMaterial = new int[16];
     private boolean[] sourceTwoSided = new boolean[16];
 
@@ -82,7 +86,7 @@ final class SceneCompiler {
         final Color bg = scene.getBackground();
         final EngineScene engine = new EngineScene(built, c.materials.materials(),
                 Arrays.copyOf(c.sourceMaterial, c.sourceObj.size()), Arrays.copyOf(c.sourceTwoSided, c.sourceObj.size()),
-                lights, pinhole,
+                c.sourceNormals.toArray(new CornerNormals[0]), lights, pinhole,
                 new float[] { bg.x(), bg.y(), bg.z() });
         return new CompiledScene(scene, engine, c.sourceObj.toArray(new Obj[0]),
                 c.sourcePrimitive.toArray(new FlatPrimitive[0]));
@@ -129,7 +133,7 @@ final class SceneCompiler {
         FlatPrimitive shaped = primitive;
         while (shaped instanceof TwoSided)
             shaped = ((TwoSided) shaped).inner();
-        addSource(o, primitive, materials.of(o.getShader()), shaped != primitive);
+        addSource(o, primitive, materials.of(o.getShader()), shaped != primitive, cornerNormals(shaped));
         final PartOrder order = CourseBvhOrder.of(shaped);
         if (order != null)
             shapes.partOrder(order);
@@ -137,16 +141,30 @@ final class SceneCompiler {
     }
 
     private void foreign(final Primitive p) {
-        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign(), false);
+        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign(), false, null);
         final BBox box = p.bbox();
         shapes.foreign(new ForeignObj(p), new float[] { box.getMin().x(), box.getMin().y(), box.getMin().z(),
                 box.getMax().x(), box.getMax().y(), box.getMax().z() });
     }
 
-    private void addSource(final Obj obj, final FlatPrimitive primitive, final int material, final boolean twoSided) {
+    /** A smooth-shaded mesh's corner normals, for the engine; null for anything shaded flat. */
+    private static CornerNormals cornerNormals(final FlatPrimitive p) {
+        if (!(p instanceof MeshPrimitive) || !((MeshPrimitive) p).mesh().hasNormals())
+            return null;
+        final TriangleMesh mesh = ((MeshPrimitive) p).mesh();
+        final int[] corners = new int[3 * mesh.triangleCount()];
+        for (int t = 0; t < mesh.triangleCount(); t++)
+            for (int c = 0; c < 3; c++)
+                corners[3 * t + c] = mesh.isSmooth(t) ? mesh.cornerNormal(t, c) : -1;
+        return new CornerNormals(mesh.normals(), corners);
+    }
+
+    private void addSource(final Obj obj, final FlatPrimitive primitive, final int material, final boolean twoSided,
+            final CornerNormals normals) {
         final int source = shapes.source();
         sourceObj.add(obj);
         sourcePrimitive.add(primitive);
+        sourceNormals.add(normals);
         if (source == sourceMaterial.length) {
             sourceMaterial = Arrays.copyOf(sourceMaterial, 2 * source);
             sourceTwoSided = Arrays.copyOf(sourceTwoSided, 2 * source);

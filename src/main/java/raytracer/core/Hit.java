@@ -97,4 +97,21 @@ public interface Hit {
     default Vec3 getPointError() {
         return FloatError.assumedError(getPoint());
     }
+
+    /**
+     * The normal of the surface itself. It is {@link #getNormal()} except where that is a shading
+     * normal (a smooth-shaded mesh interpolates its corners' normals); rays leaving the surface are
+     * offset along this one.
+     */
+    default Vec3 getGeometricNormal() {
+        return getNormal();
+    }
+
+    /**
+     * Where rays toward the lights start: the hit point, or for a smooth-shaded triangle the point
+     * lifted toward the curved surface its normals describe (see {@code SurfaceKernel.shadowPoint}).
+     */
+    default Point getShadowPoint() {
+        return getPoint();
+    }
 }

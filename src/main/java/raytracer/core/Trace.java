@@ -44,7 +44,7 @@ public abstract class Trace {
      * {@link FloatError#offsetOrigin}), so that it cannot hit that surface again where it starts.
      */
     public Trace spawn(final Hit hit, final Vec3 dir) {
-        return spawn(FloatError.offsetOrigin(hit.getPoint(), hit.getPointError(), hit.getNormal(), dir), dir);
+        return spawn(FloatError.offsetOrigin(hit.getPoint(), hit.getPointError(), hit.getGeometricNormal(), dir), dir);
     }
 
     public int getGen() {

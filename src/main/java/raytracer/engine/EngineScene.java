@@ -16,6 +16,8 @@ public final class EngineScene {
     final int[] sourceMaterial;
     /** Whether a source is seen from both sides: its normal turned to face the ray (see {@link SampleTracer}). */
     final boolean[] twoSided;
+    /** A smooth-shaded source's corner normals; null for flat shading. */
+    final CornerNormals[] normals;
     /** Per light: position x, y, z, colour r, g, b. */
     final float[] lights;
     /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
@@ -26,15 +28,18 @@ public final class EngineScene {
     /**
      * @param sourceMaterial the material of each source of the shapes
      * @param twoSided       whether each source is seen from both sides
+     * @param normals        each source's corner normals, null where it is shaded flat
      * @param lights         per point light: position x, y, z, colour r, g, b
      * @param camera         the camera, or null when rays come from elsewhere
      * @param background     the colour of rays that hit nothing (r, g, b)
      */
     public EngineScene(final Shapes shapes, final Materials materials, final int[] sourceMaterial,
-            final boolean[] twoSided, final float[] lights, final PinholeCamera camera, final float[] background) {
-        if (sourceMaterial.length != shapes.sourceCount() || twoSided.length != shapes.sourceCount())
-            throw new IllegalArgumentException(shapes.sourceCount() + " sources need as many materials and sides, got "
-                    + sourceMaterial.length + " and " + twoSided.length);
+            final boolean[] twoSided, final CornerNormals[] normals, final float[] lights, final PinholeCamera camera,
+            final float[] background) {
+        final int n = shapes.sourceCount();
+        if (sourceMaterial.length != n || twoSided.length != n || normals.length != n)
+            throw new IllegalArgumentException(n + " sources need as many materials, sides and normals, got "
+                    + sourceMaterial.length + ", " + twoSided.length + " and " + normals.length);
         for (final int m : sourceMaterial)
             if (m < 0 || m >= materials.count())
                 throw new IllegalArgumentException("material " + m + " is not one of the " + materials.count() + " defined");
@@ -44,6 +49,7 @@ public final class EngineScene {
         this.materials = materials;
         this.sourceMaterial = sourceMaterial.clone();
         this.twoSided = twoSided.clone();
+        this.normals = normals.clone();
         this.lights = lights.clone();
         this.camera = camera;
         this.backgroundR = background[0];

@@ -19,7 +19,7 @@ public final class SampleTracer {
     private final Shapes shapes;
     private final Materials materials;
     private final Query primary, shadow;
-    private final float[] surface = new float[SurfaceKernel.SIZE];
+    private final float[] surface = new float[SurfaceKernel.SIZE], shading = new float[SurfaceKernel.SIZE];
     private final float[] local = new float[3], origin = new float[3];
     private boolean haveSurface, haveUV;
     /** The source of the primary ray's hit. */
@@ -140,11 +140,30 @@ public final class SampleTracer {
         final float ex = s[SurfaceKernel.ERROR], ey = s[SurfaceKernel.ERROR + 1], ez = s[SurfaceKernel.ERROR + 2];
         final Query q = primary;
         final float dx = q.dx(), dy = q.dy(), dz = q.dz();
-        float nx = s[SurfaceKernel.NORMAL], ny = s[SurfaceKernel.NORMAL + 1], nz = s[SurfaceKernel.NORMAL + 2];
-        if (scene.twoSided[source] && SurfaceKernel.facesAway(nx, ny, nz, dx, dy, dz)) {
+        // The surface's own normal g, for the side and the offsets; n shades, and differs where smooth.
+        float gx = s[SurfaceKernel.NORMAL], gy = s[SurfaceKernel.NORMAL + 1], gz = s[SurfaceKernel.NORMAL + 2];
+        final boolean smooth = smooth();
+        final float[] shadingNormal = smooth ? shading : s;
+        if (smooth)
+            SurfaceKernel.smoothNormal(smoothNormals.normals, smoothA, smoothB, smoothC, q.u, q.v, gx, gy, gz, shading);
+        float nx = shadingNormal[SurfaceKernel.NORMAL], ny = shadingNormal[SurfaceKernel.NORMAL + 1],
+                nz = shadingNormal[SurfaceKernel.NORMAL + 2];
+        if (scene.twoSided[source] && SurfaceKernel.facesAway(gx, gy, gz, dx, dy, dz)) {
+            gx = -gx;
+            gy = -gy;
+            gz = -gz;
             nx = -nx;
             ny = -ny;
             nz = -nz;
+        }
+        float sx = px, sy = py, sz = pz;
+        if (smooth) {
+            final int k = 9 * q.index;
+            SurfaceKernel.shadowPoint(shapes.triangleVertices(), k, k + 3, k + 6, smoothNormals.normals, smoothA, smoothB,
+                    smoothC, q.u, q.v, px, py, pz, nx, ny, nz, origin);
+            sx = origin[0];
+            sy = origin[1];
+            sz = origin[2];
         }
         final float k = 2 * (dx * nx + dy * ny + dz * nz);
         final float rx = dx - k * nx, ry = dy - k * ny, rz = dz - k * nz;
@@ -156,7 +175,7 @@ public final class SampleTracer {
             final float cos = nx * lx + ny * ly + nz * lz;
             if (!(cos > 0))
                 continue;
-            FloatError.offsetOrigin(px, py, pz, ex, ey, ez, nx, ny, nz, lx, ly, lz, origin, 0);
+            FloatError.offsetOrigin(sx, sy, sz, ex, ey, ez, gx, gy, gz, lx, ly, lz, origin, 0);
             final float distance = SurfaceKernel.length(lights[i] - origin[0], lights[i + 1] - origin[1],
                     lights[i + 2] - origin[2]);
             shadowRays++;
@@ -177,6 +196,26 @@ public final class SampleTracer {
         r = cr;
         g = cg;
         b = cb;
+    }
+
+    /** A smooth triangle's corner normals, when {@link #smooth()} said so: the source's, at these offsets. */
+    private CornerNormals smoothNormals;
+    private int smoothA, smoothB, smoothC;
+
+    /** Whether the primary hit is a smooth-shaded triangle; if so, where its corner normals are. */
+    private boolean smooth() {
+        final Query q = primary;
+        final CornerNormals n = q.kind == Shapes.TRIANGLE ? scene.normals[source] : null;
+        if (n == null)
+            return false;
+        final int part = shapes.part(q.kind, q.index);
+        if (!n.smooth(part))
+            return false;
+        smoothNormals = n;
+        smoothA = 3 * n.corners[3 * part];
+        smoothB = 3 * n.corners[3 * part + 1];
+        smoothC = 3 * n.corners[3 * part + 2];
+        return true;
     }
 
     /** The hit's point, its error bound and its normal, into surface (once per ray). */

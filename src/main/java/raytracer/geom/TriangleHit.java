@@ -10,7 +10,10 @@ import raytracer.math.Vec3;
 /**
  * A hit on the triangle whose vertices start at v[a], v[b], v[c]: distance t, barycentric weights
  * (s, r) of the second and third vertex as texture coordinates, and a point interpolated from the
- * vertices (not taken from the ray). The vertex array is read, not copied, so it must not change.
+ * vertices (not taken from the ray). A smooth-shaded triangle also has corner normals, at n[na],
+ * n[nb], n[nc]: its {@link #getNormal()} is then their interpolation, and its
+ * {@link #getGeometricNormal()} the triangle's own. The arrays are read, not copied, so they must
+ * not change.
  */
 public final class TriangleHit implements Hit {
 
@@ -18,7 +21,10 @@ public final class TriangleHit implements Hit {
     private final float t, s, r;
     private final float[] v;
     private final int a, b, c;
-    private Vec3 normal;
+    /** Corner normals, or null for flat shading. */
+    private final float[] n;
+    private final int na, nb, nc;
+    private Vec3 normal, shadingNormal;
     /** Point and error bound, computed together on first use. */
     private float[] surface;
 
@@ -33,6 +39,25 @@ public final class TriangleHit implements Hit {
         this.b = b;
         this.c = c;
         this.normal = normal;
+        this.n = null;
+        this.na = this.nb = this.nc = 0;
+    }
+
+    /** A smooth-shaded hit, with corner normals at n[na], n[nb], n[nc]. */
+    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
+        this.obj = obj;
+        this.t = t;
+        this.s = s;
+        this.r = r;
+        this.v = v;
+        this.a = a;
+        this.b = b;
+        this.c = c;
+        this.n = n;
+        this.na = na;
+        this.nb = nb;
+        this.nc = nc;
     }
 
     /** A hit whose normal is computed from the vertices when asked for. */
@@ -80,11 +105,45 @@ public final class TriangleHit implements Hit {
         return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
     }
 
+    /** The shading normal: the corners' interpolated where the triangle is smooth, else the triangle's own. */
     @Override
     public Vec3 getNormal() {
+        if (n == null)
+            return getGeometricNormal();
+        if (shadingNormal == null) {
+            final Vec3 g = getGeometricNormal();
+            final float[] f = new float[SurfaceKernel.SIZE];
+            SurfaceKernel.smoothNormal(n, na, nb, nc, s, r, g.x(), g.y(), g.z(), f);
+            shadingNormal = new Vec3(f[SurfaceKernel.NORMAL], f[SurfaceKernel.NORMAL + 1], f[SurfaceKernel.NORMAL + 2]);
+        }
+        return shadingNormal;
+    }
+
+    /** The course's triangle normal, ((c − a) × (b − a)) normalised. */
+    @Override
+    public Vec3 getGeometricNormal() {
         if (normal == null)
             normal = normal(v, a, b, c);
         return normal;
+    }
+
+    @Override
+    public Point getShadowPoint() {
+        return shadowPoint(getNormal());
+    }
+
+    /**
+     * Where rays toward lights start when the surface is seen from the side of the shading normal
+     * side: the point itself for a flat triangle, lifted toward the curved surface for a smooth one.
+     */
+    public Point shadowPoint(final Vec3 side) {
+        if (n == null)
+            return getPoint();
+        final float[] f = surface();
+        final float[] out = new float[SurfaceKernel.SIZE];
+        SurfaceKernel.shadowPoint(v, a, b, c, n, na, nb, nc, s, r, f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1],
+                f[SurfaceKernel.POINT + 2], side.x(), side.y(), side.z(), out);
+        return new Point(out[SurfaceKernel.POINT], out[SurfaceKernel.POINT + 1], out[SurfaceKernel.POINT + 2]);
     }
 
     @Override

@@ -43,6 +43,65 @@ public final class SurfaceKernel {
     }
 
     /**
+     * The shading normal at barycentric weights (s, r) of the second and third corner: the corner
+     * normals at n[na], n[nb], n[nc] mixed with weights (1 − s − r, s, r) and normalised, turned to
+     * the side of the geometric normal g; g itself where the mix vanishes. Into out[NORMAL ..].
+     */
+    public static void smoothNormal(final float[] n, final int na, final int nb, final int nc, final float s,
+            final float r, final float gx, final float gy, final float gz, final float[] out) {
+        final float w = 1 - s - r;
+        final float x = w * n[na] + s * n[nb] + r * n[nc];
+        final float y = w * n[na + 1] + s * n[nb + 1] + r * n[nc + 1];
+        final float z = w * n[na + 2] + s * n[nb + 2] + r * n[nc + 2];
+        final float length = length(x, y, z);
+        if (!(length > 0 && length < Float.POSITIVE_INFINITY)) {
+            out[NORMAL] = gx;
+            out[NORMAL + 1] = gy;
+            out[NORMAL + 2] = gz;
+            return;
+        }
+        final float inv = (x * gx + y * gy + z * gz < 0 ? -1 : 1) / length;
+        out[NORMAL] = inv * x;
+        out[NORMAL + 1] = inv * y;
+        out[NORMAL + 2] = inv * z;
+    }
+
+    /**
+     * Where rays toward the lights start from a smooth-shaded triangle (Hanika, "Hacking the shadow
+     * terminator", 2021): the point p lifted toward the curved surface the corner normals describe,
+     * the barycentric mix of p's offsets above the tangent planes at the corners, on the side of the
+     * shading normal ns (the corner normals turned to it). A flat triangle's shadow rays start inside
+     * its curved neighbours where the shading normal faces a light the triangle does not, and find
+     * them blocking: dark bands along the terminator. The vertices start at v[a], v[b], v[c], the
+     * normals at n[na], n[nb], n[nc]; into out[POINT ..].
+     */
+    public static void shadowPoint(final float[] v, final int a, final int b, final int c, final float[] n,
+            final int na, final int nb, final int nc, final float s, final float r, final float px, final float py,
+            final float pz, final float nsx, final float nsy, final float nsz, final float[] out) {
+        final double w = 1.0 - s - r;
+        final double mx = w * n[na] + s * (double) n[nb] + r * (double) n[nc];
+        final double my = w * n[na + 1] + s * (double) n[nb + 1] + r * (double) n[nc + 1];
+        final double mz = w * n[na + 2] + s * (double) n[nb + 2] + r * (double) n[nc + 2];
+        final double side = mx * nsx + my * nsy + mz * nsz < 0 ? -1 : 1;
+        final double da = w * side * below(v, a, n, na, side, px, py, pz);
+        final double db = s * side * below(v, b, n, nb, side, px, py, pz);
+        final double dc = r * side * below(v, c, n, nc, side, px, py, pz);
+        final double ox = -(da * n[na] + db * n[nb] + dc * n[nc]);
+        final double oy = -(da * n[na + 1] + db * n[nb + 1] + dc * n[nc + 1]);
+        final double oz = -(da * n[na + 2] + db * n[nb + 2] + dc * n[nc + 2]);
+        out[POINT] = (float) (px + ox);
+        out[POINT + 1] = (float) (py + oy);
+        out[POINT + 2] = (float) (pz + oz);
+    }
+
+    /** How far p lies below the tangent plane at the vertex v[vi] with normal side·n[ni] (0 where above). */
+    private static double below(final float[] v, final int vi, final float[] n, final int ni, final double side,
+            final float px, final float py, final float pz) {
+        return Math.min(0, side * (((double) px - v[vi]) * n[ni] + ((double) py - v[vi + 1]) * n[ni + 1]
+                + ((double) pz - v[vi + 2]) * n[ni + 2]));
+    }
+
+    /**
      * Whether the normal n faces away from a ray of direction d (n·d &gt; 0): a two-sided surface then
      * reports −n, the normal on the side the ray comes from.
      */

@@ -10,7 +10,11 @@ import raytracer.geom.GeomFactory;
 import raytracer.geom.Primitive;
 import raytracer.math.Point;
 
-/** A mesh the course's way: a {@code StandardObj} per triangle, made by GeomFactory, in the mesh's order. */
+/**
+ * A mesh the course's way: a {@code StandardObj} per triangle, in the mesh's order, made by
+ * GeomFactory; a smooth-shaded triangle, which the course's triangle cannot be, becomes a mesh of
+ * its own with its corner normals.
+ */
 public final class CourseTriangles {
 
     private CourseTriangles() {
@@ -23,7 +27,20 @@ public final class CourseTriangles {
         for (int v = 0; v < points.length; v++)
             points[v] = new Point(mesh.coordinate(v, 0), mesh.coordinate(v, 1), mesh.coordinate(v, 2));
         for (int t = 0; t < mesh.triangleCount(); t++)
-            accel.add(new StandardObj(form.apply((FlatPrimitive) GeomFactory.createTriangle(points[mesh.corner(t, 0)],
-                    points[mesh.corner(t, 1)], points[mesh.corner(t, 2)])), shader));
+            accel.add(new StandardObj(form.apply(mesh.isSmooth(t) ? new MeshPrimitive(alone(mesh, t))
+                    : (FlatPrimitive) GeomFactory.createTriangle(points[mesh.corner(t, 0)], points[mesh.corner(t, 1)],
+                            points[mesh.corner(t, 2)])), shader));
+    }
+
+    /** Triangle t of the mesh as a mesh of its own, with its corner normals. */
+    private static TriangleMesh alone(final TriangleMesh mesh, final int t) {
+        final float[] vertices = new float[9], normals = new float[9];
+        final float[] all = mesh.normalArray();
+        for (int c = 0; c < 3; c++)
+            for (int k = 0; k < 3; k++) {
+                vertices[3 * c + k] = mesh.coordinate(mesh.corner(t, c), k);
+                normals[3 * c + k] = all[3 * mesh.cornerNormal(t, c) + k];
+            }
+        return new TriangleMesh(vertices, new int[] { 0, 1, 2 }, normals, new int[] { 0, 1, 2 });
     }
 }

@@ -69,7 +69,10 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
-        return new TriangleHit(obj, t, u, v, mesh.vertexArray(), 3 * mesh.corner(part, 0), 3 * mesh.corner(part, 1),
-                3 * mesh.corner(part, 2));
+        final int a = 3 * mesh.corner(part, 0), b = 3 * mesh.corner(part, 1), c = 3 * mesh.corner(part, 2);
+        if (mesh.isSmooth(part))
+            return new TriangleHit(obj, t, u, v, mesh.vertexArray(), a, b, c, mesh.normalArray(),
+                    3 * mesh.cornerNormal(part, 0), 3 * mesh.cornerNormal(part, 1), 3 * mesh.cornerNormal(part, 2));
+        return new TriangleHit(obj, t, u, v, mesh.vertexArray(), a, b, c);
     }
 }

@@ -8,11 +8,11 @@ import java.util.Arrays;
 
 /**
  * Reads the geometry of a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and
- * {@code f} faces; {@code vt} and {@code vn} lines are checked (their count of numbers, and that
- * the numbers are finite) but not kept; everything else ({@code o g s usemtl mtllib l p}, unknown
- * statements, comments) is ignored. Face corners may be written {@code v}, {@code v/vt},
- * {@code v//vn} or {@code v/vt/vn}; only the vertex index is used, 1-based or negative (relative to
- * the vertices so far). Polygons with more than three corners are split into a fan; faces of zero
+ * {@code f} faces, and {@code vn} normals for smooth shading; {@code vt} lines are checked (their
+ * count of numbers, and that the numbers are finite) but not kept; everything else
+ * ({@code o g s usemtl mtllib l p}, unknown statements, comments) is ignored. Face corners may be
+ * written {@code v}, {@code v/vt}, {@code v//vn} or {@code v/vt/vn}; the vertex and normal indices
+ * are used, 1-based or negative (relative to those defined so far). Polygons with more than three corners are split into a fan; faces of zero
  * area are skipped and counted. A UTF-8 byte-order mark is skipped; lines may end in LF, CRLF or a
  * lone CR; fields may be separated by any blanks, a comment may follow a statement, and a
  * backslash at the end of a line (not a comment line) continues it on the next. Numbers are
@@ -47,7 +47,11 @@ public final class ObjParser {
     private int vertexValues;
     private int[] triangles = new int[3 * 2048];
     private int triangleValues;
-    private int[] polygon = new int[8];
+    private int[] polygon = new int[8], polygonNormals = new int[8];
+    private float[] normals = new float[0];
+    private int normalValues;
+    private int[] cornerNormals = new int[3 * 2048];
+    private boolean anyCornerNormal;
     private int degenerate;
 
     private ObjParser(final String source, final byte[] in, final float scale, final float tx, final float ty,
@@ -94,8 +98,13 @@ public final class ObjParser {
         endLonelyCarriageReturns(bytes);
         final ObjParser p = new ObjParser(source, bytes, scale, tx, ty, tz);
         p.parseAll();
-        return new Result(new TriangleMesh(Arrays.copyOf(p.vertices, p.vertexValues),
-                Arrays.copyOf(p.triangles, p.triangleValues)), p.degenerate);
+        final float[] vertices = Arrays.copyOf(p.vertices, p.vertexValues);
+        final int[] triangles = Arrays.copyOf(p.triangles, p.triangleValues);
+        final TriangleMesh mesh = p.anyCornerNormal
+                ? new TriangleMesh(vertices, triangles, Arrays.copyOf(p.normals, p.normalValues),
+                        Arrays.copyOf(p.cornerNormals, p.triangleValues))
+                : new TriangleMesh(vertices, triangles);
+        return new Result(mesh, p.degenerate);
     }
 
     /** A CR not followed by LF ends a line (old Mac files): it becomes LF, in place. */
@@ -128,12 +137,12 @@ public final class ObjParser {
             } else if (first == 'f' && endsField(pos + 1)) {
                 pos++;
                 face();
-            } else if (first == 'v' && pos + 1 < in.length && (in[pos + 1] == 't' || in[pos + 1] == 'n')
-                    && endsField(pos + 2)) {
-                final boolean normal = in[pos + 1] == 'n';
+            } else if (first == 'v' && pos + 1 < in.length && in[pos + 1] == 'n' && endsField(pos + 2)) {
                 pos += 2;
-                numbers(normal ? 3 : 1, 3, normal ? "a vertex normal needs 3 numbers"
-                        : "a texture coordinate needs 1 to 3 numbers");
+                normal();
+            } else if (first == 'v' && pos + 1 < in.length && in[pos + 1] == 't' && endsField(pos + 2)) {
+                pos += 2;
+                numbers(1, 3, "a texture coordinate needs 1 to 3 numbers");
             } else {
                 skipStatement();
             }
@@ -152,6 +161,21 @@ public final class ObjParser {
         vertices[vertexValues++] = x;
         vertices[vertexValues++] = y;
         vertices[vertexValues++] = z;
+    }
+
+    /** A vertex normal: 3 finite numbers, turned with the scale's sign (a mirroring scale mirrors normals). */
+    private void normal() {
+        final int start = pos;
+        numbers(3, 3, "a vertex normal needs 3 numbers");
+        pos = start;
+        final float sign = scale < 0 ? -1 : 1;
+        final float x = number() * sign, y = number() * sign, z = number() * sign;
+        skipStatement();
+        if (normalValues + 3 > normals.length)
+            normals = Arrays.copyOf(normals, Math.max(3 * 1024, 2 * normals.length));
+        normals[normalValues++] = x;
+        normals[normalValues++] = y;
+        normals[normalValues++] = z;
     }
 
     /** A statement of min to max finite numbers, checked and dropped; problem says what is wrong otherwise. */
@@ -175,25 +199,35 @@ public final class ObjParser {
             skipBlanks();
             if (atEnd())
                 break;
-            if (corners == polygon.length)
+            if (corners == polygon.length) {
                 polygon = Arrays.copyOf(polygon, 2 * corners);
-            polygon[corners++] = vertexIndex();
+                polygonNormals = Arrays.copyOf(polygonNormals, 2 * corners);
+            }
+            polygon[corners] = vertexIndex();
+            polygonNormals[corners++] = normalIndex;
         }
         if (corners < 3)
             throw error("a face needs at least 3 vertices, found " + corners);
         for (int k = 1; k + 1 < corners; k++)
-            triangle(polygon[0], polygon[k], polygon[k + 1]);
+            triangle(0, k, k + 1);
     }
 
-    private void triangle(final int a, final int b, final int c) {
+    /** The triangle of polygon corners i, j, k. */
+    private void triangle(final int i, final int j, final int k) {
+        final int a = polygon[i], b = polygon[j], c = polygon[k];
         if (zeroArea(a, b, c)) {
             degenerate++;
             return;
         }
-        if (triangleValues + 3 > triangles.length)
+        if (triangleValues + 3 > triangles.length) {
             triangles = Arrays.copyOf(triangles, 2 * triangles.length);
+            cornerNormals = Arrays.copyOf(cornerNormals, 2 * cornerNormals.length);
+        }
+        cornerNormals[triangleValues] = polygonNormals[i];
         triangles[triangleValues++] = a;
+        cornerNormals[triangleValues] = polygonNormals[j];
         triangles[triangleValues++] = b;
+        cornerNormals[triangleValues] = polygonNormals[k];
         triangles[triangleValues++] = c;
     }
 
@@ -223,11 +257,43 @@ public final class ObjParser {
             pos++;
         if (digits == 0 || digits == 11 || (end < pos && in[end] != '/'))
             throw error("\"" + text(start, pos) + "\" is not a vertex index");
+        normalIndex = normalIndexIn(start, end, pos);
         final long index = negative ? -value : value;
         final int count = vertexValues / 3;
         final long resolved = index > 0 ? index - 1 : count + index;
         if (index == 0 || resolved < 0 || resolved >= count)
             throw error("vertex index " + index + " does not name one of the " + count + " vertices defined so far");
+        return (int) resolved;
+    }
+
+    /** The 0-based normal index of the corner just read (−1 for none), set by {@link #vertexIndex}. */
+    private int normalIndex;
+
+    /** The normal index in the corner text [start, fieldEnd) whose vertex index ends at end: "v/vt/vn" or "v//vn". */
+    private int normalIndexIn(final int start, final int end, final int fieldEnd) {
+        int slash = end < fieldEnd ? end + 1 : fieldEnd;
+        while (slash < fieldEnd && in[slash] != '/')
+            slash++;
+        if (slash >= fieldEnd - 1)
+            return -1;
+        boolean negative = false;
+        int i = slash + 1;
+        if (in[i] == '-' || in[i] == '+')
+            negative = in[i++] == '-';
+        long value = 0;
+        int digits = 0;
+        while (i < fieldEnd && in[i] >= '0' && in[i] <= '9' && digits < 11) {
+            value = 10 * value + (in[i++] - '0');
+            digits++;
+        }
+        if (digits == 0 || digits == 11 || i != fieldEnd)
+            throw error("\"" + text(start, fieldEnd) + "\" is not a vertex index with a normal index");
+        final long index = negative ? -value : value;
+        final int count = normalValues / 3;
+        final long resolved = index > 0 ? index - 1 : count + index;
+        if (index == 0 || resolved < 0 || resolved >= count)
+            throw error("normal index " + index + " does not name one of the " + count + " normals defined so far");
+        anyCornerNormal = true;
         return (int) resolved;
     }
 

@@ -16,9 +16,18 @@ public final class ObjWriter {
             w.write("# " + line + "\n");
         for (int v = 0; v < mesh.vertexCount(); v++)
             w.write("v " + mesh.coordinate(v, 0) + " " + mesh.coordinate(v, 1) + " " + mesh.coordinate(v, 2) + "\n");
-        for (int t = 0; t < mesh.triangleCount(); t++)
-            w.write("f " + (mesh.corner(t, 0) + 1) + " " + (mesh.corner(t, 1) + 1) + " " + (mesh.corner(t, 2) + 1)
-                    + "\n");
+        final float[] normals = mesh.normalArray();
+        for (int n = 0; n < normals.length; n += 3)
+            w.write("vn " + normals[n] + " " + normals[n + 1] + " " + normals[n + 2] + "\n");
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            w.write("f");
+            for (int c = 0; c < 3; c++) {
+                w.write(" " + (mesh.corner(t, c) + 1));
+                if (mesh.cornerNormal(t, c) >= 0)
+                    w.write("//" + (mesh.cornerNormal(t, c) + 1));
+            }
+            w.write("\n");
+        }
         w.flush();
     }
 }

@@ -1,24 +1,54 @@
 package raytracer.mesh;
 
+import java.util.Arrays;
+
 /**
  * An indexed triangle mesh in flat arrays: vertex i at {@code vertices[3i..3i+2]}, triangle j with
- * vertex indices {@code triangles[3j..3j+2]} (0-based).
+ * vertex indices {@code triangles[3j..3j+2]} (0-based). It may carry normals for smooth shading:
+ * normal k at {@code normals[3k..3k+2]}, corner c of triangle j using normal
+ * {@code cornerNormals[3j+c]}; a triangle with a corner of index −1 is shaded flat.
  */
 public final class TriangleMesh {
 
+    private static final int[] NONE = new int[0];
+
     private final float[] vertices;
     private final int[] triangles;
+    private final float[] normals;
+    private final int[] cornerNormals;
 
     public TriangleMesh(final float[] vertices, final int[] triangles) {
-        if (vertices.length % 3 != 0 || triangles.length % 3 != 0)
+        this(vertices, triangles, new float[0], NONE);
+    }
+
+    /** A mesh with normals; cornerNormals is empty (no normals at all) or has an index (or −1) per corner. */
+    public TriangleMesh(final float[] vertices, final int[] triangles, final float[] normals, final int[] cornerNormals) {
+        if (vertices.length % 3 != 0 || triangles.length % 3 != 0 || normals.length % 3 != 0)
             throw new IllegalArgumentException("mesh arrays must hold whole triples, got " + vertices.length
-                    + " vertex and " + triangles.length + " index values");
+                    + " vertex, " + triangles.length + " index and " + normals.length + " normal values");
         for (final int index : triangles)
             if (index < 0 || index >= vertices.length / 3)
                 throw new IllegalArgumentException("vertex index " + index + " is outside the mesh's "
                         + vertices.length / 3 + " vertices");
+        if (cornerNormals.length != 0 && cornerNormals.length != triangles.length)
+            throw new IllegalArgumentException(triangles.length + " corners need as many normal indices, got "
+                    + cornerNormals.length);
+        for (final int index : cornerNormals)
+            if (index < -1 || index >= normals.length / 3)
+                throw new IllegalArgumentException("normal index " + index + " is outside the mesh's "
+                        + normals.length / 3 + " normals");
         this.vertices = vertices;
         this.triangles = triangles;
+        this.normals = normals;
+        this.cornerNormals = cornerNormals;
+    }
+
+    private TriangleMesh(final float[] vertices, final int[] triangles, final float[] normals, final int[] cornerNormals,
+            final boolean checked) {
+        this.vertices = vertices;
+        this.triangles = triangles;
+        this.normals = normals;
+        this.cornerNormals = cornerNormals;
     }
 
     public int vertexCount() {
@@ -34,12 +64,46 @@ public final class TriangleMesh {
         return vertices;
     }
 
+    /** The normal array itself, normal k at 3k: for hits that read it. Must not be changed. */
+    float[] normalArray() {
+        return normals;
+    }
+
+    /** A copy of the normals, normal k at 3k. */
+    public float[] normals() {
+        return normals.clone();
+    }
+
     /** Coordinate k (0 = x, 1 = y, 2 = z) of vertex v. */
     public float coordinate(final int v, final int k) {
         return vertices[3 * v + k];
     }
 
-    /** This mesh with every vertex v moved to v·scale + (tx, ty, tz); the triangles are shared. */
+    /** Vertex index c (0, 1, 2) of triangle t. */
+    public int corner(final int t, final int c) {
+        return triangles[3 * t + c];
+    }
+
+    /** Whether some triangle has a normal at each of its corners. */
+    public boolean hasNormals() {
+        for (int t = 0; t < triangleCount(); t++)
+            if (isSmooth(t))
+                return true;
+        return false;
+    }
+
+    /** Whether triangle t is shaded smooth: it has a normal at each corner. */
+    public boolean isSmooth(final int t) {
+        return cornerNormals.length != 0 && cornerNormals[3 * t] >= 0 && cornerNormals[3 * t + 1] >= 0
+                && cornerNormals[3 * t + 2] >= 0;
+    }
+
+    /** The normal index of corner c of triangle t, or −1. */
+    public int cornerNormal(final int t, final int c) {
+        return cornerNormals.length == 0 ? -1 : cornerNormals[3 * t + c];
+    }
+
+    /** This mesh with every vertex v moved to v·scale + (tx, ty, tz); the normals follow the scale's sign. */
     public TriangleMesh transformed(final float scale, final float tx, final float ty, final float tz) {
         final float[] moved = new float[vertices.length];
         for (int i = 0; i < moved.length; i += 3) {
@@ -47,16 +111,78 @@ public final class TriangleMesh {
             moved[i + 1] = vertices[i + 1] * scale + ty;
             moved[i + 2] = vertices[i + 2] * scale + tz;
         }
-        return new TriangleMesh(moved, triangles, true);
+        final float[] turned = scale < 0 ? negated(normals) : normals;
+        return new TriangleMesh(moved, triangles, turned, cornerNormals, true);
     }
 
-    private TriangleMesh(final float[] vertices, final int[] triangles, final boolean checked) {
-        this.vertices = vertices;
-        this.triangles = triangles;
+    private static float[] negated(final float[] values) {
+        final float[] n = new float[values.length];
+        for (int i = 0; i < n.length; i++)
+            n[i] = -values[i];
+        return n;
     }
 
-    /** Vertex index c (0, 1, 2) of triangle t. */
-    public int corner(final int t, final int c) {
-        return triangles[3 * t + c];
+    /** This mesh shaded flat: without its normals. */
+    public TriangleMesh flat() {
+        return new TriangleMesh(vertices, triangles, new float[0], NONE, true);
+    }
+
+    /**
+     * This mesh shaded smooth: its own normals where it has them; otherwise normals computed at the
+     * vertices, the course's face normals of the triangles around each vertex weighted by their
+     * angle there (Thürmer and Wüthrich 1998).
+     */
+    public TriangleMesh smooth() {
+        if (hasNormals())
+            return this;
+        final double[] sum = new double[vertices.length];
+        for (int t = 0; t < triangleCount(); t++) {
+            final int a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+            // The course's face normal (c − a) × (b − a), so that it agrees with the flat shading's side.
+            final double[] n = cross(sub(c, a), sub(b, a));
+            final double length = Math.sqrt(dot(n, n));
+            if (!(length > 0))
+                continue;
+            for (int k = 0; k < 3; k++)
+                n[k] /= length;
+            addWeighted(sum, a, n, angle(sub(b, a), sub(c, a)));
+            addWeighted(sum, b, n, angle(sub(c, b), sub(a, b)));
+            addWeighted(sum, c, n, angle(sub(a, c), sub(b, c)));
+        }
+        final float[] computed = new float[vertices.length];
+        for (int v = 0; v < vertexCount(); v++) {
+            final double length = Math.sqrt(sum[3 * v] * sum[3 * v] + sum[3 * v + 1] * sum[3 * v + 1]
+                    + sum[3 * v + 2] * sum[3 * v + 2]);
+            for (int k = 0; k < 3; k++)
+                computed[3 * v + k] = length > 0 ? (float) (sum[3 * v + k] / length) : 0;
+        }
+        // A vertex whose faces cancel out (a fold) has no normal; its triangles stay flat.
+        final int[] corners = Arrays.copyOf(triangles, triangles.length);
+        for (int i = 0; i < corners.length; i++)
+            if (computed[3 * corners[i]] == 0 && computed[3 * corners[i] + 1] == 0 && computed[3 * corners[i] + 2] == 0)
+                corners[i] = -1;
+        return new TriangleMesh(vertices, triangles, computed, corners, true);
+    }
+
+    private double[] sub(final int p, final int q) {
+        return new double[] { (double) vertices[3 * p] - vertices[3 * q], (double) vertices[3 * p + 1] - vertices[3 * q + 1],
+                (double) vertices[3 * p + 2] - vertices[3 * q + 2] };
+    }
+
+    private static double[] cross(final double[] u, final double[] v) {
+        return new double[] { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    }
+
+    private static double dot(final double[] u, final double[] v) {
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    }
+
+    private static double angle(final double[] u, final double[] v) {
+        return Math.atan2(Math.sqrt(dot(cross(u, v), cross(u, v))), dot(u, v));
+    }
+
+    private static void addWeighted(final double[] sum, final int v, final double[] n, final double weight) {
+        for (int k = 0; k < 3; k++)
+            sum[3 * v + k] += weight * n[k];
     }
 }

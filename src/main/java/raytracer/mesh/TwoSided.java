@@ -5,6 +5,7 @@ import raytracer.core.Obj;
 import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
+import raytracer.geom.TriangleHit;
 import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Point;
 import raytracer.math.Ray;
@@ -52,21 +53,33 @@ public final class TwoSided implements FlatPrimitive {
         return facing(ray, inner.hitAt(ray, obj, part, t, u, v));
     }
 
+    /** The hit seen from the ray's side: decided by the surface's own normal, not a shading normal. */
     private static Hit facing(final Ray ray, final Hit hit) {
         if (!hit.hits())
             return hit;
-        final Vec3 n = hit.getNormal(), d = ray.dir();
-        return SurfaceKernel.facesAway(n.x(), n.y(), n.z(), d.x(), d.y(), d.z()) ? new Flipped(hit, n.neg()) : hit;
+        final Vec3 g = hit.getGeometricNormal(), d = ray.dir();
+        return SurfaceKernel.facesAway(g.x(), g.y(), g.z(), d.x(), d.y(), d.z()) ? new Flipped(hit) : hit;
     }
 
-    /** A hit with its normal turned to the other side; everything else is the hit's own. */
+    /** A hit with its normals turned to the other side; everything else is the hit's own. */
     private static final class Flipped implements Hit {
         private final Hit hit;
-        private final Vec3 normal;
+        private final Vec3 normal, geometricNormal;
 
-        Flipped(final Hit hit, final Vec3 normal) {
+        Flipped(final Hit hit) {
             this.hit = hit;
-            this.normal = normal;
+            this.normal = hit.getNormal().neg();
+            this.geometricNormal = hit.getGeometricNormal().neg();
+        }
+
+        @Override
+        public Vec3 getGeometricNormal() {
+            return geometricNormal;
+        }
+
+        @Override
+        public Point getShadowPoint() {
+            return hit instanceof TriangleHit ? ((TriangleHit) hit).shadowPoint(normal) : hit.getShadowPoint();
         }
 
         @Override

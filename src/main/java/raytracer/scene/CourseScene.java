@@ -86,6 +86,15 @@ public final class CourseScene {
     /** The scene with the given model, moved by offset, the model held in the given form. */
     public static CourseScene build(final ModelSource model, final int width, final int height, final Vec3 offset,
             final ModelForm form) throws FileNotFoundException {
+        return build(model, width, height, offset, form, null);
+    }
+
+    /**
+     * The scene with the given model, moved by offset, the model held in the given form and shaded
+     * smooth (true), flat (false) or as its file says (null: smooth where it has normals).
+     */
+    public static CourseScene build(final ModelSource model, final int width, final int height, final Vec3 offset,
+            final ModelForm form, final Boolean smooth) throws FileNotFoundException {
         final Color ambient = Color.WHITE.scale(0.05f);
         final Accelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createTriangle(at(-3, .5f, -1.5f, offset), at(-1, 2.5f, -1.5f, offset),
@@ -107,7 +116,7 @@ public final class CourseScene {
         switch (form) {
             case MESH: {
                 final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
-                final TriangleMesh mesh = read.mesh();
+                final TriangleMesh mesh = shaded(read.mesh(), smooth);
                 skipped = read.degenerateFaces();
                 t1 = System.nanoTime();
                 final MeshPrimitive primitive = new MeshPrimitive(mesh);
@@ -121,7 +130,7 @@ public final class CourseScene {
                 final SimpleAccelerator list = new SimpleAccelerator();
                 final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
                 skipped = read.degenerateFaces();
-                CourseTriangles.add(read.mesh(), list, green, TwoSided::new);
+                CourseTriangles.add(shaded(read.mesh(), smooth), list, green, TwoSided::new);
                 t1 = t2 = System.nanoTime();
                 triangles = list.getObjects().size();
                 bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
@@ -132,7 +141,7 @@ public final class CourseScene {
                 final BVH bvh = new BVH();
                 final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
                 skipped = read.degenerateFaces();
-                CourseTriangles.add(read.mesh(), bvh, green, TwoSided::new);
+                CourseTriangles.add(shaded(read.mesh(), smooth), bvh, green, TwoSided::new);
                 t1 = System.nanoTime();
                 triangles = bvh.getObjects().size();
                 bvh.buildBVH();
@@ -146,6 +155,11 @@ public final class CourseScene {
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
         return new CourseScene(new StandardScene(camera, lights, accel), triangles, skipped, bounds, t1 - t0, t2 - t1);
+    }
+
+    /** The mesh shaded smooth (true), flat (false) or as it is (null). */
+    public static TriangleMesh shaded(final TriangleMesh mesh, final Boolean smooth) {
+        return smooth == null ? mesh : smooth ? mesh.smooth() : mesh.flat();
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {

@@ -29,6 +29,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
+import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
@@ -37,7 +38,7 @@ import raytracer.shade.SingleColor;
  * Seeded random course scenes for comparing the engines: spheres, triangles, planes, meshes and
  * objects of a user's own class, in lists and BVHs in random orders, shaded by nested colours,
  * checkerboards and Phong materials and by shaders of a user's own, under one to three lights.
- * Triangles and meshes are one- or two-sided. Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
+ * Triangles and meshes are one- or two-sided, meshes flat or smooth. Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
  * edge in the plane x = 0 that the camera's centre column of samples runs along.
  */
 final class RandomScenes {
@@ -135,8 +136,9 @@ final class RandomScenes {
                 case 7: {
                     final Point c = point(r, 3);
                     final float size = (float) r.nextDouble(0.5, 2);
-                    final MeshPrimitive mesh = new MeshPrimitive(SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
-                            .transformed(size, c.x(), c.y(), c.z()));
+                    final TriangleMesh ball = SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
+                            .transformed(size, c.x(), c.y(), c.z());
+                    final MeshPrimitive mesh = new MeshPrimitive(r.nextBoolean() ? ball.smooth() : ball);
                     objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(mesh) : mesh, shader));
                     break;
                 }

@@ -1,6 +1,7 @@
 package raytracer.mesh;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -147,5 +148,49 @@ class ObjParserTest {
         assertEquals(1, parse("vt 0.5\nvt 0 1\nvt 0 1 0\nvn 0 0 1\nv 0 0 0\n").vertexCount());
         for (final String bad : new String[] { "vt", "vt 0 0 0 0", "vn 0 0", "vn 0 0 1 1", "vn 0 1e999 0", "vt nan" })
             assertThrows(ObjSyntaxException.class, () -> read(bad + "\n"), bad);
+    }
+
+    @Test
+    void read_facesWithNormalIndices_keepTheNormals() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0.6 0.8\nf 1//1 2//2 3/7/-1\n"
+                .replace("3/7/-1", "3//-1")).mesh();
+
+        assertTrue(m.isSmooth(0));
+        assertEquals(0, m.cornerNormal(0, 0));
+        assertEquals(1, m.cornerNormal(0, 1));
+        assertEquals(1, m.cornerNormal(0, 2));
+        assertEquals(0.6f, m.normals()[4]);
+    }
+
+    @Test
+    void read_textureAndNormalIndices_keepTheNormal() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1/5/1 2/5/1 3/5/1\n").mesh();
+
+        assertTrue(m.isSmooth(0));
+        assertEquals(0, m.cornerNormal(0, 2));
+    }
+
+    @Test
+    void read_cornerWithoutNormal_leavesTheTriangleFlat() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3\n").mesh();
+
+        assertFalse(m.isSmooth(0));
+    }
+
+    @Test
+    void read_normalIndexOutOfRange_isAnError() {
+        final ObjSyntaxException e = assertThrows(ObjSyntaxException.class,
+                () -> read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n"));
+
+        assertTrue(e.getMessage().contains("normal index 2 does not name one of the 1 normals"), e.getMessage());
+    }
+
+    @Test
+    void read_mirroringScale_turnsTheNormals() {
+        final TriangleMesh m = ObjParser.read(new ByteArrayInputStream(
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n".getBytes(StandardCharsets.UTF_8)),
+                "test.obj", -2, 0, 0, 0).mesh();
+
+        assertEquals(-1f, m.normals()[2]);
     }
 }

@@ -36,6 +36,7 @@ import raytracer.render.RenderLimits;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
+import raytracer.scene.CourseScene;
 import raytracer.scene.Models;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
@@ -69,12 +70,13 @@ public final class SceneFile {
     private static final long MAX_BALL_QUADS = 2_000_000;
 
     /**
-     * What the command line says of the image, in place of the file's where not null, and the bytes
-     * a pixel of the output format takes ({@link RenderLimits}).
+     * What the command line says of the image, in place of the file's where not null, the bytes a
+     * pixel of the output format takes ({@link RenderLimits}), and whether every mesh is shaded
+     * smooth or flat (null: as each mesh says).
      */
-    public record Image(Integer width, Integer height, Integer superSample, int bytesPerPixel) {
-        /** The file's image, as a PNG. */
-        public static final Image AS_WRITTEN = new Image(null, null, null, RenderLimits.PNG_BYTES);
+    public record Image(Integer width, Integer height, Integer superSample, int bytesPerPixel, Boolean smooth) {
+        /** The file's image, as a PNG, its meshes shaded as the file says. */
+        public static final Image AS_WRITTEN = new Image(null, null, null, RenderLimits.PNG_BYTES, null);
     }
 
     private SceneFile(final Path file, final Path modelOverride, final Image image) {
@@ -263,7 +265,7 @@ public final class SceneFile {
             }
             default:
                 return mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
-                        "model", "two-sided"));
+                        "model", "two-sided", "smooth"));
         }
     }
 
@@ -272,6 +274,7 @@ public final class SceneFile {
         final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
         final boolean model = m.flag("model", false);
         final boolean twoSided = m.flag("two-sided", true);
+        final Boolean smooth = image.smooth() != null ? image.smooth() : m.has("smooth") ? m.flag("smooth", false) : null;
         final TriangleMesh mesh;
         if (m.has("file") && m.has("generate"))
             throw m.error("generate", "a mesh is read from a file or generated, not both");
@@ -314,7 +317,8 @@ public final class SceneFile {
         }
         m.done();
         triangles += mesh.triangleCount();
-        return twoSided ? new TwoSided(new MeshPrimitive(mesh)) : new MeshPrimitive(mesh);
+        final MeshPrimitive primitive = new MeshPrimitive(CourseScene.shaded(mesh, smooth));
+        return twoSided ? new TwoSided(primitive) : primitive;
     }
 
     /** A material: the name of one under materials, or a definition in place. */
