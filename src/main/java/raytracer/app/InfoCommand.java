@@ -3,6 +3,7 @@ package raytracer.app;
 import java.io.FileNotFoundException;
 import java.io.PrintStream;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
@@ -14,6 +15,7 @@ import raytracer.compile.CompiledScene;
 import raytracer.engine.Shapes;
 import raytracer.math.Vec3;
 import raytracer.scene.CourseScene;
+import raytracer.scene.MeshStats;
 import raytracer.scene.file.SceneFile;
 
 /** {@code info [SCENE]}: what a scene holds and what its compiled form costs. */
@@ -37,12 +39,17 @@ final class InfoCommand implements Callable<Integer> {
         RenderCommand.readable(sceneFile, "scene");
         RenderCommand.readable(model, "model");
         final Scene scene;
+        final List<MeshStats> meshes;
         if (sceneFile != null) {
-            scene = SceneFile.load(sceneFile, model).scene();
+            final SceneFile.Loaded loaded = SceneFile.load(sceneFile, model);
+            scene = loaded.scene();
+            meshes = loaded.meshes();
         } else {
             try {
-                scene = CourseScene.build(model == null ? null : model.toString(), 640, 480, Vec3.ZERO,
-                        CourseScene.ModelForm.MESH).scene();
+                final CourseScene course = CourseScene.build(model == null ? null : model.toString(), 640, 480,
+                        Vec3.ZERO, CourseScene.ModelForm.MESH);
+                scene = course.scene();
+                meshes = List.of(course.modelStats());
             } catch (final FileNotFoundException e) {
                 throw new UsageException("cannot read the model: " + e.getMessage());
             }
@@ -52,16 +59,24 @@ final class InfoCommand implements Callable<Integer> {
         final long t1 = System.nanoTime();
         out.println("scene: " + (sceneFile == null ? "the course's" : sceneFile));
         out.println("lights: " + scene.getLightSources().size());
+        for (final MeshStats m : meshes)
+            out.println("mesh " + m.describe());
         if (compiled == null) {
             out.println("not compilable (a scene class of its own): traced through its own hit");
             return RenderCommand.OK;
         }
         final Shapes g = compiled.shapes();
-        out.printf(Locale.ROOT, "shapes: %d triangles, %d spheres, %d planes, %d other objects%n", g.triangleCount(),
-                g.sphereCount(), g.planeCount(), g.foreignCount());
+        out.println("shapes: " + MeshStats.count(g.triangleCount(), "triangle", "triangles") + ", "
+                + MeshStats.count(g.sphereCount(), "sphere", "spheres") + ", "
+                + MeshStats.count(g.planeCount(), "plane", "planes") + ", "
+                + MeshStats.count(g.foreignCount(), "other object", "other objects"));
         final float[] b = g.bounds();
-        out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s)%s%n", b[0], b[1], b[2], b[3], b[4], b[5],
-                g.unbounded() ? ", and unbounded shapes" : "");
+        out.println(g.nodeCount() == 0 ? "bounds: no finite shapes"
+                : String.format(Locale.ROOT, "bounds of the finite shapes: (%s, %s, %s) .. (%s, %s, %s)", b[0], b[1], b[2],
+                        b[3], b[4], b[5]));
+        if (g.unbounded())
+            out.println("unbounded: " + MeshStats.count(g.planeCount(), "plane", "planes")
+                    + (g.foreignCount() > 0 ? ", and other objects without a finite box" : ""));
         out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
         out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
                 : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));

@@ -29,6 +29,7 @@ import raytracer.render.RenderException;
 import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
+import raytracer.scene.MeshStats;
 import raytracer.scene.ModelSource;
 import raytracer.scene.file.SceneFile;
 
@@ -140,8 +141,9 @@ public final class RenderCommand implements Callable<Integer> {
                 toStdout ? "standard output" : output, job.what, job.width, job.height, job.superSample,
                 adaptive ? " (adaptive)" : "", threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
-            report.printf(Locale.ROOT, "skipped %d face%s of the model that %s no area%n", job.skippedFaces,
-                    job.skippedFaces == 1 ? "" : "s", job.skippedFaces == 1 ? "has" : "have");
+            report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
+                    MeshStats.count(job.skippedFaces, "face", "faces"), sceneFile == null ? "" : "s",
+                    job.skippedFaces == 1 ? "has" : "have");
         final long rays = renderer.primaryRays() + renderer.shadowRays();
         report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
@@ -261,7 +263,8 @@ public final class RenderCommand implements Callable<Integer> {
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
             return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)",
-                    s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0, 0);
+                    s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0,
+                    s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum());
         }
         final int w = width != null ? width : 640, h = height != null ? height : 480;
         try {

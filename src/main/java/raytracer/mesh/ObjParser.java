@@ -26,8 +26,8 @@ import java.util.Arrays;
  */
 public final class ObjParser {
 
-    /** What was read: the mesh, and how many faces were skipped for having no area. */
-    public record Result(TriangleMesh mesh, int degenerateFaces) {
+    /** What was read: the mesh, how many faces the file has, and how many were skipped for having no area. */
+    public record Result(TriangleMesh mesh, int faces, int degenerateFaces) {
     }
 
     private static final int MAX_TEXT = 80;
@@ -52,7 +52,7 @@ public final class ObjParser {
     private int normalValues;
     private int[] cornerNormals = new int[3 * 2048];
     private boolean anyCornerNormal;
-    private int degenerate;
+    private int degenerate, faces;
 
     private ObjParser(final String source, final byte[] in, final float scale, final float tx, final float ty,
             final float tz) {
@@ -104,7 +104,7 @@ public final class ObjParser {
                 ? new TriangleMesh(vertices, triangles, Arrays.copyOf(p.normals, p.normalValues),
                         Arrays.copyOf(p.cornerNormals, p.triangleValues))
                 : new TriangleMesh(vertices, triangles);
-        return new Result(mesh, p.degenerate);
+        return new Result(mesh, p.faces, p.degenerate);
     }
 
     /** A CR not followed by LF ends a line (old Mac files): it becomes LF, in place. */
@@ -208,6 +208,7 @@ public final class ObjParser {
         }
         if (corners < 3)
             throw error("a face needs at least 3 vertices, found " + corners);
+        faces++;
         for (int k = 1; k + 1 < corners; k++)
             triangle(0, k, k + 1);
     }

@@ -45,15 +45,14 @@ public final class CourseScene {
     private static final Vec3 MODEL_TRANSLATE = new Vec3(-3, 0, 0);
 
     private final Scene scene;
-    private final int modelTriangles, skippedFaces;
+    private final MeshStats model;
     private final BBox modelBounds;
     private final long loadNanos, buildNanos;
 
-    private CourseScene(final Scene scene, final int modelTriangles, final int skippedFaces, final BBox modelBounds,
-            final long loadNanos, final long buildNanos) {
+    private CourseScene(final Scene scene, final MeshStats model, final BBox modelBounds, final long loadNanos,
+            final long buildNanos) {
         this.scene = scene;
-        this.modelTriangles = modelTriangles;
-        this.skippedFaces = skippedFaces;
+        this.model = model;
         this.modelBounds = modelBounds;
         this.loadNanos = loadNanos;
         this.buildNanos = buildNanos;
@@ -109,52 +108,43 @@ public final class CourseScene {
         final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1, 0.5f, 50);
         final Vec3 translate = MODEL_TRANSLATE.add(offset);
         final long t0 = System.nanoTime();
-        final int triangles;
-        int skipped = 0;
+        final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
+        final TriangleMesh mesh = shaded(read.mesh(), smooth);
+        final long t1 = System.nanoTime();
+        final long t2;
         final BBox bounds;
-        final long t1, t2;
         switch (form) {
             case MESH: {
-                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
-                final TriangleMesh mesh = shaded(read.mesh(), smooth);
-                skipped = read.degenerateFaces();
-                t1 = System.nanoTime();
                 final MeshPrimitive primitive = new MeshPrimitive(mesh);
                 accel.add(new StandardObj(new TwoSided(primitive), green));
                 t2 = t1;
-                triangles = mesh.triangleCount();
                 bounds = primitive.bbox();
                 break;
             }
             case COURSE_LIST: {
                 final SimpleAccelerator list = new SimpleAccelerator();
-                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
-                skipped = read.degenerateFaces();
-                CourseTriangles.add(shaded(read.mesh(), smooth), list, green, TwoSided::new);
-                t1 = t2 = System.nanoTime();
-                triangles = list.getObjects().size();
+                CourseTriangles.add(mesh, list, green, TwoSided::new);
+                t2 = System.nanoTime();
                 bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
                 list.getObjects().forEach(accel::add);
                 break;
             }
             default: {
                 final BVH bvh = new BVH();
-                final ObjParser.Result read = model.mesh(MODEL_SCALE, translate);
-                skipped = read.degenerateFaces();
-                CourseTriangles.add(shaded(read.mesh(), smooth), bvh, green, TwoSided::new);
-                t1 = System.nanoTime();
-                triangles = bvh.getObjects().size();
+                CourseTriangles.add(mesh, bvh, green, TwoSided::new);
                 bvh.buildBVH();
                 t2 = System.nanoTime();
                 accel.add(bvh);
                 bounds = bvh.bbox();
             }
         }
+        final MeshStats stats = new MeshStats(model.name(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
+                read.degenerateFaces());
 
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
-        return new CourseScene(new StandardScene(camera, lights, accel), triangles, skipped, bounds, t1 - t0, t2 - t1);
+        return new CourseScene(new StandardScene(camera, lights, accel), stats, bounds, t1 - t0, t2 - t1);
     }
 
     /** The mesh shaded smooth (true), flat (false) or as it is (null). */
@@ -172,12 +162,17 @@ public final class CourseScene {
 
     /** The number of triangles the model has. */
     public int modelTriangles() {
-        return modelTriangles;
+        return model.triangles();
     }
 
     /** Faces of the model skipped for having no area (counted when the model is read as one mesh). */
     public int skippedFaces() {
-        return skippedFaces;
+        return model.skippedFaces();
+    }
+
+    /** What the model is made of. */
+    public MeshStats modelStats() {
+        return model;
     }
 
     /** The box around the model, where the scene puts it. */

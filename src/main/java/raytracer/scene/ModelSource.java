@@ -55,7 +55,8 @@ public abstract class ModelSource {
 
             @Override
             ObjParser.Result mesh(final float scale, final Vec3 translate) {
-                return new ObjParser.Result(mesh.transformed(scale, translate.x(), translate.y(), translate.z()), 0);
+                return new ObjParser.Result(mesh.transformed(scale, translate.x(), translate.y(), translate.z()),
+                        mesh.triangleCount(), 0);
             }
 
         };

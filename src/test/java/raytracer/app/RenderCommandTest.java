@@ -149,7 +149,7 @@ class RenderCommandTest {
     void run_info_describesTheCourseScene() {
         assertEquals(RenderCommand.OK, run("info"));
         final String info = out.toString(StandardCharsets.UTF_8);
-        assertTrue(info.contains("8193 triangles, 2 spheres, 1 planes"), info);
+        assertTrue(info.contains("8193 triangles, 2 spheres, 1 plane, 0 other objects"), info);
         assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
     }
 

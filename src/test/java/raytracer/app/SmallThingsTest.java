@@ -129,4 +129,19 @@ class SmallThingsTest {
 
         assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
     }
+
+    @Test
+    void info_meshFile_countsVerticesFacesTrianglesAndSkippedFaces() throws Exception {
+        Files.writeString(dir.resolve("quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 1 2\n");
+        final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: quad.obj }, material: white }\n"
+                + "  - { plane: { normal: [0, 1, 0], point: [0, -1, 0] }, material: white }\n");
+
+        assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
+
+        final String info = out.toString(StandardCharsets.UTF_8);
+        assertTrue(info.contains("quad.obj: 4 vertices, 2 faces, 2 triangles, 1 face without area skipped"), info);
+        assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane, 0 other objects"), info);
+        assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);
+        assertTrue(info.contains("unbounded: 1 plane"), info);
+    }
 }

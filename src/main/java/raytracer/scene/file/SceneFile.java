@@ -37,6 +37,7 @@ import raytracer.mesh.ObjParser;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
 import raytracer.scene.CourseScene;
+import raytracer.scene.MeshStats;
 import raytracer.scene.Models;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
@@ -52,7 +53,7 @@ public final class SceneFile {
 
     /** A loaded scene and how it wants to be rendered. */
     public record Loaded(Scene scene, int width, int height, int superSample, int objects, int triangles,
-            boolean modelReplaced) {
+            boolean modelReplaced, List<MeshStats> meshes) {
     }
 
     private final String name;
@@ -62,6 +63,7 @@ public final class SceneFile {
     private final Map<String, Shader> materials = new HashMap<>();
     private final Set<String> resolving = new HashSet<>();
     private int objects, triangles;
+    private final List<MeshStats> meshes = new ArrayList<>();
     /** Whether the model override replaced a mesh marked model: true. */
     private boolean modelReplaced;
 
@@ -150,7 +152,7 @@ public final class SceneFile {
             ((BVH) accel).buildBVH();
         root.done();
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
-                triangles, modelReplaced);
+                triangles, modelReplaced, List.copyOf(meshes));
     }
 
     /** A whole number in [lo, hi]: generator sizes, bounded so a typo cannot exhaust memory. */
@@ -287,7 +289,11 @@ public final class SceneFile {
             if (Files.isDirectory(file))
                 throw m.error("file", "the model file " + file + " is a directory, not a file");
             try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
-                mesh = ObjParser.read(in, file.toString(), scale, translate.x(), translate.y(), translate.z()).mesh();
+                final ObjParser.Result read = ObjParser.read(in, file.toString(), scale, translate.x(), translate.y(),
+                        translate.z());
+                mesh = read.mesh();
+                meshes.add(new MeshStats(file.toString(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
+                        read.degenerateFaces()));
             } catch (final NoSuchFileException e) {
                 throw m.error("file", "the model file " + file + " does not exist");
             } catch (final IOException e) {
@@ -314,6 +320,8 @@ public final class SceneFile {
                     throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");
             }
             mesh = generated.transformed(scale, translate.x(), translate.y(), translate.z());
+            meshes.add(new MeshStats("generated " + generator, mesh.vertexCount(), mesh.triangleCount(),
+                    mesh.triangleCount(), 0));
         }
         m.done();
         triangles += mesh.triangleCount();
