@@ -72,6 +72,9 @@ public final class Cli {
     private static String[] subcommandFirst(final CommandLine cli, final String[] args) {
         if (args.length > 0 && OWN_OPTIONS.contains(args[0]))
             return args;
+        // help --version: the version, as --version gives it.
+        if (args.length == 2 && args[0].equals("help") && (args[1].equals("--version") || args[1].equals("-V")))
+            return new String[] { args[1] };
         final Map<String, CommandLine> subcommands = cli.getSubcommands();
         final CommandSpec render = subcommands.get("render").getCommandSpec();
         for (int i = 0; i < args.length; i++) {

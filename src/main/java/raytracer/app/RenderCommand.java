@@ -1,5 +1,6 @@
 package raytracer.app;
 
+import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.io.FileNotFoundException;
 import java.io.IOException;
@@ -280,8 +281,14 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     private void show(final Path image) {
-        if (GraphicsEnvironment.isHeadless()) {
-            err.println("raytracer: no display, so no window; the picture is in " + image);
+        try {
+            if (GraphicsEnvironment.isHeadless() || GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices().length == 0) {
+                err.println("raytracer: no display, so no window; the picture is in " + image);
+                return;
+            }
+        } catch (final AWTError | UnsatisfiedLinkError | InternalError e) {
+            // A display is named (DISPLAY) but cannot be reached.
+            err.println("raytracer: no display (" + e.getMessage() + "), so no window; the picture is in " + image);
             return;
         }
         SwingUtilities.invokeLater(() -> {
