@@ -151,7 +151,9 @@
         <artifactId>maven-compiler-plugin</artifactId>
         <configuration>
           <compilerArgs>
-            <arg>-Xlint:all</arg>
+            <!-- All warnings but "no processor claimed these annotations": the test sources' JUnit and
+                 jqwik annotations are for the runtime; JMH's processor claims its own. -->
+            <arg>-Xlint:all,-processing</arg>
           </compilerArgs>
         </configuration>
       </plugin>
@@ -202,6 +204,12 @@
                 </filter>
               </filters>
               <transformers>
+                <!-- Jackson's jars each bring service files, a LICENSE and a NOTICE: merged, not overwritten. -->
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ApacheLicenseResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ApacheNoticeResourceTransformer">
+                  <addHeader>false</addHeader>
+                </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>raytracer.core.def.Main</mainClass>
                   <manifestEntries>

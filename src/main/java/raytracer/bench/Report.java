@@ -1,5 +1,6 @@
 package raytracer.bench;
 
+import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,6 +15,8 @@ import org.knowm.xchart.XYChart;
 import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.markers.SeriesMarkers;
+
+import raytracer.image.Png;
 
 /** The benchmark's tables and plot. */
 final class Report {
@@ -120,7 +123,9 @@ final class Report {
             line.setMarker(SeriesMarkers.NONE);
             line.setLineColor(colour);
         }
-        BitmapEncoder.saveBitmap(chart, file.toString(), BitmapEncoder.BitmapFormat.PNG);
+        final BufferedImage image = BitmapEncoder.getBufferedImage(chart);
+        final int w = image.getWidth(), h = image.getHeight();
+        Png.writeAtomically(image.getRGB(0, 0, w, h, null, 0, w), w, h, file);
     }
 
     /** The configurations no other one beats in both time and error, by increasing time. */

@@ -2,6 +2,8 @@ package raytracer.bench;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.OutputStream;
+import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -13,7 +15,16 @@ class BenchTest {
 
     @Test
     void main_quickCourse_writesTablesAndPlot(@TempDir final Path out) throws Exception {
-        Bench.main(new String[] { "--quick", "--scene", "course", "--out", out.toString() });
+        // The report goes to results.md, read below; on the console it would only bury what a failing test says.
+        final PrintStream console = System.out, progress = System.err;
+        try (PrintStream quiet = new PrintStream(OutputStream.nullOutputStream())) {
+            System.setOut(quiet);
+            System.setErr(quiet);
+            Bench.main(new String[] { "--quick", "--scene", "course", "--out", out.toString() });
+        } finally {
+            System.setOut(console);
+            System.setErr(progress);
+        }
 
         final String md = Files.readString(out.resolve("results.md"));
         assertTrue(md.contains("| course |"), md);

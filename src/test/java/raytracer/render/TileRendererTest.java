@@ -1,6 +1,6 @@
 package raytracer.render;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -18,6 +18,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.scene.CourseScene;
 
 class TileRendererTest {
 
@@ -50,13 +51,29 @@ class TileRendererTest {
         };
     }
 
+    /** The course's 16-pixel work units rendered one after the other and placed by hand. */
+    private static int[] tileByTile(final Renderer renderer, final int w, final int h) throws Exception {
+        final int[] image = new int[w * h];
+        for (int y = 0; y < h; y += TileRenderer.TILE)
+            for (int x = 0; x < w; x += TileRenderer.TILE) {
+                final Renderer.Work work = renderer.render(x, y, Math.min(TileRenderer.TILE, w - x),
+                        Math.min(TileRenderer.TILE, h - y)).call();
+                for (int row = 0; row < work.h; row++)
+                    System.arraycopy(work.pixels, row * work.w, image, (y + row) * w + x, work.w);
+            }
+        return image;
+    }
+
     @Test
-    void render_sizeNotMultipleOfTile_fillsEveryPixelOnce() {
-        final int w = 37, h = 21;
-
-        final int[] image = TileRenderer.render(new Renderer(empty(false), w, h, 1), w, h, 2);
-
-        assertEquals(w * h, image.length);
+    void render_anyThreadCountAndSize_everyPixelAsTheWorkUnitsRenderThem() throws Exception {
+        for (final int[] size : new int[][] { { 37, 21 }, { 16, 16 }, { 48, 17 }, { 5, 3 } }) {
+            final int w = size[0], h = size[1];
+            final Scene scene = CourseScene.build((String) null, w, h, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+            final int[] expected = tileByTile(new Renderer(scene, w, h, 2), w, h);
+            for (final int threads : new int[] { 1, 2, 3, 7 })
+                assertArrayEquals(expected, TileRenderer.render(new Renderer(scene, w, h, 2), w, h, threads),
+                        w + "x" + h + " on " + threads + " threads");
+        }
     }
 
     @Test
