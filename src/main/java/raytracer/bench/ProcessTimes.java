@@ -83,12 +83,12 @@ record ProcessTimes(List<Row> rows) {
 
     String markdown() {
         final StringBuilder b = new StringBuilder("| command line | runs | best s | median s |\n| --- | ---: | ---: | ---: |\n");
-        for (final Row r : rows)
+        for (final Row r : rows) {
+            final String what = r.what() + (r.arguments().isEmpty() ? "" : " (`" + r.arguments() + "`)");
             b.append(r.failure() != null
-                    ? String.format(Locale.ROOT, "| %s (`%s`) | %d | failed: %s | |%n", r.what(), r.arguments(), r.runs(),
-                            r.failure())
-                    : String.format(Locale.ROOT, "| %s (`%s`) | %d | %.2f | %.2f |%n", r.what(), r.arguments(), r.runs(),
-                            r.bestS(), r.medianS()));
+                    ? String.format(Locale.ROOT, "| %s | %d | failed: %s | |%n", what, r.runs(), r.failure())
+                    : String.format(Locale.ROOT, "| %s | %d | %.2f | %.2f |%n", what, r.runs(), r.bestS(), r.medianS()));
+        }
         return b.toString();
     }
 }
