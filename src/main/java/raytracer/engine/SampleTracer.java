@@ -134,37 +134,15 @@ public final class SampleTracer {
         }
         evaluate(materials.first(m));
         final float br = r, bg = g, bb = b;
-        surface();
-        final float[] s = surface;
-        final float px = s[SurfaceKernel.POINT], py = s[SurfaceKernel.POINT + 1], pz = s[SurfaceKernel.POINT + 2];
-        final float ex = s[SurfaceKernel.ERROR], ey = s[SurfaceKernel.ERROR + 1], ez = s[SurfaceKernel.ERROR + 2];
+        orient();
+        final float px = surface[SurfaceKernel.POINT], py = surface[SurfaceKernel.POINT + 1],
+                pz = surface[SurfaceKernel.POINT + 2];
+        final float ex = surface[SurfaceKernel.ERROR], ey = surface[SurfaceKernel.ERROR + 1],
+                ez = surface[SurfaceKernel.ERROR + 2];
+        final float nx = this.nx, ny = this.ny, nz = this.nz, gx = this.gx, gy = this.gy, gz = this.gz;
+        final float sx = this.sx, sy = this.sy, sz = this.sz;
         final Query q = primary;
         final float dx = q.dx(), dy = q.dy(), dz = q.dz();
-        // The surface's own normal g, for the side and the offsets; n shades, and differs where smooth.
-        float gx = s[SurfaceKernel.NORMAL], gy = s[SurfaceKernel.NORMAL + 1], gz = s[SurfaceKernel.NORMAL + 2];
-        final boolean smooth = smooth();
-        final float[] shadingNormal = smooth ? shading : s;
-        if (smooth)
-            SurfaceKernel.smoothNormal(smoothNormals.normals, smoothA, smoothB, smoothC, q.u, q.v, gx, gy, gz, shading);
-        float nx = shadingNormal[SurfaceKernel.NORMAL], ny = shadingNormal[SurfaceKernel.NORMAL + 1],
-                nz = shadingNormal[SurfaceKernel.NORMAL + 2];
-        if (scene.twoSided[source] && SurfaceKernel.facesAway(gx, gy, gz, dx, dy, dz)) {
-            gx = -gx;
-            gy = -gy;
-            gz = -gz;
-            nx = -nx;
-            ny = -ny;
-            nz = -nz;
-        }
-        float sx = px, sy = py, sz = pz;
-        if (smooth) {
-            final int k = 9 * q.index;
-            SurfaceKernel.shadowPoint(shapes.triangleVertices(), k, k + 3, k + 6, smoothNormals.normals, smoothA, smoothB,
-                    smoothC, q.u, q.v, px, py, pz, nx, ny, nz, origin);
-            sx = origin[0];
-            sy = origin[1];
-            sz = origin[2];
-        }
         final float k = 2 * (dx * nx + dy * ny + dz * nz);
         final float rx = dx - k * nx, ry = dy - k * ny, rz = dz - k * nz;
         final float[] lights = scene.lights;
@@ -196,6 +174,50 @@ public final class SampleTracer {
         r = cr;
         g = cg;
         b = cb;
+    }
+
+    /** The hit's shading normal n, its surface's own normal g, both on the ray's side, and where shadow rays start. */
+    private float nx, ny, nz, gx, gy, gz, sx, sy, sz;
+
+    /**
+     * The hit's normals and shadow start, as the course's hit reports them (getNormal,
+     * getGeometricNormal, getShadowPoint): n differs from g where the triangle is smooth, both turn
+     * to the ray's side where the source is two-sided (decided by g), and shadow rays of a smooth
+     * triangle start from the point lifted toward its curved surface.
+     */
+    private void orient() {
+        surface();
+        final float[] s = surface;
+        final Query q = primary;
+        gx = s[SurfaceKernel.NORMAL];
+        gy = s[SurfaceKernel.NORMAL + 1];
+        gz = s[SurfaceKernel.NORMAL + 2];
+        final boolean smooth = smooth();
+        if (smooth)
+            SurfaceKernel.smoothNormal(smoothNormals.normals, smoothA, smoothB, smoothC, q.u, q.v, gx, gy, gz, shading);
+        final float[] n = smooth ? shading : s;
+        nx = n[SurfaceKernel.NORMAL];
+        ny = n[SurfaceKernel.NORMAL + 1];
+        nz = n[SurfaceKernel.NORMAL + 2];
+        if (scene.twoSided[source] && SurfaceKernel.facesAway(gx, gy, gz, q.dx(), q.dy(), q.dz())) {
+            gx = -gx;
+            gy = -gy;
+            gz = -gz;
+            nx = -nx;
+            ny = -ny;
+            nz = -nz;
+        }
+        sx = s[SurfaceKernel.POINT];
+        sy = s[SurfaceKernel.POINT + 1];
+        sz = s[SurfaceKernel.POINT + 2];
+        if (smooth) {
+            final int k = 9 * q.index;
+            SurfaceKernel.shadowPoint(shapes.triangleVertices(), k, k + 3, k + 6, smoothNormals.normals, smoothA, smoothB,
+                    smoothC, q.u, q.v, sx, sy, sz, nx, ny, nz, origin);
+            sx = origin[0];
+            sy = origin[1];
+            sz = origin[2];
+        }
     }
 
     /** A smooth triangle's corner normals, when {@link #smooth()} said so: the source's, at these offsets. */
