@@ -103,14 +103,12 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
 
         @Override
         public Point getPoint() {
-            final float[] f = surface();
-            return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
+            return TriangleHit.point(surface(), SurfaceKernel.POINT);
         }
 
         @Override
         public Vec3 getPointError() {
-            final float[] f = surface();
-            return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
+            return TriangleHit.vector(surface(), SurfaceKernel.ERROR);
         }
 
         @Override

@@ -78,20 +78,17 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
 
         @Override
         public Point getPoint() {
-            final float[] f = surface();
-            return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
+            return TriangleHit.point(surface(), SurfaceKernel.POINT);
         }
 
         @Override
         public Vec3 getPointError() {
-            final float[] f = surface();
-            return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
+            return TriangleHit.vector(surface(), SurfaceKernel.ERROR);
         }
 
         @Override
         public Vec3 getNormal() {
-            final float[] f = surface();
-            return new Vec3(f[SurfaceKernel.NORMAL], f[SurfaceKernel.NORMAL + 1], f[SurfaceKernel.NORMAL + 2]);
+            return TriangleHit.vector(surface(), SurfaceKernel.NORMAL);
         }
 
         @Override

@@ -14,13 +14,10 @@ public final class ShapesBuilder {
 
     private final Growing triangles = new Growing(9), spheres = new Growing(4), planes = new Growing(6),
             foreignBoxes = new Growing(6);
-    private int[] triangleSource = new int[64], trianglePart = new int[64];
-    private int[] sphereSource = new int[8], spherePart = new int[8];
-    private int[] planeSource = new int[4], planePart = new int[4];
+    private final Tags triangleTags = new Tags(), sphereTags = new Tags(), planeTags = new Tags(),
+            foreignTags = new Tags();
     private ForeignShape[] foreign = new ForeignShape[4];
-    private int[] foreignSource = new int[4], foreignPart = new int[4];
     private boolean[] foreignBounded = new boolean[4];
-    private int foreignCount;
     private int sources = 0, part;
     private PartOrder[] partOrders = new PartOrder[16];
 
@@ -43,6 +40,24 @@ public final class ShapesBuilder {
 
         float[] trimmed() {
             return Arrays.copyOf(data, record * count);
+        }
+    }
+
+    /** Each shape's source and part number, for one kind of shape, in the order they were added. */
+    private final class Tags {
+        int[] source = new int[16], part = new int[16];
+        int count;
+
+        /** Tags the next shape with the current source and its next part number; returns the shape's index. */
+        int add() {
+            requireSource();
+            if (count == source.length) {
+                source = Arrays.copyOf(source, 2 * count);
+                part = Arrays.copyOf(part, 2 * count);
+            }
+            source[count] = sources - 1;
+            part[count] = ShapesBuilder.this.part++;
+            return count++;
         }
     }
 
@@ -72,8 +87,7 @@ public final class ShapesBuilder {
 
     public void triangle(final float ax, final float ay, final float az, final float bx, final float by, final float bz,
             final float cx, final float cy, final float cz) {
-        requireSource();
-        final int n = triangles.count;
+        triangleTags.add();
         final int k = triangles.add();
         final float[] t = triangles.data;
         t[k] = ax;
@@ -85,35 +99,21 @@ public final class ShapesBuilder {
         t[k + 6] = cx;
         t[k + 7] = cy;
         t[k + 8] = cz;
-        if (n == triangleSource.length) {
-            triangleSource = Arrays.copyOf(triangleSource, 2 * n);
-            trianglePart = Arrays.copyOf(trianglePart, 2 * n);
-        }
-        triangleSource[n] = sources - 1;
-        trianglePart[n] = part++;
     }
 
     public void sphere(final float cx, final float cy, final float cz, final float r) {
-        requireSource();
-        final int n = spheres.count;
+        sphereTags.add();
         final int k = spheres.add();
         final float[] s = spheres.data;
         s[k] = cx;
         s[k + 1] = cy;
         s[k + 2] = cz;
         s[k + 3] = r;
-        if (n == sphereSource.length) {
-            sphereSource = Arrays.copyOf(sphereSource, 2 * n);
-            spherePart = Arrays.copyOf(spherePart, 2 * n);
-        }
-        sphereSource[n] = sources - 1;
-        spherePart[n] = part++;
     }
 
     /** A plane through s with unit normal n. */
     public void plane(final float sx, final float sy, final float sz, final float nx, final float ny, final float nz) {
-        requireSource();
-        final int n = planes.count;
+        planeTags.add();
         final int k = planes.add();
         final float[] p = planes.data;
         p[k] = sx;
@@ -122,12 +122,6 @@ public final class ShapesBuilder {
         p[k + 3] = nx;
         p[k + 4] = ny;
         p[k + 5] = nz;
-        if (n == planeSource.length) {
-            planeSource = Arrays.copyOf(planeSource, 2 * n);
-            planePart = Arrays.copyOf(planePart, 2 * n);
-        }
-        planeSource[n] = sources - 1;
-        planePart[n] = part++;
     }
 
     /**
@@ -135,17 +129,12 @@ public final class ShapesBuilder {
      * a box that is not finite makes it an unbounded shape, tested before the tree like planes.
      */
     public void foreign(final ForeignShape shape, final float[] box) {
-        requireSource();
-        final int n = foreignCount++;
+        final int n = foreignTags.add();
         if (n == foreign.length) {
             foreign = Arrays.copyOf(foreign, 2 * n);
-            foreignSource = Arrays.copyOf(foreignSource, 2 * n);
-            foreignPart = Arrays.copyOf(foreignPart, 2 * n);
             foreignBounded = Arrays.copyOf(foreignBounded, 2 * n);
         }
         foreign[n] = shape;
-        foreignSource[n] = sources - 1;
-        foreignPart[n] = part++;
         boolean finite = true;
         for (final float c : box)
             finite &= Float.isFinite(c);
@@ -157,6 +146,7 @@ public final class ShapesBuilder {
     /** The shapes collected, with bounded ones in one tree. */
     public Shapes build() {
         final int nt = triangles.count, ns = spheres.count;
+        final int foreignCount = foreignTags.count;
         int nf = 0;
         for (int f = 0; f < foreignCount; f++)
             if (foreignBounded[f])
@@ -197,11 +187,11 @@ public final class ShapesBuilder {
     }
 
     int[] triangleSource() {
-        return triangleSource;
+        return triangleTags.source;
     }
 
     int[] trianglePart() {
-        return trianglePart;
+        return triangleTags.part;
     }
 
     float[] spheres() {
@@ -213,11 +203,11 @@ public final class ShapesBuilder {
     }
 
     int[] sphereSource() {
-        return sphereSource;
+        return sphereTags.source;
     }
 
     int[] spherePart() {
-        return spherePart;
+        return sphereTags.part;
     }
 
     float[] planes() {
@@ -225,27 +215,27 @@ public final class ShapesBuilder {
     }
 
     int[] planeSource() {
-        return Arrays.copyOf(planeSource, planes.count);
+        return Arrays.copyOf(planeTags.source, planeTags.count);
     }
 
     int[] planePart() {
-        return Arrays.copyOf(planePart, planes.count);
+        return Arrays.copyOf(planeTags.part, planeTags.count);
     }
 
     ForeignShape[] foreign() {
-        return Arrays.copyOf(foreign, foreignCount);
+        return Arrays.copyOf(foreign, foreignTags.count);
     }
 
     int[] foreignSource() {
-        return Arrays.copyOf(foreignSource, foreignCount);
+        return Arrays.copyOf(foreignTags.source, foreignTags.count);
     }
 
     int[] foreignPart() {
-        return Arrays.copyOf(foreignPart, foreignCount);
+        return Arrays.copyOf(foreignTags.part, foreignTags.count);
     }
 
     boolean[] foreignBounded() {
-        return Arrays.copyOf(foreignBounded, foreignCount);
+        return Arrays.copyOf(foreignBounded, foreignTags.count);
     }
 
     int sources() {

@@ -30,6 +30,23 @@ public final class TriangleHit implements Hit {
 
     public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
             final int b, final int c, final Vec3 normal) {
+        this(obj, t, s, r, v, a, b, c, normal, null, 0, 0, 0);
+    }
+
+    /** A hit whose normal is computed from the vertices when asked for. */
+    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c) {
+        this(obj, t, s, r, v, a, b, c, null, null, 0, 0, 0);
+    }
+
+    /** A smooth-shaded hit, with corner normals at n[na], n[nb], n[nc]. */
+    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
+        this(obj, t, s, r, v, a, b, c, null, n, na, nb, nc);
+    }
+
+    private TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
+            final int b, final int c, final Vec3 normal, final float[] n, final int na, final int nb, final int nc) {
         this.obj = obj;
         this.t = t;
         this.s = s;
@@ -39,38 +56,17 @@ public final class TriangleHit implements Hit {
         this.b = b;
         this.c = c;
         this.normal = normal;
-        this.n = null;
-        this.na = this.nb = this.nc = 0;
-    }
-
-    /** A smooth-shaded hit, with corner normals at n[na], n[nb], n[nc]. */
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
-        this.obj = obj;
-        this.t = t;
-        this.s = s;
-        this.r = r;
-        this.v = v;
-        this.a = a;
-        this.b = b;
-        this.c = c;
         this.n = n;
         this.na = na;
         this.nb = nb;
         this.nc = nc;
     }
 
-    /** A hit whose normal is computed from the vertices when asked for. */
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c) {
-        this(obj, t, s, r, v, a, b, c, null);
-    }
-
     /** The course's triangle normal of the vertices at v[a], v[b], v[c]: ((c − a) × (b − a)) normalised. */
     public static Vec3 normal(final float[] v, final int a, final int b, final int c) {
         final float[] n = new float[SurfaceKernel.SIZE];
         SurfaceKernel.triangleNormal(v, a, b, c, n);
-        return new Vec3(n[SurfaceKernel.NORMAL], n[SurfaceKernel.NORMAL + 1], n[SurfaceKernel.NORMAL + 2]);
+        return vector(n, SurfaceKernel.NORMAL);
     }
 
     @Override
@@ -95,14 +91,22 @@ public final class TriangleHit implements Hit {
     /** The barycentric combination of the vertices, in double, so it lies on the triangle's plane. */
     @Override
     public Point getPoint() {
-        final float[] f = surface();
-        return new Point(f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1], f[SurfaceKernel.POINT + 2]);
+        return point(surface(), SurfaceKernel.POINT);
     }
 
     @Override
     public Vec3 getPointError() {
-        final float[] f = surface();
-        return new Vec3(f[SurfaceKernel.ERROR], f[SurfaceKernel.ERROR + 1], f[SurfaceKernel.ERROR + 2]);
+        return vector(surface(), SurfaceKernel.ERROR);
+    }
+
+    /** The point at f[at .. at+2]: a kernel's result as the course's value. */
+    static Point point(final float[] f, final int at) {
+        return new Point(f[at], f[at + 1], f[at + 2]);
+    }
+
+    /** The vector at f[at .. at+2]: a kernel's result as the course's value. */
+    static Vec3 vector(final float[] f, final int at) {
+        return new Vec3(f[at], f[at + 1], f[at + 2]);
     }
 
     /** The shading normal: the corners' interpolated where the triangle is smooth, else the triangle's own. */
@@ -114,7 +118,7 @@ public final class TriangleHit implements Hit {
             final Vec3 g = getGeometricNormal();
             final float[] f = new float[SurfaceKernel.SIZE];
             SurfaceKernel.smoothNormal(n, na, nb, nc, s, r, g.x(), g.y(), g.z(), f);
-            shadingNormal = new Vec3(f[SurfaceKernel.NORMAL], f[SurfaceKernel.NORMAL + 1], f[SurfaceKernel.NORMAL + 2]);
+            shadingNormal = vector(f, SurfaceKernel.NORMAL);
         }
         return shadingNormal;
     }
@@ -143,7 +147,7 @@ public final class TriangleHit implements Hit {
         final float[] out = new float[SurfaceKernel.SIZE];
         SurfaceKernel.shadowPoint(v, a, b, c, n, na, nb, nc, s, r, f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1],
                 f[SurfaceKernel.POINT + 2], side.x(), side.y(), side.z(), out);
-        return new Point(out[SurfaceKernel.POINT], out[SurfaceKernel.POINT + 1], out[SurfaceKernel.POINT + 2]);
+        return point(out, SurfaceKernel.POINT);
     }
 
     @Override
