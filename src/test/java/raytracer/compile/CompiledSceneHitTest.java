@@ -14,13 +14,11 @@ import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.core.PerspectiveCamera;
-import raytracer.core.Trace;
 import raytracer.core.def.BVH;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.engine.Shapes;
-import raytracer.geom.BBox;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
 import raytracer.math.Point;
@@ -31,30 +29,6 @@ import raytracer.shade.SingleColor;
 class CompiledSceneHitTest {
 
     private static final SingleColor WHITE = new SingleColor(Color.WHITE);
-
-    /** An object of a class the compiler does not know: a unit-radius sphere of its own. */
-    private static final class Foreign implements Obj {
-        private final Obj inner;
-
-        Foreign(final Point c) {
-            inner = new StandardObj(GeomFactory.createSphere(c, 1), WHITE);
-        }
-
-        @Override
-        public BBox bbox() {
-            return inner.bbox();
-        }
-
-        @Override
-        public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-            return inner.hit(ray, obj, tmin, tmax);
-        }
-
-        @Override
-        public Color shade(final Hit hit, final Trace trace) {
-            return Color.RED;
-        }
-    }
 
     private static float coordinate(final SplittableRandom random) {
         return (float) random.nextDouble(-20, 20);
@@ -67,7 +41,7 @@ class CompiledSceneHitTest {
         for (int i = 0; i < 600; i++) {
             final Point a = new Point(coordinate(random), coordinate(random), coordinate(random));
             final Obj o = i % 7 == 0 ? new StandardObj(GeomFactory.createSphere(a, (float) random.nextDouble(0.2, 2)), WHITE)
-                    : i % 11 == 0 ? new Foreign(a)
+                    : i % 11 == 0 ? new RandomScenes.UserBall(a, 1)
                             : new StandardObj(GeomFactory.createTriangle(a,
                                     a.add(new Vec3((float) random.nextDouble(-3, 3), (float) random.nextDouble(-3, 3),
                                             (float) random.nextDouble(-3, 3))),
