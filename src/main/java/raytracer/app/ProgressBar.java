@@ -8,7 +8,7 @@ import raytracer.render.TileRenderer;
 
 /**
  * A one-line progress display (tiles, rays per second, time left), redrawn at most ten times a
- * second, shown only when the program talks to a terminal; a silent no-op otherwise.
+ * second, shown when the program talks to a terminal (or when asked to); a silent no-op otherwise.
  */
 final class ProgressBar implements TileRenderer.Progress {
 
@@ -29,10 +29,13 @@ final class ProgressBar implements TileRenderer.Progress {
         this.shown = shown;
     }
 
-    /** A bar on out when wanted and standard output and error are a terminal; otherwise silent. */
-    static ProgressBar forTerminal(final boolean wanted, final PrintStream out, final LongSupplier rays,
+    /**
+     * A bar on out when wanted and the program talks to a terminal, or anyway when forced (for logs);
+     * otherwise silent.
+     */
+    static ProgressBar create(final boolean wanted, final boolean forced, final PrintStream out, final LongSupplier rays,
             final long start) {
-        return new ProgressBar(out, rays, start, wanted && System.console() != null);
+        return new ProgressBar(out, rays, start, wanted && (forced || System.console() != null));
     }
 
     @Override

@@ -72,6 +72,8 @@ public final class RenderCommand implements Callable<Integer> {
     Integer threads;
     @Option(names = "--engine", paramLabel = "E", description = "compiled (default) or course")
     String engine = "compiled";
+    @Option(names = "--progress", description = "show the progress bar even when standard error is not a terminal")
+    boolean progress;
     @Option(names = "--quiet", description = "print nothing but errors and warnings (no progress bar, no report)")
     boolean quiet;
     @Option(names = "--window", description = "also show the picture in a window, when a display exists")
@@ -105,7 +107,7 @@ public final class RenderCommand implements Callable<Integer> {
         final Renderer plain = new Renderer(compiled != null ? compiled : job.scene, job.width, job.height,
                 job.superSample, courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED);
         final Renderer renderer = adaptive ? plain.adaptive(ADAPTIVE_THRESHOLD) : plain;
-        final ProgressBar bar = ProgressBar.forTerminal(!quiet, err,
+        final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
         final boolean toStdout = isStdout();
         try {

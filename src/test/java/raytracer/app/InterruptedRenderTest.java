@@ -3,6 +3,9 @@ package raytracer.app;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -20,10 +23,13 @@ class InterruptedRenderTest {
         Files.writeString(png, "the previous picture");
         final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         final Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "raytracer.core.def.Main",
-                "--engine", "course", "-s", "8", "-o", png.toString()).redirectErrorStream(true).start();
+                "--engine", "course", "-s", "8", "--progress", "-o", png.toString()).redirectErrorStream(true).start();
 
-        Thread.sleep(1500);
-        assertTrue(p.isAlive(), "the render ended too early to be interrupted");
+        // The progress bar's first line says a tile is done: the render is under way, the picture not yet written.
+        final BufferedReader out = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8));
+        for (int c = out.read(); c != -1 && c != '['; c = out.read())
+            continue;
+        assertTrue(p.isAlive(), "the render ended before it could be interrupted");
         p.destroy();
         assertTrue(p.waitFor(20, TimeUnit.SECONDS));
 
