@@ -46,7 +46,7 @@ final class InfoCommand implements Callable<Integer> {
             meshes = loaded.meshes();
         } else {
             try {
-                final CourseScene course = CourseScene.build(model == null ? null : model.toString(), 640, 480,
+                final CourseScene course = CourseScene.build(model == null ? null : model.toString(), CourseScene.WIDTH, CourseScene.HEIGHT,
                         Vec3.ZERO, CourseScene.ModelForm.MESH);
                 scene = course.scene();
                 meshes = List.of(course.modelStats());

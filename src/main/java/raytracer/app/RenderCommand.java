@@ -41,8 +41,6 @@ public final class RenderCommand implements Callable<Integer> {
 
     public static final int OK = 0, FAILED = 1, USAGE = 2;
 
-    /** The spread of a pixel's corner samples (0–1 scale) below which --adaptive takes no more. */
-    static final float ADAPTIVE_THRESHOLD = 2 / 255f;
 
     @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (see the README)")
     Path sceneFile;
@@ -86,11 +84,6 @@ public final class RenderCommand implements Callable<Integer> {
         this.err = err;
     }
 
-    /** Runs the command line (render is the default subcommand); returns the exit code. */
-    public static int run(final String[] args, final PrintStream out, final PrintStream err) {
-        return Cli.run(args, out, err);
-    }
-
     /** What is rendered, ready, with how it was made. */
     private record Job(Scene scene, String what, int width, int height, int superSample, long loadNanos,
             long buildNanos, int skippedFaces) {
@@ -106,7 +99,7 @@ public final class RenderCommand implements Callable<Integer> {
         final long t1 = System.nanoTime();
         final Renderer plain = new Renderer(compiled != null ? compiled : job.scene, job.width, job.height,
                 job.superSample, courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED);
-        final Renderer renderer = adaptive ? plain.adaptive(ADAPTIVE_THRESHOLD) : plain;
+        final Renderer renderer = adaptive ? plain.adaptive(Renderer.ADAPTIVE_THRESHOLD) : plain;
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
         final boolean toStdout = isStdout();
@@ -170,8 +163,8 @@ public final class RenderCommand implements Callable<Integer> {
         if (!engine.equals("compiled") && !engine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
         imageFormat = format(format == null ? null : format.toLowerCase(Locale.ROOT));
-        final long w = width == null ? 640 : width, h = height == null ? 480 : height,
-                s = superSample == null ? 2 : superSample;
+        final long w = width == null ? CourseScene.WIDTH : width, h = height == null ? CourseScene.HEIGHT : height,
+                s = superSample == null ? CourseScene.SUPERSAMPLE : superSample;
         final String tooBig = RenderLimits.image(w, h, s, "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES
                 : RenderLimits.PNG_BYTES);
         if (tooBig != null)
@@ -269,14 +262,14 @@ public final class RenderCommand implements Callable<Integer> {
                     s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0,
                     s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum());
         }
-        final int w = width != null ? width : 640, h = height != null ? height : 480;
+        final int w = width != null ? width : CourseScene.WIDTH, h = height != null ? height : CourseScene.HEIGHT;
         try {
             final CourseScene scene = CourseScene.build(model == null ? ModelSource.bundled() : ModelSource.file(model.toString()),
                     w, h, Vec3.ZERO, courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
             final int n = scene.modelTriangles();
             return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
                     : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")", w, h,
-                    superSample != null ? superSample : 2, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
+                    superSample != null ? superSample : CourseScene.SUPERSAMPLE, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());
         }

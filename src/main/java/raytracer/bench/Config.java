@@ -10,8 +10,6 @@ import raytracer.scene.CourseScene;
 /** One way of rendering: which accelerator or engine, how many samples, how many threads. */
 record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive) {
 
-    /** Corner samples that differ by less than this (0–1 scale) make the pixel take no more samples. */
-    static final float ADAPTIVE_THRESHOLD = 2 / 255f;
 
     Config(final Accelerator accelerator, final int superSample, final int threads) {
         this(accelerator, superSample, threads, false);
@@ -55,6 +53,6 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
     Renderer renderer(final Scene traced, final int width, final int height) {
         final Renderer r = new Renderer(traced, width, height, superSample,
                 accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE);
-        return adaptive ? r.adaptive(ADAPTIVE_THRESHOLD) : r;
+        return adaptive ? r.adaptive(Renderer.ADAPTIVE_THRESHOLD) : r;
     }
 }

@@ -68,6 +68,9 @@ public class Renderer {
         this.adaptiveThreshold = adaptiveThreshold;
     }
 
+    /** The adaptive threshold the command line and the benchmark use: 2 of 255 levels. */
+    public static final float ADAPTIVE_THRESHOLD = 2 / 255f;
+
     /**
      * A renderer that first takes only the four corner samples of each pixel's grid and takes the
      * others only where those differ: by more than threshold in some channel (on the 0–1 scale).

@@ -51,7 +51,7 @@ class EnginesAgreeTest {
                 args.add(word);
         args.addAll(List.of("--width", "160", "--height", "120", "--quiet", "--engine", engine, "-o", output.toString()));
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
-        final int code = RenderCommand.run(args.toArray(new String[0]), new PrintStream(new ByteArrayOutputStream()),
+        final int code = Cli.run(args.toArray(new String[0]), new PrintStream(new ByteArrayOutputStream()),
                 new PrintStream(err, true, StandardCharsets.UTF_8));
         assertEquals(RenderCommand.OK, code, err.toString(StandardCharsets.UTF_8));
     }

@@ -28,7 +28,7 @@ class OutputsTest {
     private int run(final String... args) {
         final String[] all = Arrays.copyOf(args, args.length + 5);
         System.arraycopy(new String[] { "--width", "16", "--height", "12", "--quiet" }, 0, all, args.length, 5);
-        return RenderCommand.run(all, new PrintStream(out, true, StandardCharsets.UTF_8),
+        return Cli.run(all, new PrintStream(out, true, StandardCharsets.UTF_8),
                 new PrintStream(err, true, StandardCharsets.UTF_8));
     }
 
@@ -76,7 +76,7 @@ class OutputsTest {
 
     @Test
     void render_dashOutput_writesPngToStandardOutputAndTheReportToStandardError() {
-        assertEquals(RenderCommand.OK, RenderCommand.run(new String[] { "--width", "16", "--height", "12", "-o", "-" },
+        assertEquals(RenderCommand.OK, Cli.run(new String[] { "--width", "16", "--height", "12", "-o", "-" },
                 new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8)));
 
         assertArrayEquals(PNG_SIGNATURE, Arrays.copyOf(out.toByteArray(), 8));

@@ -24,7 +24,7 @@ class RenderCommandTest {
     private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
 
     private int run(final String... args) {
-        return RenderCommand.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+        return Cli.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
                 new PrintStream(err, true, StandardCharsets.UTF_8));
     }
 

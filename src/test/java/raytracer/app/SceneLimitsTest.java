@@ -44,7 +44,7 @@ class SceneLimitsTest {
         final Path png = dir.resolve("out.png");
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
 
-        final int code = RenderCommand.run(new String[] { scene.toString(), "-o", png.toString(), "--quiet" },
+        final int code = Cli.run(new String[] { scene.toString(), "-o", png.toString(), "--quiet" },
                 new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
 
         final String errors = err.toString(StandardCharsets.UTF_8);

@@ -54,7 +54,7 @@ class ShippedPicturesTest {
         args.addAll(List.of("-o", png.toString(), "--quiet"));
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
 
-        final int code = RenderCommand.run(args.toArray(new String[0]), new PrintStream(new ByteArrayOutputStream()),
+        final int code = Cli.run(args.toArray(new String[0]), new PrintStream(new ByteArrayOutputStream()),
                 new PrintStream(err, true, StandardCharsets.UTF_8));
 
         assertEquals(RenderCommand.OK, code, err.toString(StandardCharsets.UTF_8));

@@ -41,7 +41,7 @@ class SmoothShadingTest {
                 4 + options.length);
         System.arraycopy(options, 0, args, 4, options.length);
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
-        assertEquals(RenderCommand.OK, RenderCommand.run(args, new PrintStream(new ByteArrayOutputStream()),
+        assertEquals(RenderCommand.OK, Cli.run(args, new PrintStream(new ByteArrayOutputStream()),
                 new PrintStream(err, true, StandardCharsets.UTF_8)), err.toString(StandardCharsets.UTF_8));
         return Png.read(png, new int[2]);
     }

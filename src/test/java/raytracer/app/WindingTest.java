@@ -62,7 +62,7 @@ class WindingTest {
                 ""));
         final Path png = dir.resolve(name + (twoSided ? "" : "-one-sided") + ".png");
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
-        final int code = RenderCommand.run(new String[] { scene.toString(), "-o", png.toString(), "--quiet" },
+        final int code = Cli.run(new String[] { scene.toString(), "-o", png.toString(), "--quiet" },
                 new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
         assertEquals(RenderCommand.OK, code, err.toString(StandardCharsets.UTF_8));
         return Png.read(png, new int[2]);

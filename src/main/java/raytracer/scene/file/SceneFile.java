@@ -117,14 +117,14 @@ public final class SceneFile {
     private Loaded build(final YamlNode rootNode) {
         final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
                 "accelerator");
-        // Without an image section, the course's image: 640 × 480 at supersample 2.
+        // Without an image section (or a key of it), the course's image: 640 × 480 at supersample 2.
         final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "background")
                 : Section.empty(name, "image");
-        final int fileWidth = bounded(section, "width", 640, 1, RenderLimits.MAX_SIDE);
-        final int fileHeight = bounded(section, "height", 480, 1, RenderLimits.MAX_SIDE);
+        final int fileWidth = bounded(section, "width", CourseScene.WIDTH, 1, RenderLimits.MAX_SIDE);
+        final int fileHeight = bounded(section, "height", CourseScene.HEIGHT, 1, RenderLimits.MAX_SIDE);
         final int width = image.width() != null ? image.width() : fileWidth;
         final int height = image.height() != null ? image.height() : fileHeight;
-        final int fileSuperSample = bounded(section, "supersample", 2, 1, RenderLimits.MAX_SUPERSAMPLE);
+        final int fileSuperSample = bounded(section, "supersample", CourseScene.SUPERSAMPLE, 1, RenderLimits.MAX_SUPERSAMPLE);
         final int superSample = image.superSample() != null ? image.superSample() : fileSuperSample;
         final String tooBig = RenderLimits.image(width, height, superSample, image.bytesPerPixel());
         if (tooBig != null)

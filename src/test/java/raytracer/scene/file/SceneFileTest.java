@@ -16,6 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 
+import raytracer.app.Cli;
 import raytracer.app.RenderCommand;
 import raytracer.core.Hit;
 import raytracer.math.Point;
@@ -147,7 +148,7 @@ class SceneFileTest {
         all[args.length] = "-o";
         all[args.length + 1] = png.toString();
         all[args.length + 2] = "--quiet";
-        assertEquals(RenderCommand.OK, RenderCommand.run(all, new PrintStream(new ByteArrayOutputStream()),
+        assertEquals(RenderCommand.OK, Cli.run(all, new PrintStream(new ByteArrayOutputStream()),
                 new PrintStream(new ByteArrayOutputStream())));
         return raytracer.image.Png.read(png, new int[2]);
     }
@@ -162,7 +163,7 @@ class SceneFileTest {
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
         final Path png = dir.resolve("out.png");
 
-        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "--width", "64", "--height", "48",
+        final int code = Cli.run(new String[] { "render", scene.toString(), "--width", "64", "--height", "48",
                 "-s", "1", "-o", png.toString(), "--quiet" }, new PrintStream(new ByteArrayOutputStream()),
                 new PrintStream(err, true, StandardCharsets.UTF_8));
 
@@ -192,7 +193,7 @@ class SceneFileTest {
         final Path scene = write(head + body + "\n");
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
 
-        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
+        final int code = Cli.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
                 new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
 
         assertEquals(RenderCommand.USAGE, code);
@@ -206,7 +207,7 @@ class SceneFileTest {
         final Path scene = write("image: { width: 64, heigth: 48 }\n");
         final ByteArrayOutputStream err = new ByteArrayOutputStream();
 
-        final int code = RenderCommand.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
+        final int code = Cli.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
                 new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
 
         assertEquals(RenderCommand.USAGE, code);
