@@ -1,7 +1,5 @@
 package raytracer.app;
 
-import java.awt.AWTError;
-import java.awt.GraphicsEnvironment;
 import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.PrintStream;
@@ -10,21 +8,12 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
-import javax.swing.ImageIcon;
-import javax.swing.JFrame;
-import javax.swing.JLabel;
-import javax.swing.SwingUtilities;
-import javax.swing.WindowConstants;
-
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.compile.CompiledScene;
-import raytracer.image.AtomicFile;
-import raytracer.image.Pfm;
-import raytracer.image.Png;
 import raytracer.math.Vec3;
 import raytracer.render.RenderException;
 import raytracer.render.RenderLimits;
@@ -48,12 +37,12 @@ public final class RenderCommand implements Callable<Integer> {
             description = "OBJ model in the bunny's place (in a scene file: the mesh marked model: true)")
     Path model;
     @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write, .png or .pfm, or - for standard output (default: render.png)")
-    Path output = Path.of("render.png");
+    Path outputFile = Path.of("render.png");
     @Option(names = "--format", paramLabel = "F",
             description = "png (8-bit) or pfm (linear float); default: what the output's name says")
     String format;
-    /** The format that is written, decided by {@link #check}. */
-    private String imageFormat;
+    /** Where and how the picture is written, decided by {@link #check}. */
+    private ImageOutput output;
     @Option(names = "--width", paramLabel = "N", description = "image width (default: 640, or the scene's)")
     Integer width;
     @Option(names = "--height", paramLabel = "N", description = "image height (default: 480, or the scene's)")
@@ -102,39 +91,37 @@ public final class RenderCommand implements Callable<Integer> {
         final Renderer renderer = adaptive ? plain.adaptive(Renderer.ADAPTIVE_THRESHOLD) : plain;
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
-        final boolean toStdout = isStdout();
         try {
-            if ("pfm".equals(imageFormat)) {
-                final float[] rgb = TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar);
-                if (toStdout)
-                    Pfm.write(rgb, job.width, job.height, out);
-                else
-                    Pfm.writeAtomically(rgb, job.width, job.height, output);
-            } else {
-                final int[] rgb = TileRenderer.render(renderer, job.width, job.height, threadCount, bar);
-                if (toStdout)
-                    Png.write(rgb, job.width, job.height, out);
-                else
-                    Png.writeAtomically(rgb, job.width, job.height, output);
-            }
-            out.flush();
+            if (output.linear())
+                output.writePfm(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,
+                        job.height);
+            else
+                output.writePng(TileRenderer.render(renderer, job.width, job.height, threadCount, bar), job.width,
+                        job.height);
         } catch (final RenderException e) {
             bar.finish();
             err.println("raytracer: " + e.getMessage());
             return FAILED;
         } catch (final IOException e) {
             bar.finish();
-            err.println("raytracer: cannot write '" + output + "': " + e.getMessage());
+            err.println("raytracer: cannot write '" + output.describe() + "': " + e.getMessage());
             return FAILED;
         }
         bar.finish();
-        final long compileNanos = t1 - t0, renderNanos = System.nanoTime() - t1;
-        if (quiet)
-            return finish(toStdout);
+        if (!quiet)
+            report(job, threadCount, courseEngine, t1 - t0, System.nanoTime() - t1, renderer);
+        if (window && !output.toStdout() && !output.linear())
+            PictureWindow.show(output.path(), err);
+        return OK;
+    }
+
+    /** What was rendered, how long each step took, how many rays it traced. */
+    private void report(final Job job, final int threadCount, final boolean courseEngine, final long compileNanos,
+            final long renderNanos, final Renderer renderer) {
         // With the picture on standard output, the report goes to standard error.
-        final PrintStream report = toStdout ? err : out;
+        final PrintStream report = output.toStdout() ? err : out;
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s engine%n",
-                toStdout ? "standard output" : output, job.what, job.width, job.height, job.superSample,
+                output.describe(), job.what, job.width, job.height, job.superSample,
                 adaptive ? " (adaptive)" : "", threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
@@ -144,14 +131,6 @@ public final class RenderCommand implements Callable<Integer> {
         report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
                 rays / (renderNanos / 1e3));
-        return finish(toStdout);
-    }
-
-    /** Shows the picture if asked to; the exit code of a render that succeeded. */
-    private int finish(final boolean toStdout) {
-        if (window && !toStdout && !"pfm".equals(imageFormat))
-            show(output);
-        return OK;
     }
 
     /** Checks the options before any work; returns whether the course engine was asked for. */
@@ -162,73 +141,15 @@ public final class RenderCommand implements Callable<Integer> {
         range("--threads", threads, 1024);
         if (!engine.equals("compiled") && !engine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
-        imageFormat = format(format == null ? null : format.toLowerCase(Locale.ROOT));
+        output = new ImageOutput(outputFile, format, out);
         final long w = width == null ? CourseScene.WIDTH : width, h = height == null ? CourseScene.HEIGHT : height,
                 s = superSample == null ? CourseScene.SUPERSAMPLE : superSample;
-        final String tooBig = RenderLimits.image(w, h, s, "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES
-                : RenderLimits.PNG_BYTES);
+        final String tooBig = RenderLimits.image(w, h, s, output.bytesPerPixel());
         if (tooBig != null)
             throw new UsageException(tooBig);
         readable(sceneFile, "scene");
         readable(model, "model");
-        if (!isStdout())
-            writable();
         return engine.equals("course");
-    }
-
-    private boolean isStdout() {
-        return output.toString().equals("-");
-    }
-
-    /** Whether the output is something other than a file, such as a FIFO or a device: its name says no format. */
-    private boolean isDevice() {
-        try {
-            final Path target = AtomicFile.followLinks(output.toAbsolutePath());
-            return Files.exists(target) && !Files.isRegularFile(target) && !Files.isDirectory(target);
-        } catch (final IOException e) {
-            return false;
-        }
-    }
-
-    /**
-     * The format to write: the one --format names (asked, lower case), which the output's name must
-     * not contradict, or the one the name's extension says; standard output takes PNG by default.
-     */
-    private String format(final String asked) throws UsageException {
-        if (asked != null && !asked.equals("png") && !asked.equals("pfm"))
-            throw new UsageException("option '--format' takes 'png' or 'pfm', got '" + format + "'");
-        if (isStdout() || isDevice())
-            return asked != null ? asked : "png";
-        final String name = output.getFileName().toString().toLowerCase(Locale.ROOT);
-        final String named = name.endsWith(".png") ? "png" : name.endsWith(".pfm") ? "pfm" : null;
-        if (named == null && asked == null)
-            throw new UsageException("cannot tell which format to write to '" + output
-                    + "': name it .png or .pfm, or give --format png or pfm");
-        if (named != null && asked != null && !named.equals(asked))
-            throw new UsageException("option '--format " + asked + "' contradicts the output name '" + output + "'");
-        return asked != null ? asked : named;
-    }
-
-    /** Whether the output can be written: through links to their target; a FIFO or device as it is. */
-    private void writable() throws UsageException {
-        final Path target;
-        try {
-            target = AtomicFile.followLinks(output.toAbsolutePath());
-        } catch (final IOException e) {
-            throw new UsageException("cannot write '" + output + "': " + e.getMessage());
-        }
-        if (Files.isDirectory(target))
-            throw new UsageException("cannot write '" + output + "': it is a directory");
-        if (Files.exists(target) && !Files.isRegularFile(target)) {
-            if (!Files.isWritable(target))
-                throw new UsageException("cannot write '" + output + "': permission denied");
-            return;
-        }
-        final Path dir = target.getParent();
-        if (!Files.isDirectory(dir))
-            throw new UsageException("cannot write '" + output + "': the directory " + dir + " does not exist");
-        if (!Files.isWritable(dir))
-            throw new UsageException("cannot write '" + output + "': the directory " + dir + " is not writable");
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {
@@ -253,8 +174,8 @@ public final class RenderCommand implements Callable<Integer> {
             if (sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
                 throw new UsageException("'" + sceneFile + "' is an OBJ model, not a scene: render it with --model "
                         + sceneFile);
-            final SceneFile.Loaded s = SceneFile.load(sceneFile, model, new SceneFile.Image(width, height, superSample,
-                    "pfm".equals(imageFormat) ? RenderLimits.PFM_BYTES : RenderLimits.PNG_BYTES, smooth));
+            final SceneFile.Loaded s = SceneFile.load(sceneFile, model,
+                    new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth));
             if (model != null && !s.modelReplaced())
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
@@ -275,27 +196,4 @@ public final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private void show(final Path image) {
-        try {
-            if (GraphicsEnvironment.isHeadless() || GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices().length == 0) {
-                err.println("raytracer: no display, so no window; the picture is in " + image);
-                return;
-            }
-        } catch (final AWTError | UnsatisfiedLinkError | InternalError e) {
-            // A display is named (DISPLAY) but cannot be reached.
-            err.println("raytracer: no display (" + e.getMessage() + "), so no window; the picture is in " + image);
-            return;
-        }
-        SwingUtilities.invokeLater(() -> {
-            try {
-                final JFrame frame = new JFrame("raytracer: " + image);
-                frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-                frame.add(new JLabel(new ImageIcon(javax.imageio.ImageIO.read(image.toFile()))));
-                frame.pack();
-                frame.setVisible(true);
-            } catch (final IOException e) {
-                err.println("raytracer: cannot show " + image + ": " + e.getMessage());
-            }
-        });
-    }
 }

@@ -20,7 +20,6 @@ import raytracer.core.SampleGrid;
 import raytracer.core.Scene;
 import raytracer.compile.Sampler;
 import raytracer.image.AtomicFile;
-import raytracer.math.Color;
 
 /**
  * A scene's ground truth: the mean of s × s samples per pixel on the course's grid, kept in double

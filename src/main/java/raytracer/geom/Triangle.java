@@ -5,7 +5,6 @@ import raytracer.core.Obj;
 import raytracer.kernel.TriangleKernel;
 import raytracer.math.Point;
 import raytracer.math.Ray;
-import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
 /**

@@ -15,7 +15,6 @@ import java.util.Set;
 
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
-import raytracer.core.Obj;
 import raytracer.core.PerspectiveCamera;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
