@@ -18,7 +18,9 @@ import picocli.CommandLine.Model.OptionSpec;
  * command line or input; errors are one line on standard error.
  */
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
-        description = "The Prog2 course ray tracer.", subcommands = { RenderCommand.class, BenchCommand.class,
+        description = { "The Prog2 course ray tracer.",
+                "Without a subcommand it renders: raytracer [SCENE] [options], the options of 'render --help'." },
+        subcommands = { RenderCommand.class, BenchCommand.class,
                 InfoCommand.class, CommandLine.HelpCommand.class })
 public final class Cli {
 

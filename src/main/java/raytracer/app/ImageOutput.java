@@ -25,6 +25,8 @@ final class ImageOutput {
     ImageOutput(final Path path, final String asked, final OutputStream stdout) throws UsageException {
         this.path = path;
         this.stdout = stdout;
+        if (!toStdout() && Files.isDirectory(path))
+            throw new UsageException("cannot write '" + path + "': it is a directory");
         this.format = format(asked == null ? null : asked.toLowerCase(Locale.ROOT), asked);
         if (!toStdout())
             checkWritable();

@@ -179,7 +179,8 @@ public final class RenderCommand implements Callable<Integer> {
             if (model != null && !s.modelReplaced())
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
-            return new Job(s.scene(), sceneFile + " (" + s.objects() + " objects, " + s.triangles() + " mesh triangles)",
+            return new Job(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
+                    + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")",
                     s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0,
                     s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum());
         }

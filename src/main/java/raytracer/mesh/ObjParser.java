@@ -49,7 +49,7 @@ public final class ObjParser {
     private int triangleValues;
     private int[] polygon = new int[8], polygonNormals = new int[8];
     private float[] normals = new float[0];
-    private int normalValues;
+    private int normalValues, textureCoordinates;
     private int[] cornerNormals = new int[3 * 2048];
     private boolean anyCornerNormal;
     private int degenerate, faces;
@@ -143,6 +143,7 @@ public final class ObjParser {
             } else if (first == 'v' && pos + 1 < in.length && in[pos + 1] == 't' && endsField(pos + 2)) {
                 pos += 2;
                 numbers(1, 3, "a texture coordinate needs 1 to 3 numbers");
+                textureCoordinates++;
             } else {
                 skipStatement();
             }
@@ -270,31 +271,43 @@ public final class ObjParser {
     /** The 0-based normal index of the corner just read (−1 for none), set by {@link #vertexIndex}. */
     private int normalIndex;
 
-    /** The normal index in the corner text [start, fieldEnd) whose vertex index ends at end: "v/vt/vn" or "v//vn". */
+    /**
+     * The normal index in the corner text [start, fieldEnd) whose vertex index ends at end ("v/vt/vn"
+     * or "v//vn"; −1 for none), after checking that a texture coordinate index names one defined.
+     */
     private int normalIndexIn(final int start, final int end, final int fieldEnd) {
-        int slash = end < fieldEnd ? end + 1 : fieldEnd;
+        if (end >= fieldEnd)
+            return -1;
+        int slash = end + 1;
         while (slash < fieldEnd && in[slash] != '/')
             slash++;
+        if (slash > end + 1)
+            index(start, end + 1, slash, fieldEnd, textureCoordinates, "texture coordinate");
         if (slash >= fieldEnd - 1)
             return -1;
+        anyCornerNormal = true;
+        return index(start, slash + 1, fieldEnd, fieldEnd, normalValues / 3, "normal");
+    }
+
+    /** The 0-based index written at [from, to) of the corner [start, fieldEnd), checked against count defined. */
+    private int index(final int start, final int from, final int to, final int fieldEnd, final int count,
+            final String what) {
         boolean negative = false;
-        int i = slash + 1;
+        int i = from;
         if (in[i] == '-' || in[i] == '+')
             negative = in[i++] == '-';
         long value = 0;
         int digits = 0;
-        while (i < fieldEnd && in[i] >= '0' && in[i] <= '9' && digits < 11) {
+        while (i < to && in[i] >= '0' && in[i] <= '9' && digits < 11) {
             value = 10 * value + (in[i++] - '0');
             digits++;
         }
-        if (digits == 0 || digits == 11 || i != fieldEnd)
-            throw error("\"" + text(start, fieldEnd) + "\" is not a vertex index with a normal index");
+        if (digits == 0 || digits == 11 || i != to)
+            throw error("\"" + text(start, fieldEnd) + "\" is not a vertex index with a " + what + " index");
         final long index = negative ? -value : value;
-        final int count = normalValues / 3;
         final long resolved = index > 0 ? index - 1 : count + index;
         if (index == 0 || resolved < 0 || resolved >= count)
-            throw error("normal index " + index + " does not name one of the " + count + " normals defined so far");
-        anyCornerNormal = true;
+            throw error(what + " index " + index + " does not name one of the " + count + " " + what + "s defined so far");
         return (int) resolved;
     }
 

@@ -28,9 +28,11 @@ public final class RenderLimits {
             return "the image " + width + "x" + height + " at supersample " + superSample + " needs " + samples
                     + " samples, more than the limit of " + MAX_SAMPLES;
         final long bytes = width * height * bytesPerPixel, available = Runtime.getRuntime().maxMemory();
-        if (bytes > MEMORY_SHARE * available || width * height * (bytesPerPixel / 4) > Integer.MAX_VALUE - 8)
-            return "the image " + width + "x" + height + " needs " + bytes / (1 << 20) + " MB, more than this JVM can give it ("
-                    + available / (1 << 20) + " MB in all; java -Xmx… gives more)";
+        final long forImages = (long) (MEMORY_SHARE * available);
+        if (bytes > forImages || width * height * (bytesPerPixel / 4) > Integer.MAX_VALUE - 8)
+            return "the image " + width + "x" + height + " needs " + bytes / (1 << 20) + " MB, more than the "
+                    + forImages / (1 << 20) + " MB this JVM can give an image (of " + available / (1 << 20)
+                    + " MB in all; java -Xmx… gives more)";
         return null;
     }
 }

@@ -1,5 +1,6 @@
 package raytracer.app;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,6 +12,8 @@ import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.image.Png;
 
 /** The command line's manners: quiet when asked, options in any place, short clear words for common slips. */
 class SmallThingsTest {
@@ -143,5 +146,49 @@ class SmallThingsTest {
         assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane, 0 other objects"), info);
         assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);
         assertTrue(info.contains("unbounded: 1 plane"), info);
+    }
+
+    @Test
+    void run_smoothOptionOnASceneThatSaysSmooth_overridesIt() throws Exception {
+        final Path flat = dir.resolve("flat.png"), optioned = dir.resolve("optioned.png");
+        final String mesh = "  - { mesh: { generate: octahedron, levels: 2, smooth: %s }, material: { phong: { inner: white } } }\n";
+        final Path smoothScene = Files.writeString(dir.resolve("smooth.yaml"),
+                CAMERA + "lights: [ { position: [-3, 4, -5] } ]\nobjects:\n" + String.format(mesh, "true"));
+        final Path flatScene = Files.writeString(dir.resolve("flat.yaml"),
+                CAMERA + "lights: [ { position: [-3, 4, -5] } ]\nobjects:\n" + String.format(mesh, "false"));
+
+        assertEquals(RenderCommand.OK, run(smoothScene.toString(), "--no-smooth", "--width", "16", "--height", "12", "-o",
+                optioned.toString(), "--quiet"), errors());
+        assertEquals(RenderCommand.OK, run(flatScene.toString(), "--width", "16", "--height", "12", "-o", flat.toString(),
+                "--quiet"), errors());
+
+        assertArrayEquals(Png.read(flat, new int[2]), Png.read(optioned, new int[2]));
+    }
+
+    @Test
+    void run_misspeltRequiredKey_isNamedWhereItStands() throws Exception {
+        final Path s = scene("camra: { position: [0, 0, -5], lookAt: [0, 0, 0], fov: 40 }\nobjects: []\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("scene.yaml:1: 'camra': is not a known key"), errors());
+    }
+
+    @Test
+    void run_misspeltObjectType_isNamed() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { sphre: { center: [0, 0, 0], radius: 1 } }\n");
+
+        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(errors().contains("'objects.sphre': is not a known key"), errors());
+    }
+
+    @Test
+    void run_outputIsADirectory_saysSo() throws Exception {
+        final Path d = Files.createDirectory(dir.resolve("adir"));
+
+        assertEquals(RenderCommand.USAGE, run("-o", d.toString()));
+
+        assertTrue(errors().contains("it is a directory"), errors());
     }
 }

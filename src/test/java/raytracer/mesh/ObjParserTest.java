@@ -164,7 +164,8 @@ class ObjParserTest {
 
     @Test
     void read_textureAndNormalIndices_keepTheNormal() {
-        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1/5/1 2/5/1 3/5/1\n").mesh();
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n" + "vt 0 0\n".repeat(5)
+                + "f 1/5/1 2/5/1 3/5/1\n").mesh();
 
         assertTrue(m.isSmooth(0));
         assertEquals(0, m.cornerNormal(0, 2));
@@ -192,5 +193,14 @@ class ObjParserTest {
                 "test.obj", -2, 0, 0, 0).mesh();
 
         assertEquals(-1f, m.normals()[2]);
+    }
+
+    @Test
+    void read_textureIndexOutOfRange_isAnError() {
+        final ObjSyntaxException e = assertThrows(ObjSyntaxException.class,
+                () -> read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/2\n"));
+
+        assertTrue(e.getMessage().contains("texture coordinate index 2 does not name one of the 1 texture coordinates"),
+                e.getMessage());
     }
 }

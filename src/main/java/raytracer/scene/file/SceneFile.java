@@ -275,7 +275,9 @@ public final class SceneFile {
         final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
         final boolean model = m.flag("model", false);
         final boolean twoSided = m.flag("two-sided", true);
-        final Boolean smooth = image.smooth() != null ? image.smooth() : m.has("smooth") ? m.flag("smooth", false) : null;
+        final Boolean fileSmooth = m.has("smooth") ? m.flag("smooth", false) : null;
+        // --smooth and --no-smooth speak for every mesh, whatever the file says.
+        final Boolean smooth = image.smooth() != null ? image.smooth() : fileSmooth;
         final TriangleMesh mesh;
         if (m.has("file") && m.has("generate"))
             throw m.error("generate", "a mesh is read from a file or generated, not both");

@@ -28,6 +28,11 @@ final class Section {
         this.path = path;
         this.node = node;
         this.allowed = new TreeSet<>(List.of(allowed));
+        // A misspelt key is named where it stands, before anything it should have been is missed.
+        if (allowed.length > 0)
+            for (final String key : node.map.keySet())
+                if (!this.allowed.contains(key))
+                    throw error(key, "is not a known key; expected " + String.join(", ", this.allowed));
     }
 
     /** A section the file leaves out: every key has its default. */
@@ -45,7 +50,7 @@ final class Section {
     }
 
     String qualified(final String key) {
-        return path.isEmpty() ? key : path + "." + key;
+        return key.isEmpty() ? path : path.isEmpty() ? key : path + "." + key;
     }
 
     boolean has(final String key) {
