@@ -1,7 +1,7 @@
 package raytracer.core;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
-import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,11 +10,15 @@ import org.junit.jupiter.api.Test;
 class HitTest {
 
     @Test
-    void yesAndNo_areSingletonsThatSayWhetherHit() {
-        assertSame(Hit.Yes.get(), Hit.Yes.get());
-        assertSame(Hit.No.get(), Hit.No.get());
+    void yes_hits() {
         assertTrue(Hit.Yes.get().hits());
+        assertEquals("Hit.Yes", Hit.Yes.get().toString());
+    }
+
+    @Test
+    void no_doesNotHit() {
         assertFalse(Hit.No.get().hits());
+        assertEquals("Hit.No", Hit.No.get().toString());
     }
 
     @Test

@@ -2,8 +2,10 @@ package raytracer.core;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collection;
 import java.util.List;
 
@@ -13,6 +15,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.scene.CourseScene;
 
 class RendererTest {
 
@@ -46,14 +49,18 @@ class RendererTest {
     }
 
     @Test
-    void render_work_hasItsRectangleAndPixels() throws Exception {
-        final Renderer.Work w = new Renderer(new RecordingScene(), 64, 48, 1).render(16, 32, 8, 4).call();
+    void render_workWithinAWorkUnit_hasThatUnitsPixels() throws Exception {
+        final Scene scene = CourseScene.build((String) null, 64, 48, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+        final Renderer renderer = new Renderer(scene, 64, 48, 2);
 
-        assertEquals(16, w.x);
-        assertEquals(32, w.y);
-        assertEquals(8, w.w);
-        assertEquals(4, w.h);
-        assertEquals(32, w.pixels.length);
+        final Renderer.Work part = renderer.render(16, 32, 8, 4).call();
+        final Renderer.Work unit = renderer.render(16, 32, 16, 16).call();
+
+        // Samples are placed from the rectangle's corner: the part is the unit's top-left 8 × 4 pixels.
+        for (int y = 0; y < 4; y++)
+            for (int x = 0; x < 8; x++)
+                assertEquals(unit.pixels[y * 16 + x], part.pixels[y * 8 + x], "pixel " + x + ", " + y);
+        assertTrue(Arrays.stream(part.pixels).distinct().count() > 1, "the test needs a rectangle with content");
     }
 
     @Test

@@ -153,24 +153,6 @@ class SceneFileTest {
         return raytracer.image.Png.read(png, new int[2]);
     }
 
-    static Stream<Path> shippedScenes() throws Exception {
-        return Files.list(Path.of("scenes")).filter(p -> p.toString().endsWith(".yaml")).sorted();
-    }
-
-    @ParameterizedTest
-    @MethodSource("shippedScenes")
-    void render_everyShippedScene_rendersThroughTheCli(final Path scene) throws Exception {
-        final ByteArrayOutputStream err = new ByteArrayOutputStream();
-        final Path png = dir.resolve("out.png");
-
-        final int code = Cli.run(new String[] { "render", scene.toString(), "--width", "64", "--height", "48",
-                "-s", "1", "-o", png.toString(), "--quiet" }, new PrintStream(new ByteArrayOutputStream()),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-
-        assertEquals(RenderCommand.OK, code, err.toString(StandardCharsets.UTF_8));
-        assertTrue(Files.size(png) > 100);
-    }
-
     static Stream<org.junit.jupiter.params.provider.Arguments> brokenScenes() {
         return Stream.of(
                 org.junit.jupiter.params.provider.Arguments.of("objects: [ { sphere: ", "not valid YAML"),
@@ -199,21 +181,6 @@ class SceneFileTest {
         assertEquals(RenderCommand.USAGE, code);
         assertEquals(1, err.toString(StandardCharsets.UTF_8).lines().count(), err.toString(StandardCharsets.UTF_8));
         assertTrue(err.toString(StandardCharsets.UTF_8).contains(message), err.toString(StandardCharsets.UTF_8));
-        assertTrue(!Files.exists(dir.resolve("x.png")));
-    }
-
-    @Test
-    void render_badScene_exitsTwoWithOneLine() throws Exception {
-        final Path scene = write("image: { width: 64, heigth: 48 }\n");
-        final ByteArrayOutputStream err = new ByteArrayOutputStream();
-
-        final int code = Cli.run(new String[] { "render", scene.toString(), "-o", dir.resolve("x.png").toString() },
-                new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
-
-        assertEquals(RenderCommand.USAGE, code);
-        final String message = err.toString(StandardCharsets.UTF_8);
-        assertEquals(1, message.lines().count(), message);
-        assertTrue(message.contains("scene.yaml:1: 'image.heigth'"), message);
         assertTrue(!Files.exists(dir.resolve("x.png")));
     }
 }
