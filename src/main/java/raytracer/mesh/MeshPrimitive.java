@@ -11,10 +11,12 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 
 /**
- * A whole triangle mesh as one primitive: each triangle behaves exactly like the course's triangle
- * of the same vertices (same test, normal, point and texture coordinates), without an object per
- * triangle. Put it in a {@code StandardObj} with a shader. Its own {@link #hit} searches a tree
- * built on first use; a compiled scene copies its triangles instead.
+ * A whole triangle mesh as one primitive: each flat triangle behaves exactly like the course's
+ * triangle of the same vertices (same test, normal, point and texture coordinates), without an
+ * object per triangle; a triangle with corner normals is shaded smooth (its hit's normal is their
+ * interpolation). Of triangles hit at the same distance, the one the course's BVH of the mesh tries
+ * last wins, as it would there. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
+ * searches a tree built on first use; a compiled scene copies its triangles instead.
  */
 public final class MeshPrimitive implements FlatPrimitive {
 
