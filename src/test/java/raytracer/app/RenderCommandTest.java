@@ -5,9 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -21,15 +18,14 @@ class RenderCommandTest {
     @TempDir
     Path dir;
 
-    private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+    private final CliRun cli = new CliRun();
 
     private int run(final String... args) {
-        return Cli.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return cli.run(args);
     }
 
     private String errors() {
-        return err.toString(StandardCharsets.UTF_8);
+        return cli.errors();
     }
 
     @Test
@@ -42,7 +38,7 @@ class RenderCommandTest {
         final int[] size = new int[2];
         Png.read(png, size);
         assertArrayEquals(new int[] { 64, 48 }, size);
-        final String report = out.toString(StandardCharsets.UTF_8);
+        final String report = cli.out();
         assertTrue(report.contains("load") && report.contains("build") && report.contains("render"), report);
         assertTrue(report.contains("pebble"), report);
     }
@@ -120,35 +116,35 @@ class RenderCommandTest {
     @Test
     void run_help_listsTheCommandsAndExitsZero() {
         assertEquals(RenderCommand.OK, run("--help"));
-        final String help = out.toString(StandardCharsets.UTF_8);
+        final String help = cli.out();
         assertTrue(help.contains("render") && help.contains("bench") && help.contains("info"), help);
     }
 
     @Test
     void run_helpCommand_describesASubcommand() {
         assertEquals(RenderCommand.OK, run("help", "render"));
-        assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));
+        assertTrue(cli.out().contains("--supersample"));
     }
 
     @Test
     void run_renderHelp_listsTheOptions() {
         assertEquals(RenderCommand.OK, run("render", "--help"));
-        assertTrue(out.toString(StandardCharsets.UTF_8).contains("--supersample"));
+        assertTrue(cli.out().contains("--supersample"));
     }
 
     @Test
     void run_version_onEverySubcommand() {
         for (final String command : new String[] { "render", "info" }) {
-            out.reset();
+            cli.reset();
             assertEquals(RenderCommand.OK, run(command, "--version"));
-            assertTrue(out.toString(StandardCharsets.UTF_8).contains("raytracer"), command);
+            assertTrue(cli.out().contains("raytracer"), command);
         }
     }
 
     @Test
     void run_info_describesTheCourseScene() {
         assertEquals(RenderCommand.OK, run("info"));
-        final String info = out.toString(StandardCharsets.UTF_8);
+        final String info = cli.out();
         assertTrue(info.contains("8193 triangles, 2 spheres, 1 plane, 0 other objects"), info);
         assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
     }

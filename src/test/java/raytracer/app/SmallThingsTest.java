@@ -4,9 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -23,15 +20,14 @@ class SmallThingsTest {
     @TempDir
     Path dir;
 
-    private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+    private final CliRun cli = new CliRun();
 
     private int run(final String... args) {
-        return Cli.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return cli.run(args);
     }
 
     private String errors() {
-        return err.toString(StandardCharsets.UTF_8);
+        return cli.errors();
     }
 
     private Path scene(final String text) throws Exception {
@@ -46,7 +42,7 @@ class SmallThingsTest {
                 errors());
 
         assertTrue(Files.exists(png));
-        assertEquals("", out.toString(StandardCharsets.UTF_8) + errors());
+        assertEquals("", cli.out() + errors());
     }
 
     @Test
@@ -54,7 +50,7 @@ class SmallThingsTest {
         assertEquals(RenderCommand.OK, run("--width", "8", "--height", "6", "-t", "1", "-o", dir.resolve("t.png").toString()),
                 errors());
 
-        assertTrue(out.toString(StandardCharsets.UTF_8).contains(", 1 thread, "), out.toString(StandardCharsets.UTF_8));
+        assertTrue(cli.out().contains(", 1 thread, "), cli.out());
     }
 
     @Test
@@ -141,7 +137,7 @@ class SmallThingsTest {
 
         assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
 
-        final String info = out.toString(StandardCharsets.UTF_8);
+        final String info = cli.out();
         assertTrue(info.contains("quad.obj: 4 vertices, 2 faces, 2 triangles, 1 face without area skipped"), info);
         assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane, 0 other objects"), info);
         assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);

@@ -5,9 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -25,11 +23,14 @@ class WildFilesTest {
     @TempDir
     Path dir;
 
-    private final ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+    private final CliRun cli = new CliRun();
 
     private int run(final String... args) {
-        return Cli.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return cli.run(args);
+    }
+
+    private String errors() {
+        return cli.errors();
     }
 
     private Path file(final String name, final byte[] content) throws IOException {
@@ -41,7 +42,7 @@ class WildFilesTest {
     private int[] render(final Path model) throws IOException {
         final Path png = dir.resolve(model.getFileName() + ".png");
         assertEquals(RenderCommand.OK, run("--model", model.toString(), "--width", "40", "--height", "30", "-o",
-                png.toString(), "--quiet"), err.toString(StandardCharsets.UTF_8));
+                png.toString(), "--quiet"), cli.errors());
         return Png.read(png, new int[2]);
     }
 
@@ -55,7 +56,7 @@ class WildFilesTest {
 
         final int code = run(all);
 
-        final String errors = err.toString(StandardCharsets.UTF_8);
+        final String errors = cli.errors();
         assertEquals(RenderCommand.USAGE, code, errors);
         assertEquals(1, errors.lines().count(), errors);
         assertTrue(errors.contains(message), errors);
@@ -107,8 +108,8 @@ class WildFilesTest {
         assertEquals(RenderCommand.OK, run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
                 "course", "-o", dir.resolve("flat.png").toString()));
 
-        assertTrue(out.toString(StandardCharsets.UTF_8).contains("skipped 1 face of the model that has no area"),
-                out.toString(StandardCharsets.UTF_8));
+        assertTrue(cli.out().contains("skipped 1 face of the model that has no area"),
+                cli.out());
     }
 
     @Test
