@@ -20,21 +20,14 @@ class RenderCommandTest {
 
     private final CliRun cli = new CliRun();
 
-    private int run(final String... args) {
-        return cli.run(args);
-    }
-
-    private String errors() {
-        return cli.errors();
-    }
 
     @Test
     void run_smallImage_writesPngAndReportsTimings() throws Exception {
         final Path png = dir.resolve("small.png");
 
-        final int code = run("-o", png.toString(), "--width", "64", "--height", "48", "-s", "1", "-t", "1");
+        final int code = cli.run("-o", png.toString(), "--width", "64", "--height", "48", "-s", "1", "-t", "1");
 
-        assertEquals(RenderCommand.OK, code, errors());
+        assertEquals(RenderCommand.OK, code, cli.errors());
         final int[] size = new int[2];
         Png.read(png, size);
         assertArrayEquals(new int[] { 64, 48 }, size);
@@ -45,36 +38,36 @@ class RenderCommandTest {
 
     @Test
     void run_unknownOption_exitsTwoWithOneLine() {
-        final int code = run("--frobnicate");
+        final int code = cli.run("--frobnicate");
 
         assertEquals(RenderCommand.USAGE, code);
-        assertEquals(1, errors().lines().count(), errors());
-        assertTrue(errors().contains("--frobnicate"), errors());
+        assertEquals(1, cli.errors().lines().count(), cli.errors());
+        assertTrue(cli.errors().contains("--frobnicate"), cli.errors());
     }
 
     @Test
     void run_badNumbers_exitTwoNamingTheOption() {
-        assertEquals(RenderCommand.USAGE, run("--width", "abc"));
-        assertTrue(errors().contains("--width"), errors());
-        assertEquals(RenderCommand.USAGE, run("-s", "0"));
-        assertEquals(RenderCommand.USAGE, run("--height", "-5"));
-        assertEquals(RenderCommand.USAGE, run("--threads"));
+        assertEquals(RenderCommand.USAGE, cli.run("--width", "abc"));
+        assertTrue(cli.errors().contains("--width"), cli.errors());
+        assertEquals(RenderCommand.USAGE, cli.run("-s", "0"));
+        assertEquals(RenderCommand.USAGE, cli.run("--height", "-5"));
+        assertEquals(RenderCommand.USAGE, cli.run("--threads"));
     }
 
     @Test
     void run_absurdSize_isRejectedBeforeWork() {
-        assertEquals(RenderCommand.USAGE, run("--width", "30000", "--height", "30000", "-s", "8"));
-        assertTrue(errors().contains("samples"), errors());
+        assertEquals(RenderCommand.USAGE, cli.run("--width", "30000", "--height", "30000", "-s", "8"));
+        assertTrue(cli.errors().contains("samples"), cli.errors());
     }
 
     @Test
     void run_missingModel_exitsTwoAndWritesNothing() {
         final Path png = dir.resolve("never.png");
 
-        final int code = run("--model", dir.resolve("missing.obj").toString(), "-o", png.toString());
+        final int code = cli.run("--model", dir.resolve("missing.obj").toString(), "-o", png.toString());
 
         assertEquals(RenderCommand.USAGE, code);
-        assertTrue(errors().contains("missing.obj"), errors());
+        assertTrue(cli.errors().contains("missing.obj"), cli.errors());
         assertFalse(Files.exists(png));
     }
 
@@ -85,10 +78,10 @@ class RenderCommandTest {
         final Path png = dir.resolve("previous.png");
         Files.writeString(png, "the previous picture");
 
-        final int code = run("--model", model.toString(), "-o", png.toString());
+        final int code = cli.run("--model", model.toString(), "-o", png.toString());
 
         assertEquals(RenderCommand.USAGE, code);
-        assertTrue(errors().contains("broken.obj:4"), errors());
+        assertTrue(cli.errors().contains("broken.obj:4"), cli.errors());
         assertEquals("the previous picture", Files.readString(png));
         try (var files = Files.list(dir)) {
             assertEquals(2, files.count(), "no temporary file is left behind");
@@ -97,8 +90,8 @@ class RenderCommandTest {
 
     @Test
     void run_outputInMissingDirectory_exitsTwo() {
-        assertEquals(RenderCommand.USAGE, run("-o", dir.resolve("no/such/dir/x.png").toString()));
-        assertTrue(errors().contains("does not exist"), errors());
+        assertEquals(RenderCommand.USAGE, cli.run("-o", dir.resolve("no/such/dir/x.png").toString()));
+        assertTrue(cli.errors().contains("does not exist"), cli.errors());
     }
 
     @Test
@@ -106,29 +99,29 @@ class RenderCommandTest {
         org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")),
                 "skipped: needs Linux's /proc, where no file can be created");
 
-        final int code = run("--width", "32", "--height", "24", "-s", "1", "-o", "/proc/picture.png", "--quiet");
+        final int code = cli.run("--width", "32", "--height", "24", "-s", "1", "-o", "/proc/picture.png", "--quiet");
 
         assertEquals(RenderCommand.FAILED, code);
-        assertTrue(errors().contains("cannot write '/proc/picture.png': cannot create a temporary file in /proc"),
-                errors());
+        assertTrue(cli.errors().contains("cannot write '/proc/picture.png': cannot create a temporary file in /proc"),
+                cli.errors());
     }
 
     @Test
     void run_help_listsTheCommandsAndExitsZero() {
-        assertEquals(RenderCommand.OK, run("--help"));
+        assertEquals(RenderCommand.OK, cli.run("--help"));
         final String help = cli.out();
         assertTrue(help.contains("render") && help.contains("bench") && help.contains("info"), help);
     }
 
     @Test
     void run_helpCommand_describesASubcommand() {
-        assertEquals(RenderCommand.OK, run("help", "render"));
+        assertEquals(RenderCommand.OK, cli.run("help", "render"));
         assertTrue(cli.out().contains("--supersample"));
     }
 
     @Test
     void run_renderHelp_listsTheOptions() {
-        assertEquals(RenderCommand.OK, run("render", "--help"));
+        assertEquals(RenderCommand.OK, cli.run("render", "--help"));
         assertTrue(cli.out().contains("--supersample"));
     }
 
@@ -136,14 +129,14 @@ class RenderCommandTest {
     void run_version_onEverySubcommand() {
         for (final String command : new String[] { "render", "info" }) {
             cli.reset();
-            assertEquals(RenderCommand.OK, run(command, "--version"));
+            assertEquals(RenderCommand.OK, cli.run(command, "--version"));
             assertTrue(cli.out().contains("raytracer"), command);
         }
     }
 
     @Test
     void run_info_describesTheCourseScene() {
-        assertEquals(RenderCommand.OK, run("info"));
+        assertEquals(RenderCommand.OK, cli.run("info"));
         final String info = cli.out();
         assertTrue(info.contains("8193 triangles, 2 spheres, 1 plane, 0 other objects"), info);
         assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
@@ -153,10 +146,10 @@ class RenderCommandTest {
     void run_courseSceneFileAtAnotherAspect_equalsTheBuiltInSceneAtThatSize() throws Exception {
         final Path file = dir.resolve("file.png"), builtIn = dir.resolve("built-in.png");
 
-        assertEquals(RenderCommand.OK, run("scenes/course.yaml", "--width", "64", "--height", "96", "-o", file.toString(),
-                "--quiet"), errors());
-        assertEquals(RenderCommand.OK, run("--width", "64", "--height", "96", "-o", builtIn.toString(), "--quiet"),
-                errors());
+        assertEquals(RenderCommand.OK, cli.run("scenes/course.yaml", "--width", "64", "--height", "96", "-o", file.toString(),
+                "--quiet"), cli.errors());
+        assertEquals(RenderCommand.OK, cli.run("--width", "64", "--height", "96", "-o", builtIn.toString(), "--quiet"),
+                cli.errors());
 
         assertArrayEquals(Png.read(builtIn, new int[2]), Png.read(file, new int[2]));
     }

@@ -22,13 +22,6 @@ class SmallThingsTest {
 
     private final CliRun cli = new CliRun();
 
-    private int run(final String... args) {
-        return cli.run(args);
-    }
-
-    private String errors() {
-        return cli.errors();
-    }
 
     private Path scene(final String text) throws Exception {
         return Files.writeString(dir.resolve("scene.yaml"), text);
@@ -38,17 +31,17 @@ class SmallThingsTest {
     void run_quietBeforeTheSubcommand_rendersAndPrintsNothing() throws Exception {
         final Path png = dir.resolve("q.png");
 
-        assertEquals(RenderCommand.OK, run("--quiet", "render", "--width", "8", "--height", "6", "-o", png.toString()),
-                errors());
+        assertEquals(RenderCommand.OK, cli.run("--quiet", "render", "--width", "8", "--height", "6", "-o", png.toString()),
+                cli.errors());
 
         assertTrue(Files.exists(png));
-        assertEquals("", cli.out() + errors());
+        assertEquals("", cli.out() + cli.errors());
     }
 
     @Test
     void run_oneThread_isSingular() {
-        assertEquals(RenderCommand.OK, run("--width", "8", "--height", "6", "-t", "1", "-o", dir.resolve("t.png").toString()),
-                errors());
+        assertEquals(RenderCommand.OK, cli.run("--width", "8", "--height", "6", "-t", "1", "-o", dir.resolve("t.png").toString()),
+                cli.errors());
 
         assertTrue(cli.out().contains(", 1 thread, "), cli.out());
     }
@@ -57,29 +50,29 @@ class SmallThingsTest {
     void run_objFileAsScene_suggestsModel() throws Exception {
         final Path obj = Files.writeString(dir.resolve("bunny.obj"), "v 0 0 0\n".repeat(1000));
 
-        assertEquals(RenderCommand.USAGE, run(obj.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(obj.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertEquals(1, errors().lines().count(), errors());
-        assertTrue(errors().contains("render it with --model"), errors());
-        assertTrue(errors().length() < 200, errors());
+        assertEquals(1, cli.errors().lines().count(), cli.errors());
+        assertTrue(cli.errors().contains("render it with --model"), cli.errors());
+        assertTrue(cli.errors().length() < 200, cli.errors());
     }
 
     @Test
     void run_cameraAtItsLookAtPoint_exitsTwoNamingTheKey() throws Exception {
         final Path s = scene("camera: { position: [1, 2, 3], lookAt: [1, 2, 3], fov: 40 }\nobjects: []\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("'camera.lookAt'"), errors());
+        assertTrue(cli.errors().contains("'camera.lookAt'"), cli.errors());
     }
 
     @Test
     void run_upAlongTheView_exitsTwoNamingTheKey() throws Exception {
         final Path s = scene("camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 0, 2], fov: 40 }\nobjects: []\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("'camera.up'"), errors());
+        assertTrue(cli.errors().contains("'camera.up'"), cli.errors());
     }
 
     @Test
@@ -87,10 +80,10 @@ class SmallThingsTest {
         final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n");
         final Path model = Files.writeString(dir.resolve("m.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
 
-        assertEquals(RenderCommand.OK, run(s.toString(), "--model", model.toString(), "--width", "8", "--height", "6",
-                "-o", dir.resolve("w.png").toString(), "--quiet"), errors());
+        assertEquals(RenderCommand.OK, cli.run(s.toString(), "--model", model.toString(), "--width", "8", "--height", "6",
+                "-o", dir.resolve("w.png").toString(), "--quiet"), cli.errors());
 
-        assertTrue(errors().contains("warning:") && errors().contains("is not used"), errors());
+        assertTrue(cli.errors().contains("warning:") && cli.errors().contains("is not used"), cli.errors());
     }
 
     @Test
@@ -98,35 +91,35 @@ class SmallThingsTest {
         final Path s = scene(CAMERA + "materials:\n  red: &r { color: [1, 0, 0] }\n"
                 + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: *r }\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("the alias *r"), errors());
+        assertTrue(cli.errors().contains("the alias *r"), cli.errors());
     }
 
     @Test
     void run_twoYamlDocuments_isAnError() throws Exception {
         final Path s = scene(CAMERA + "objects: []\n---\n" + CAMERA + "objects: []\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("more than one YAML document"), errors());
+        assertTrue(cli.errors().contains("more than one YAML document"), cli.errors());
     }
 
     @Test
     void run_meshWithFileAndGenerator_isAnError() throws Exception {
         final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: a.obj, generate: pebble } }\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("'objects.mesh.generate': a mesh is read from a file or generated, not both"),
-                errors());
+        assertTrue(cli.errors().contains("'objects.mesh.generate': a mesh is read from a file or generated, not both"),
+                cli.errors());
     }
 
     @Test
     void info_sceneWithoutImageSection_describesIt() throws Exception {
         final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n");
 
-        assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
+        assertEquals(RenderCommand.OK, cli.run("info", s.toString()), cli.errors());
     }
 
     @Test
@@ -135,7 +128,7 @@ class SmallThingsTest {
         final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: quad.obj }, material: white }\n"
                 + "  - { plane: { normal: [0, 1, 0], point: [0, -1, 0] }, material: white }\n");
 
-        assertEquals(RenderCommand.OK, run("info", s.toString()), errors());
+        assertEquals(RenderCommand.OK, cli.run("info", s.toString()), cli.errors());
 
         final String info = cli.out();
         assertTrue(info.contains("quad.obj: 4 vertices, 2 faces, 2 triangles, 1 face without area skipped"), info);
@@ -153,10 +146,10 @@ class SmallThingsTest {
         final Path flatScene = Files.writeString(dir.resolve("flat.yaml"),
                 CAMERA + "lights: [ { position: [-3, 4, -5] } ]\nobjects:\n" + String.format(mesh, "false"));
 
-        assertEquals(RenderCommand.OK, run(smoothScene.toString(), "--no-smooth", "--width", "16", "--height", "12", "-o",
-                optioned.toString(), "--quiet"), errors());
-        assertEquals(RenderCommand.OK, run(flatScene.toString(), "--width", "16", "--height", "12", "-o", flat.toString(),
-                "--quiet"), errors());
+        assertEquals(RenderCommand.OK, cli.run(smoothScene.toString(), "--no-smooth", "--width", "16", "--height", "12", "-o",
+                optioned.toString(), "--quiet"), cli.errors());
+        assertEquals(RenderCommand.OK, cli.run(flatScene.toString(), "--width", "16", "--height", "12", "-o", flat.toString(),
+                "--quiet"), cli.errors());
 
         assertArrayEquals(Png.read(flat, new int[2]), Png.read(optioned, new int[2]));
     }
@@ -165,26 +158,26 @@ class SmallThingsTest {
     void run_misspeltRequiredKey_isNamedWhereItStands() throws Exception {
         final Path s = scene("camra: { position: [0, 0, -5], lookAt: [0, 0, 0], fov: 40 }\nobjects: []\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("scene.yaml:1: 'camra': is not a known key"), errors());
+        assertTrue(cli.errors().contains("scene.yaml:1: 'camra': is not a known key"), cli.errors());
     }
 
     @Test
     void run_misspeltObjectType_isNamed() throws Exception {
         final Path s = scene(CAMERA + "objects:\n  - { sphre: { center: [0, 0, 0], radius: 1 } }\n");
 
-        assertEquals(RenderCommand.USAGE, run(s.toString(), "-o", dir.resolve("x.png").toString()));
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(errors().contains("'objects.sphre': is not a known key"), errors());
+        assertTrue(cli.errors().contains("'objects.sphre': is not a known key"), cli.errors());
     }
 
     @Test
     void run_outputIsADirectory_saysSo() throws Exception {
         final Path d = Files.createDirectory(dir.resolve("adir"));
 
-        assertEquals(RenderCommand.USAGE, run("-o", d.toString()));
+        assertEquals(RenderCommand.USAGE, cli.run("-o", d.toString()));
 
-        assertTrue(errors().contains("it is a directory"), errors());
+        assertTrue(cli.errors().contains("it is a directory"), cli.errors());
     }
 }

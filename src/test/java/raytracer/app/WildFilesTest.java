@@ -25,13 +25,6 @@ class WildFilesTest {
 
     private final CliRun cli = new CliRun();
 
-    private int run(final String... args) {
-        return cli.run(args);
-    }
-
-    private String errors() {
-        return cli.errors();
-    }
 
     private Path file(final String name, final byte[] content) throws IOException {
         final Path f = dir.resolve(name);
@@ -41,7 +34,7 @@ class WildFilesTest {
 
     private int[] render(final Path model) throws IOException {
         final Path png = dir.resolve(model.getFileName() + ".png");
-        assertEquals(RenderCommand.OK, run("--model", model.toString(), "--width", "40", "--height", "30", "-o",
+        assertEquals(RenderCommand.OK, cli.run("--model", model.toString(), "--width", "40", "--height", "30", "-o",
                 png.toString(), "--quiet"), cli.errors());
         return Png.read(png, new int[2]);
     }
@@ -54,7 +47,7 @@ class WildFilesTest {
         all[args.length + 1] = png.toString();
         all[args.length + 2] = "--quiet";
 
-        final int code = run(all);
+        final int code = cli.run(all);
 
         final String errors = cli.errors();
         assertEquals(RenderCommand.USAGE, code, errors);
@@ -105,7 +98,7 @@ class WildFilesTest {
     void render_courseEngine_reportsFacesWithoutArea() throws IOException {
         final Path model = file("flat.obj", (TETRAHEDRON + "f 1 1 2\n").getBytes(StandardCharsets.US_ASCII));
 
-        assertEquals(RenderCommand.OK, run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
+        assertEquals(RenderCommand.OK, cli.run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
                 "course", "-o", dir.resolve("flat.png").toString()));
 
         assertTrue(cli.out().contains("skipped 1 face of the model that has no area"),
