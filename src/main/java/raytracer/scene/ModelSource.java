@@ -21,7 +21,7 @@ public abstract class ModelSource {
     public abstract String name();
 
     /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
-    abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
+    public abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
 
     public static ModelSource file(final String path) {
         return new Obj(path) {
@@ -54,7 +54,7 @@ public abstract class ModelSource {
             }
 
             @Override
-            ObjParser.Result mesh(final float scale, final Vec3 translate) {
+            public ObjParser.Result mesh(final float scale, final Vec3 translate) {
                 return new ObjParser.Result(mesh.transformed(scale, translate.x(), translate.y(), translate.z()),
                         mesh.triangleCount(), 0);
             }
@@ -78,7 +78,7 @@ public abstract class ModelSource {
         }
 
         @Override
-        ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
+        public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
             try (InputStream in = open()) {
                 return ObjParser.read(in, name, scale, translate.x(), translate.y(), translate.z());
             } catch (final FileNotFoundException e) {

@@ -7,11 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Map;
-import java.util.Set;
 
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
@@ -29,17 +25,9 @@ import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
-import raytracer.mesh.MeshPrimitive;
-import raytracer.mesh.TwoSided;
 import raytracer.render.RenderLimits;
-import raytracer.mesh.ObjParser;
-import raytracer.mesh.SubdividedOctahedron;
-import raytracer.mesh.TriangleMesh;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
-import raytracer.scene.Models;
-import raytracer.shade.ShaderFactory;
-import raytracer.shade.SingleColor;
 
 /**
  * Scenes described in YAML files: image, camera, point lights, named materials and objects, built
@@ -56,19 +44,11 @@ public final class SceneFile {
     }
 
     private final String name;
-    private final Path dir;
-    private final Path modelOverride;
-    private final Map<String, YamlNode> materialNodes = new HashMap<>();
-    private final Map<String, Shader> materials = new HashMap<>();
-    private final Set<String> resolving = new HashSet<>();
-    private int objects, triangles;
-    private final List<MeshStats> meshes = new ArrayList<>();
-    /** Whether the model override replaced a mesh marked model: true. */
-    private boolean modelReplaced;
+    private final SceneMaterials materials;
+    private final SceneMeshes meshes;
+    private int objects;
 
     private final Image image;
-    /** A generated ball of at most this many quads (two triangles each): 4 million triangles. */
-    private static final long MAX_BALL_QUADS = 2_000_000;
 
     /**
      * What the command line says of the image, in place of the file's where not null, the bytes a
@@ -82,9 +62,9 @@ public final class SceneFile {
 
     private SceneFile(final Path file, final Path modelOverride, final Image image) {
         this.name = file.toString();
-        this.dir = file.toAbsolutePath().getParent();
-        this.modelOverride = modelOverride;
         this.image = image;
+        this.materials = new SceneMaterials(name);
+        this.meshes = new SceneMeshes(file.toAbsolutePath().getParent(), modelOverride, image.smooth());
     }
 
     /**
@@ -119,11 +99,11 @@ public final class SceneFile {
         // Without an image section (or a key of it), the course's image: 640 × 480 at supersample 2.
         final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "background")
                 : Section.empty(name, "image");
-        final int fileWidth = bounded(section, "width", CourseScene.WIDTH, 1, RenderLimits.MAX_SIDE);
-        final int fileHeight = bounded(section, "height", CourseScene.HEIGHT, 1, RenderLimits.MAX_SIDE);
+        final int fileWidth = section.bounded("width", CourseScene.WIDTH, 1, RenderLimits.MAX_SIDE);
+        final int fileHeight = section.bounded("height", CourseScene.HEIGHT, 1, RenderLimits.MAX_SIDE);
         final int width = image.width() != null ? image.width() : fileWidth;
         final int height = image.height() != null ? image.height() : fileHeight;
-        final int fileSuperSample = bounded(section, "supersample", CourseScene.SUPERSAMPLE, 1, RenderLimits.MAX_SUPERSAMPLE);
+        final int fileSuperSample = section.bounded("supersample", CourseScene.SUPERSAMPLE, 1, RenderLimits.MAX_SUPERSAMPLE);
         final int superSample = image.superSample() != null ? image.superSample() : fileSuperSample;
         final String tooBig = RenderLimits.image(width, height, superSample, image.bytesPerPixel());
         if (tooBig != null)
@@ -142,7 +122,7 @@ public final class SceneFile {
             }
         if (root.has("materials")) {
             final Section m = new Section(name, "materials", root.get("materials"));
-            materialNodes.putAll(m.node.map);
+            materials.declare(m.node.map);
         }
         final Accelerator accel = accelerator(root, "accelerator");
         for (final YamlNode o : root.list("objects"))
@@ -151,15 +131,7 @@ public final class SceneFile {
             ((BVH) accel).buildBVH();
         root.done();
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
-                triangles, modelReplaced, List.copyOf(meshes));
-    }
-
-    /** A whole number in [lo, hi]: generator sizes, bounded so a typo cannot exhaust memory. */
-    private static int bounded(final Section s, final String key, final int otherwise, final int lo, final int hi) {
-        final int v = s.integer(key, otherwise);
-        if (v < lo || v > hi)
-            throw s.error(key, "should be between " + lo + " and " + hi + ", found " + v);
-        return v;
+                meshes.triangles(), meshes.modelReplaced(), meshes.stats());
     }
 
     /** The camera for an image of width × height; reshaped: of another aspect ratio than the file's. */
@@ -228,7 +200,7 @@ public final class SceneFile {
                 throw e;
             throw o.error(shapeNode, shape, e.getMessage(), e);
         }
-        final Shader shader = material(o, "material");
+        final Shader shader = materials.material(o, "material");
         o.done();
         to.add(new StandardObj(primitive, shader));
         objects++;
@@ -265,126 +237,8 @@ public final class SceneFile {
                         o.point(ps.get(2), "triangle"));
             }
             default:
-                return mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
+                return meshes.mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
                         "model", "two-sided", "smooth"));
-        }
-    }
-
-    private Primitive mesh(final Section m) {
-        final float scale = m.number("scale", 1);
-        final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
-        final boolean model = m.flag("model", false);
-        final boolean twoSided = m.flag("two-sided", true);
-        final Boolean fileSmooth = m.has("smooth") ? m.flag("smooth", false) : null;
-        // --smooth and --no-smooth speak for every mesh, whatever the file says.
-        final Boolean smooth = image.smooth() != null ? image.smooth() : fileSmooth;
-        final TriangleMesh mesh;
-        if (m.has("file") && m.has("generate"))
-            throw m.error("generate", "a mesh is read from a file or generated, not both");
-        if (model && modelOverride != null)
-            modelReplaced = true;
-        if (m.has("file") || (model && modelOverride != null)) {
-            final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
-            // The override replaces whatever the scene names as its model.
-            m.skip("file", "generate", "levels", "rings", "segments");
-            if (Files.isDirectory(file))
-                throw m.error("file", "the model file " + file + " is a directory, not a file");
-            try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
-                final ObjParser.Result read = ObjParser.read(in, file.toString(), scale, translate.x(), translate.y(),
-                        translate.z());
-                mesh = read.mesh();
-                meshes.add(new MeshStats(file.toString(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
-                        read.degenerateFaces()));
-            } catch (final NoSuchFileException e) {
-                throw m.error("file", "the model file " + file + " does not exist");
-            } catch (final IOException e) {
-                throw m.error("file", "the model file " + file + " cannot be read: " + e.getMessage());
-            }
-        } else {
-            final String generator = m.string("generate");
-            final TriangleMesh generated;
-            switch (generator) {
-                case "bumpy-ball":
-                    final int rings = bounded(m, "rings", 100, 3, 4096), segments = bounded(m, "segments", 100, 3, 4096);
-                    if ((long) rings * segments > MAX_BALL_QUADS)
-                        throw m.error("segments", rings + " rings of " + segments + " segments make "
-                                + 2L * rings * segments + " triangles, more than the limit of " + 2 * MAX_BALL_QUADS);
-                    generated = Models.bumpyBall(rings, segments);
-                    break;
-                case "pebble":
-                    generated = Models.pebble();
-                    break;
-                case "octahedron":
-                    generated = SubdividedOctahedron.generate(bounded(m, "levels", 4, 0, 8), d -> 1);
-                    break;
-                default:
-                    throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");
-            }
-            mesh = generated.transformed(scale, translate.x(), translate.y(), translate.z());
-            meshes.add(new MeshStats("generated " + generator, mesh.vertexCount(), mesh.triangleCount(),
-                    mesh.triangleCount(), 0));
-        }
-        m.done();
-        triangles += mesh.triangleCount();
-        final MeshPrimitive primitive = new MeshPrimitive(CourseScene.shaded(mesh, smooth));
-        return twoSided ? new TwoSided(primitive) : primitive;
-    }
-
-    /** A material: the name of one under materials, or a definition in place. */
-    private Shader material(final Section s, final String key) {
-        final YamlNode node = s.get(key);
-        if (node.kind == YamlNode.Kind.SCALAR) {
-            final String ref = node.text;
-            switch (ref) {
-                case "black":
-                    return new SingleColor(Color.BLACK);
-                case "white":
-                    return new SingleColor(Color.WHITE);
-                default:
-                    break;
-            }
-            final Shader known = materials.get(ref);
-            if (known != null)
-                return known;
-            final YamlNode def = materialNodes.get(ref);
-            if (def == null)
-                throw s.error(node, key, "no material is named '" + ref + "'", null);
-            if (!resolving.add(ref))
-                throw s.error(node, key, "material '" + ref + "' refers to itself", null);
-            final Shader made = define(new Section(name, "materials." + ref, def, "color", "checkerboard", "phong"));
-            resolving.remove(ref);
-            materials.put(ref, made);
-            return made;
-        }
-        return define(new Section(name, s.qualified(key), node, "color", "checkerboard", "phong"));
-    }
-
-    private Shader define(final Section m) {
-        try {
-            final Shader shader;
-            if (m.has("color")) {
-                shader = new SingleColor(m.color("color"));
-            } else if (m.has("checkerboard")) {
-                final Section c = m.section("checkerboard", "a", "b", "scale");
-                shader = ShaderFactory.createCheckerBoard(material(c, "a"), material(c, "b"), c.number("scale", 1));
-                c.done();
-            } else if (m.has("phong")) {
-                final Section p = m.section("phong", "inner", "ambient", "diffuse", "specular", "shininess");
-                shader = ShaderFactory.createPhong(material(p, "inner"),
-                        p.has("ambient") ? p.color("ambient") : Color.BLACK, p.number("diffuse", 1),
-                        p.number("specular", 0), p.number("shininess", 1));
-                p.done();
-            } else {
-                throw m.error(m.node, "", "a material needs one of color, checkerboard, phong", null);
-            }
-            m.done();
-            return shader;
-        } catch (final UnsupportedOperationException e) {
-            throw m.error(m.node, "", e.getMessage(), e);
-        } catch (final IllegalArgumentException e) {
-            if (e instanceof SceneFileException)
-                throw e;
-            throw m.error(m.node, "", e.getMessage(), e);
         }
     }
 

@@ -86,6 +86,14 @@ final class Section {
         return has(key) ? number(key) : otherwise;
     }
 
+    /** A whole number in [lo, hi]: sizes, bounded so a typo cannot exhaust memory. */
+    int bounded(final String key, final int otherwise, final int lo, final int hi) {
+        final int v = integer(key, otherwise);
+        if (v < lo || v > hi)
+            throw error(key, "should be between " + lo + " and " + hi + ", found " + v);
+        return v;
+    }
+
     int integer(final String key, final int otherwise) {
         if (!has(key))
             return otherwise;

@@ -1,0 +1,90 @@
+package raytracer.scene.file;
+
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.Map;
+import java.util.Set;
+
+import raytracer.core.Shader;
+import raytracer.math.Color;
+import raytracer.shade.ShaderFactory;
+import raytracer.shade.SingleColor;
+
+/**
+ * A scene file's materials: named ones under {@code materials}, resolved when first used (so they
+ * may refer to each other in any order, but not in a circle), and ones written in place.
+ */
+final class SceneMaterials {
+
+    private final String file;
+    private final Map<String, YamlNode> nodes = new HashMap<>();
+    private final Map<String, Shader> made = new HashMap<>();
+    private final Set<String> resolving = new HashSet<>();
+
+    SceneMaterials(final String file) {
+        this.file = file;
+    }
+
+    /** The named materials of the file, not yet resolved. */
+    void declare(final Map<String, YamlNode> named) {
+        nodes.putAll(named);
+    }
+
+    /** A material: the name of one under materials, or a definition in place. */
+    Shader material(final Section s, final String key) {
+        final YamlNode node = s.get(key);
+        if (node.kind == YamlNode.Kind.SCALAR) {
+            final String ref = node.text;
+            switch (ref) {
+                case "black":
+                    return new SingleColor(Color.BLACK);
+                case "white":
+                    return new SingleColor(Color.WHITE);
+                default:
+                    break;
+            }
+            final Shader known = made.get(ref);
+            if (known != null)
+                return known;
+            final YamlNode def = nodes.get(ref);
+            if (def == null)
+                throw s.error(node, key, "no material is named '" + ref + "'", null);
+            if (!resolving.add(ref))
+                throw s.error(node, key, "material '" + ref + "' refers to itself", null);
+            final Shader shader = define(new Section(file, "materials." + ref, def, "color", "checkerboard", "phong"));
+            resolving.remove(ref);
+            made.put(ref, shader);
+            return shader;
+        }
+        return define(new Section(file, s.qualified(key), node, "color", "checkerboard", "phong"));
+    }
+
+    private Shader define(final Section m) {
+        try {
+            final Shader shader;
+            if (m.has("color")) {
+                shader = new SingleColor(m.color("color"));
+            } else if (m.has("checkerboard")) {
+                final Section c = m.section("checkerboard", "a", "b", "scale");
+                shader = ShaderFactory.createCheckerBoard(material(c, "a"), material(c, "b"), c.number("scale", 1));
+                c.done();
+            } else if (m.has("phong")) {
+                final Section p = m.section("phong", "inner", "ambient", "diffuse", "specular", "shininess");
+                shader = ShaderFactory.createPhong(material(p, "inner"),
+                        p.has("ambient") ? p.color("ambient") : Color.BLACK, p.number("diffuse", 1),
+                        p.number("specular", 0), p.number("shininess", 1));
+                p.done();
+            } else {
+                throw m.error(m.node, "", "a material needs one of color, checkerboard, phong", null);
+            }
+            m.done();
+            return shader;
+        } catch (final UnsupportedOperationException e) {
+            throw m.error(m.node, "", e.getMessage(), e);
+        } catch (final IllegalArgumentException e) {
+            if (e instanceof SceneFileException)
+                throw e;
+            throw m.error(m.node, "", e.getMessage(), e);
+        }
+    }
+}
