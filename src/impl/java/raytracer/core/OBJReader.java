@@ -3,9 +3,7 @@ package raytracer.core;
 import java.io.BufferedInputStream;
 import java.io.FileInputStream;
 import java.io.FileNotFoundException;
-import java.io.IOException;
 import java.io.InputStream;
-import java.io.UncheckedIOException;
 
 import raytracer.core.def.Accelerator;
 import raytracer.math.Vec3;
@@ -30,14 +28,8 @@ public class OBJReader {
         if (filename == null || filename.isEmpty())
             throw new IllegalArgumentException("the OBJ file name is " + (filename == null ? "null" : "empty"));
         checkArguments(accelerator, shader, scale, translate);
-        try (InputStream in = new BufferedInputStream(new FileInputStream(filename), 1 << 16)) {
-            addAll(ObjParser.parse(in, filename, scale, translate.x(), translate.y(), translate.z()), accelerator,
-                    shader);
-        } catch (final FileNotFoundException e) {
-            throw e;
-        } catch (final IOException e) {
-            throw new UncheckedIOException(filename + ": cannot be closed: " + e.getMessage(), e);
-        }
+        addAll(ObjParser.read(() -> new BufferedInputStream(new FileInputStream(filename), 1 << 16), filename, false,
+                scale, translate.x(), translate.y(), translate.z()).mesh(), accelerator, shader);
     }
 
     public static void read(final InputStream in, final Accelerator accelerator, final Shader shader,

@@ -1,5 +1,6 @@
 package raytracer.mesh;
 
+import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
@@ -80,7 +81,34 @@ public final class ObjParser {
      */
     public static Result read(final InputStream in, final String source, final float scale, final float tx,
             final float ty, final float tz) {
-        final Result r = parsed(in, source, scale, tx, ty, tz);
+        return withFaces(parsed(in, source, scale, tx, ty, tz), source);
+    }
+
+    /** Where an input comes from; opening it may find it missing. */
+    public interface Input {
+        InputStream open() throws FileNotFoundException;
+    }
+
+    /**
+     * Opens, parses and closes the input (see {@link #parse}), each vertex v placed at v·scale + t;
+     * with model true it must have a face to render (see {@link #read}).
+     *
+     * @throws FileNotFoundException if the input is missing or cannot be opened
+     */
+    public static Result read(final Input input, final String source, final boolean model, final float scale,
+            final float tx, final float ty, final float tz) throws FileNotFoundException {
+        final Result r;
+        try (InputStream in = input.open()) {
+            r = parsed(in, source, scale, tx, ty, tz);
+        } catch (final FileNotFoundException e) {
+            throw e;
+        } catch (final IOException e) {
+            throw new UncheckedIOException(source + ": cannot be read: " + e.getMessage(), e);
+        }
+        return model ? withFaces(r, source) : r;
+    }
+
+    private static Result withFaces(final Result r, final String source) {
         if (r.mesh().triangleCount() == 0)
             throw new ObjSyntaxException(source, r.degenerateFaces() == 0 ? "has no faces"
                     : "has no faces with an area (" + r.degenerateFaces() + " without)");

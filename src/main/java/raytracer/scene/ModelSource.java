@@ -3,9 +3,7 @@ package raytracer.scene;
 import java.io.BufferedInputStream;
 import java.io.FileInputStream;
 import java.io.FileNotFoundException;
-import java.io.IOException;
 import java.io.InputStream;
-import java.io.UncheckedIOException;
 
 import raytracer.math.Vec3;
 import raytracer.mesh.ObjParser;
@@ -79,13 +77,7 @@ public abstract class ModelSource {
 
         @Override
         public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
-            try (InputStream in = open()) {
-                return ObjParser.read(in, name, scale, translate.x(), translate.y(), translate.z());
-            } catch (final FileNotFoundException e) {
-                throw e;
-            } catch (final IOException e) {
-                throw new UncheckedIOException(name + ": cannot be read: " + e.getMessage(), e);
-            }
+            return ObjParser.read(this::open, name, true, scale, translate.x(), translate.y(), translate.z());
         }
 
     }
