@@ -26,15 +26,9 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     public MeshPrimitive(final TriangleMesh mesh) {
         this.mesh = mesh;
-        final float[] lo = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY };
-        final float[] hi = { Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
-        for (int v = 0; v < mesh.vertexCount(); v++)
-            for (int k = 0; k < 3; k++) {
-                lo[k] = Math.min(lo[k], mesh.coordinate(v, k));
-                hi[k] = Math.max(hi[k], mesh.coordinate(v, k));
-            }
+        final float[] b = mesh.bounds();
         this.bbox = mesh.triangleCount() == 0 ? BBox.EMPTY
-                : BBox.create(new Point(lo[0], lo[1], lo[2]), new Point(hi[0], hi[1], hi[2]));
+                : BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
     }
 
     public TriangleMesh mesh() {

@@ -84,6 +84,18 @@ public final class TriangleMesh {
         return triangles[3 * t + c];
     }
 
+    /** The box around the vertices: min x, y, z, max x, y, z (min above max without vertices). */
+    public float[] bounds() {
+        final float[] b = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
+                Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
+        for (int i = 0; i < vertices.length; i += 3)
+            for (int k = 0; k < 3; k++) {
+                b[k] = Math.min(b[k], vertices[i + k]);
+                b[3 + k] = Math.max(b[3 + k], vertices[i + k]);
+            }
+        return b;
+    }
+
     /** Whether some triangle has a normal at each of its corners. */
     public boolean hasNormals() {
         for (int t = 0; t < triangleCount(); t++)

@@ -111,13 +111,8 @@ public final class Models {
 
     /** The mesh scaled per axis and moved so that its bounding box is [lo, hi]. */
     static TriangleMesh fit(final TriangleMesh mesh, final float[] lo, final float[] hi) {
-        final float[] min = { Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE };
-        final float[] max = { -Float.MAX_VALUE, -Float.MAX_VALUE, -Float.MAX_VALUE };
-        for (int v = 0; v < mesh.vertexCount(); v++)
-            for (int k = 0; k < 3; k++) {
-                min[k] = Math.min(min[k], mesh.coordinate(v, k));
-                max[k] = Math.max(max[k], mesh.coordinate(v, k));
-            }
+        final float[] b = mesh.bounds();
+        final float[] min = { b[0], b[1], b[2] }, max = { b[3], b[4], b[5] };
         final float[] vertices = new float[3 * mesh.vertexCount()];
         for (int v = 0; v < mesh.vertexCount(); v++)
             for (int k = 0; k < 3; k++)

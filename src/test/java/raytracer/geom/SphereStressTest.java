@@ -13,6 +13,7 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 import net.jqwik.api.statistics.Statistics;
+import net.jqwik.api.statistics.StatisticsReport;
 
 import raytracer.core.Hit;
 import raytracer.math.Point;
@@ -87,6 +88,7 @@ class SphereStressTest {
     }
 
     @Property(tries = 20_000, seed = "20261213")
+    @StatisticsReport(StatisticsReport.StatisticsReportMode.OFF)
     void hit_rayThroughTheSphere_isFoundWithAccurateDistance(@ForAll("throughHalfRadius") final Shot s) {
         final BigDecimal[] ref = reference(s);
         final double perp = Math.sqrt(ref[0].doubleValue()) / s.radius;
@@ -104,6 +106,7 @@ class SphereStressTest {
     }
 
     @Property(tries = 20_000, seed = "20261214")
+    @StatisticsReport(StatisticsReport.StatisticsReportMode.OFF)
     void hit_rayBesideTheSphere_isNotFound(@ForAll("besideAtOneAndAHalfRadii") final Shot s) {
         final double perp = Math.sqrt(reference(s)[0].doubleValue()) / s.radius;
         Statistics.label("inputs still pass beyond 1.1 r").collect(perp >= 1.1);
