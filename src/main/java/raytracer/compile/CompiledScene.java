@@ -84,7 +84,7 @@ public final class CompiledScene implements Scene {
                 return Hit.No.get();
             return record(ray, q, null);
         } finally {
-            q.rayObject = null;
+            q.withRayObject(null);
         }
     }
 
@@ -95,16 +95,14 @@ public final class CompiledScene implements Scene {
         try {
             return shapes.any(q, 0, Math.nextDown(distance));
         } finally {
-            q.rayObject = null;
+            q.withRayObject(null);
         }
     }
 
     private Query prepared(final Ray ray) {
         final Point o = ray.base();
         final Vec3 d = ray.dir();
-        final Query q = queries.get().set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
-        q.rayObject = ray;
-        return q;
+        return queries.get().set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z()).withRayObject(ray);
     }
 
     /**

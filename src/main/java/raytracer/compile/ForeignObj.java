@@ -19,7 +19,7 @@ final class ForeignObj implements ForeignShape {
 
     @Override
     public float hit(final Query q, final float tmin, final float tmax) {
-        final Ray ray = q.rayObject instanceof Ray ? (Ray) q.rayObject
+        final Ray ray = q.rayObject() instanceof Ray ? (Ray) q.rayObject()
                 : new Ray(new Point(q.ox(), q.oy(), q.oz()), new Vec3(q.dx(), q.dy(), q.dz()));
         final Hit h = primitive.hit(ray, null, tmin, tmax);
         if (!h.hits())

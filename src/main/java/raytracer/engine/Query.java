@@ -26,7 +26,7 @@ public final class Query {
      * For {@link ForeignShape}s only: the caller's own object for the ray, if it has one (else
      * null), and what the nearest foreign shape reported about its hit.
      */
-    public Object rayObject;
+    private Object rayObject;
     Object foreignHit, candidate;
 
     Query(final int depth) {
@@ -71,6 +71,17 @@ public final class Query {
 
     public float dz() {
         return ray.dz();
+    }
+
+    /** Hands foreign shapes the caller's own object for the ray (null: none); they may use it instead of making one. */
+    public Query withRayObject(final Object ray) {
+        rayObject = ray;
+        return this;
+    }
+
+    /** The caller's own object for the ray, or null. */
+    public Object rayObject() {
+        return rayObject;
     }
 
     /** The kind of shape the last search found ({@link Shapes#TRIANGLE} …), or {@link #NONE}. */
