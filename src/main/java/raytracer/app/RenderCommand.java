@@ -161,7 +161,8 @@ public final class RenderCommand implements Callable<Integer> {
         if (file == null)
             return;
         if (!Files.exists(file))
-            throw new UsageException("cannot read the " + what + " '" + file + "': no such file");
+            throw new UsageException("cannot read the " + what + " '" + file + "': no such file"
+                    + (file.toString().matches("[a-z]+") ? " (nor a subcommand: render, info, bench, help)" : ""));
         if (Files.isDirectory(file))
             throw new UsageException("the " + what + " '" + file + "' is a directory, not a file");
         if (!Files.isReadable(file))

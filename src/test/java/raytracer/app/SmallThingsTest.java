@@ -180,4 +180,19 @@ class SmallThingsTest {
 
         assertTrue(cli.errors().contains("it is a directory"), cli.errors());
     }
+
+    @Test
+    void run_misspeltSubcommand_namesTheSubcommands() {
+        assertEquals(RenderCommand.USAGE, cli.run("rendr"));
+
+        assertTrue(cli.errors().contains("nor a subcommand: render, info, bench, help"), cli.errors());
+    }
+
+    @Test
+    void run_benchHelp_listsItsOptions() {
+        assertEquals(RenderCommand.OK, cli.run("bench", "--help"));
+
+        assertTrue(cli.out().contains("--quick") && cli.out().contains("--scene=NAME") && cli.out().contains("--out=DIR"),
+                cli.out());
+    }
 }
