@@ -74,15 +74,6 @@ final class ImageOutput {
         }
     }
 
-    /** Whether the output is something other than a file, such as a FIFO or a device: its name says no format. */
-    private boolean isDevice() {
-        try {
-            final Path target = AtomicFile.followLinks(path.toAbsolutePath());
-            return Files.exists(target) && !Files.isRegularFile(target) && !Files.isDirectory(target);
-        } catch (final IOException e) {
-            return false;
-        }
-    }
 
     /**
      * The format to write: the one --format names, which the output's name must not contradict, or
@@ -91,9 +82,9 @@ final class ImageOutput {
     private String format(final String asked, final String written) throws UsageException {
         if (asked != null && !asked.equals("png") && !asked.equals("pfm"))
             throw new UsageException("option '--format' takes 'png' or 'pfm', got '" + written + "'");
-        if (toStdout() || isDevice())
+        if (toStdout() || AtomicFile.isStream(path))
             return asked != null ? asked : "png";
-        final String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
+        final String name = realName().toLowerCase(Locale.ROOT);
         final String named = name.endsWith(".png") ? "png" : name.endsWith(".pfm") ? "pfm" : null;
         if (named == null && asked == null)
             throw new UsageException("cannot tell which format to write to '" + path
@@ -103,21 +94,30 @@ final class ImageOutput {
         return asked != null ? asked : named;
     }
 
+    /** The name of the file the output is, links followed (/dev/stdout into a file: that file's name). */
+    private String realName() {
+        try {
+            return (Files.exists(path) ? path.toRealPath() : path).getFileName().toString();
+        } catch (final IOException e) {
+            return path.getFileName().toString();
+        }
+    }
+
     /** Whether the output can be written: through links to their target; a FIFO or device as it is. */
     private void checkWritable() throws UsageException {
+        if (AtomicFile.isStream(path)) {
+            if (!Files.isWritable(path))
+                throw new UsageException("cannot write '" + path + "': permission denied");
+            return;
+        }
         final Path target;
         try {
-            target = AtomicFile.followLinks(path.toAbsolutePath());
+            target = Files.exists(path) ? path.toRealPath() : AtomicFile.followLinks(path.toAbsolutePath());
         } catch (final IOException e) {
             throw new UsageException("cannot write '" + path + "': " + e.getMessage());
         }
         if (Files.isDirectory(target))
             throw new UsageException("cannot write '" + path + "': it is a directory");
-        if (Files.exists(target) && !Files.isRegularFile(target)) {
-            if (!Files.isWritable(target))
-                throw new UsageException("cannot write '" + path + "': permission denied");
-            return;
-        }
         final Path dir = target.getParent();
         if (!Files.isDirectory(dir))
             throw new UsageException("cannot write '" + path + "': the directory " + dir + " does not exist");

@@ -34,14 +34,14 @@ public final class AtomicFile {
     }
 
     public static void write(final Path target, final Content content) throws IOException {
-        final Path file = followLinks(target.toAbsolutePath());
-        if (Files.exists(file) && !Files.isRegularFile(file)) {
-            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file, StandardOpenOption.WRITE),
+        if (isStream(target)) {
+            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(target, StandardOpenOption.WRITE),
                     1 << 16)) {
                 content.writeTo(out);
             }
             return;
         }
+        final Path file = Files.exists(target) ? target.toRealPath() : followLinks(target.toAbsolutePath());
         final Path temp = createTemp(file);
         temp.toFile().deleteOnExit();
         try {
@@ -59,6 +59,14 @@ public final class AtomicFile {
         } finally {
             Files.deleteIfExists(temp);
         }
+    }
+
+    /**
+     * Whether the target is something that exists but is no file to replace: a FIFO, a device, or
+     * a descriptor such as /dev/stdout (links are followed by the system).
+     */
+    public static boolean isStream(final Path target) {
+        return Files.exists(target) && !Files.isRegularFile(target) && !Files.isDirectory(target);
     }
 
     /** The file a chain of symbolic links ends at (which need not exist yet). */

@@ -91,4 +91,25 @@ class AtomicFileTest {
         assertEquals("into the pipe", read.get());
         assertTrue(!Files.isRegularFile(fifo) && Files.exists(fifo), "still a FIFO");
     }
+
+    @Test
+    void write_throughALinkToAFifo_writesIntoThePipe() throws Exception {
+        // As /dev/stdout is: a link to a descriptor that is a pipe.
+        final Path fifo = dir.resolve("pipe");
+        assumeTrue(new ProcessBuilder("mkfifo", fifo.toString()).start().waitFor() == 0,
+                () -> AtomicFileTest.class.getSimpleName() + ": mkfifo is not available, so FIFOs are not tried");
+        final Path link = Files.createSymbolicLink(dir.resolve("out"), fifo);
+        final CompletableFuture<String> read = CompletableFuture.supplyAsync(() -> {
+            try {
+                return Files.readString(fifo);
+            } catch (final IOException e) {
+                throw new IllegalStateException(e);
+            }
+        });
+
+        AtomicFile.write(link, text("down the pipe"));
+
+        assertEquals("down the pipe", read.get());
+        assertTrue(Files.isSymbolicLink(link) && !Files.isRegularFile(fifo) && Files.exists(fifo));
+    }
 }
