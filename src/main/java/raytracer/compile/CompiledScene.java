@@ -82,7 +82,7 @@ public final class CompiledScene implements Scene {
         try {
             if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY))
                 return Hit.No.get();
-            return record(ray, q, null);
+            return record(ray, q);
         } finally {
             q.withRayObject(null);
         }
@@ -105,15 +105,12 @@ public final class CompiledScene implements Scene {
         return queries.get().set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z()).withRayObject(ray);
     }
 
-    /**
-     * The course's hit for what the query found, reporting the source's object (obj where the source
-     * has none).
-     */
-    Hit record(final Ray ray, final Query q, final Obj obj) {
+    /** The course's hit for what the query found, reporting the source's object. */
+    private Hit record(final Ray ray, final Query q) {
         if (q.kind() == Shapes.FOREIGN)
             return (Hit) q.foreignHit();
         final int source = shapes.source(q.kind(), q.index());
-        final Obj reported = sourceObj[source] != null ? sourceObj[source] : obj;
-        return sourcePrimitive[source].hitAt(ray, reported, shapes.part(q.kind(), q.index()), q.t(), q.u(), q.v());
+        return sourcePrimitive[source].hitAt(ray, sourceObj[source], shapes.part(q.kind(), q.index()), q.t(), q.u(),
+                q.v());
     }
 }

@@ -44,6 +44,8 @@ public final class Shapes {
     private final float[] nodes;
     private final int nodeCount, depth;
     private final int sourceCount;
+    /** Each kind's source and part arrays, indexed by the kind ({@link #TRIANGLE} …). */
+    private final int[][] sourceOf, partOf;
     /** Per source, the order its parts win ties in; null: their numbering. */
     private final PartOrder[] partOrders;
 
@@ -94,6 +96,8 @@ public final class Shapes {
         depth = bvh == null ? 0 : bvh.depth;
         sourceCount = b.sources();
         partOrders = b.partOrders();
+        sourceOf = new int[][] { triangleSource, sphereSource, foreignSource, planeSource };
+        partOf = new int[][] { trianglePart, spherePart, foreignPart, planePart };
     }
 
     private static int item(final int kind, final int index) {
@@ -160,30 +164,12 @@ public final class Shapes {
 
     /** The source of shape index of the kind. */
     public int source(final int kind, final int index) {
-        switch (kind) {
-            case TRIANGLE:
-                return triangleSource[index];
-            case SPHERE:
-                return sphereSource[index];
-            case PLANE:
-                return planeSource[index];
-            default:
-                return foreignSource[index];
-        }
+        return sourceOf[kind][index];
     }
 
     /** The part number of shape index of the kind within its source. */
     public int part(final int kind, final int index) {
-        switch (kind) {
-            case TRIANGLE:
-                return trianglePart[index];
-            case SPHERE:
-                return spherePart[index];
-            case PLANE:
-                return planePart[index];
-            default:
-                return foreignPart[index];
-        }
+        return partOf[kind][index];
     }
 
     /** The vertices of the triangles, 9 floats each; triangle i starts at 9i. Read only. */
