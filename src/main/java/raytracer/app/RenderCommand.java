@@ -13,6 +13,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
+import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.math.Vec3;
 import raytracer.render.RenderException;
@@ -49,8 +50,20 @@ public final class RenderCommand implements Callable<Integer> {
     Integer height;
     @Option(names = { "-s", "--supersample" }, paramLabel = "N", description = "N x N samples per pixel (default: 2)")
     Integer superSample;
-    @Option(names = "--adaptive", description = "take a pixel's other samples only where its 4 corner samples differ")
+    @Option(names = "--sampler", paramLabel = "NAME", description = "where a pixel's samples go: course (the course's"
+            + " grid, default), jitter (one random sample per cell) or sobol (scrambled Sobol points)")
+    String sampler;
+    @Option(names = "--seed", paramLabel = "N", description = "the jitter and sobol samplers' seed (default: 1)")
+    Long seed;
+    @Option(names = "--adaptive", description = "take a pixel's other samples only where its 4 corner samples differ"
+            + " (course sampler)")
     boolean adaptive;
+    @Option(names = "--max-error", paramLabel = "LEVELS", description = "take samples in batches until the pixel's"
+            + " estimated standard error is below LEVELS (0-255 scale), up to N x N")
+    Float maxError;
+    @Option(names = "--min-samples", paramLabel = "N", description = "with --max-error: samples every pixel takes"
+            + " first (default: " + Renderer.ERROR_MIN_SAMPLES + ")")
+    Integer minSamples;
     @Option(names = "--smooth", negatable = true,
             description = "shade meshes smooth (--smooth; without vn normals they are computed) or flat (--no-smooth);"
                     + " default: smooth where the file has vn normals")
@@ -74,7 +87,8 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     /** What is rendered, ready, with how it was made. */
-    private record Job(Scene scene, String what, int width, int height, int superSample, long loadNanos,
+    private record Job(Scene scene, String what, int width, int height, int superSample, SamplePattern sampler,
+            long seed, long loadNanos,
             long buildNanos, int skippedFaces) {
     }
 
@@ -86,9 +100,7 @@ public final class RenderCommand implements Callable<Integer> {
         final long t0 = System.nanoTime();
         final Scene compiled = courseEngine ? null : CompiledScene.of(job.scene);
         final long t1 = System.nanoTime();
-        final Renderer plain = new Renderer(compiled != null ? compiled : job.scene, job.width, job.height,
-                job.superSample, courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED);
-        final Renderer renderer = adaptive ? plain.adaptive(Renderer.ADAPTIVE_THRESHOLD) : plain;
+        final Renderer renderer = renderer(job, compiled != null ? compiled : job.scene, courseEngine);
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
         try {
@@ -115,6 +127,32 @@ public final class RenderCommand implements Callable<Integer> {
         return OK;
     }
 
+    private Renderer renderer(final Job job, final Scene scene, final boolean courseEngine) throws UsageException {
+        Renderer r = new Renderer(scene, job.width, job.height, job.superSample,
+                courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED).sampler(job.sampler, job.seed);
+        if (adaptive && job.sampler != SamplePattern.COURSE)
+            throw new UsageException("option '--adaptive' (the corner rule) needs the course sampler, not "
+                    + job.sampler.id() + "; use --max-error LEVELS with it");
+        if (adaptive)
+            r = r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
+        if (maxError != null)
+            r = r.errorAdaptive(maxError, minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES);
+        return r;
+    }
+
+    /** How the samples were taken, for the report. */
+    private String sampling(final Job job) {
+        final StringBuilder b = new StringBuilder();
+        if (job.sampler != SamplePattern.COURSE)
+            b.append(", ").append(job.sampler.id()).append(" sampler (seed ").append(job.seed).append(')');
+        if (adaptive)
+            b.append(" (adaptive)");
+        if (maxError != null)
+            b.append(String.format(Locale.ROOT, " (adaptive to %s level%s, at least %d samples)", maxError,
+                    maxError == 1 ? "" : "s", minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES));
+        return b.toString();
+    }
+
     /** What was rendered, how long each step took, how many rays it traced. */
     private void report(final Job job, final int threadCount, final boolean courseEngine, final long compileNanos,
             final long renderNanos, final Renderer renderer) {
@@ -122,7 +160,7 @@ public final class RenderCommand implements Callable<Integer> {
         final PrintStream report = output.toStdout() ? err : out;
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s engine%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
-                adaptive ? " (adaptive)" : "", threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
+                sampling(job), threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
                     MeshStats.count(job.skippedFaces, "face", "faces"), sceneFile == null ? "" : "s",
@@ -139,6 +177,24 @@ public final class RenderCommand implements Callable<Integer> {
         range("--height", height, RenderLimits.MAX_SIDE);
         range("--supersample", superSample, RenderLimits.MAX_SUPERSAMPLE);
         range("--threads", threads, 1024);
+        if (sampler != null)
+            try {
+                SamplePattern.byId(sampler);
+            } catch (final IllegalArgumentException e) {
+                throw new UsageException("option '--sampler' takes course, jitter or sobol, got '" + sampler + "'");
+            }
+        if (seed != null && seed < 0)
+            throw new UsageException("option '--seed' must not be negative, got " + seed);
+        if (maxError != null && !(maxError >= 0 && maxError <= 255))
+            throw new UsageException("option '--max-error' must be between 0 and 255 levels, got " + maxError);
+        if (minSamples != null && maxError == null)
+            throw new UsageException("option '--min-samples' only counts with --max-error");
+        range("--min-samples", minSamples, RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE);
+        if (minSamples != null && minSamples < 2)
+            throw new UsageException("option '--min-samples' must be at least 2 (an error needs two samples), got "
+                    + minSamples);
+        if (adaptive && maxError != null)
+            throw new UsageException("options '--adaptive' and '--max-error' exclude each other");
         if (!engine.equals("compiled") && !engine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
         output = new ImageOutput(outputFile, format, out);
@@ -182,7 +238,8 @@ public final class RenderCommand implements Callable<Integer> {
                         + " is not used");
             return new Job(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
                     + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")",
-                    s.width(), s.height(), s.superSample(), System.nanoTime() - t0, 0,
+                    s.width(), s.height(), s.superSample(), sampler != null ? SamplePattern.byId(sampler) : s.sampler(),
+                    seed != null ? seed : s.seed(), System.nanoTime() - t0, 0,
                     s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum());
         }
         final int w = width != null ? width : CourseScene.WIDTH, h = height != null ? height : CourseScene.HEIGHT;
@@ -192,7 +249,9 @@ public final class RenderCommand implements Callable<Integer> {
             final int n = scene.modelTriangles();
             return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
                     : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")", w, h,
-                    superSample != null ? superSample : CourseScene.SUPERSAMPLE, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
+                    superSample != null ? superSample : CourseScene.SUPERSAMPLE,
+                    sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
+                    seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());
         }

@@ -153,4 +153,40 @@ class RenderCommandTest {
 
         assertArrayEquals(Png.read(builtIn, new int[2]), Png.read(file, new int[2]));
     }
+
+    @Test
+    void run_samplers_renderAndSayWhichInTheReport() throws Exception {
+        for (final String sampler : new String[] { "jitter", "sobol" }) {
+            cli.reset();
+            final Path png = dir.resolve(sampler + ".png");
+
+            final int code = cli.run("-o", png.toString(), "--width", "32", "--height", "24", "-s", "3", "--sampler",
+                    sampler, "--seed", "5", "--max-error", "2", "--min-samples", "4");
+
+            assertEquals(RenderCommand.OK, code, cli.errors());
+            assertTrue(cli.out().contains(sampler + " sampler (seed 5) (adaptive to 2.0 levels, at least 4 samples)"),
+                    cli.out());
+            assertTrue(Files.size(png) > 0);
+        }
+    }
+
+    @Test
+    void run_badSamplingOptions_exitTwoNamingTheOptionAndWriteNothing() {
+        final Path png = dir.resolve("never.png");
+        final String[][] bad = { { "--sampler", "halton" }, { "--seed", "-3" }, { "--max-error", "-1" },
+                { "--max-error", "300" }, { "--min-samples", "4" }, { "--min-samples", "1", "--max-error", "1" },
+                { "--adaptive", "--max-error", "1" }, { "--adaptive", "--sampler", "sobol" } };
+        for (final String[] options : bad) {
+            cli.reset();
+            final String[] args = new String[options.length + 2];
+            args[0] = "-o";
+            args[1] = png.toString();
+            System.arraycopy(options, 0, args, 2, options.length);
+
+            assertEquals(RenderCommand.USAGE, cli.run(args), String.join(" ", options));
+            assertEquals(1, cli.errors().lines().count(), cli.errors());
+            assertTrue(cli.errors().contains(options[0]), String.join(" ", options) + ": " + cli.errors());
+            assertFalse(Files.exists(png));
+        }
+    }
 }

@@ -1,6 +1,8 @@
 package raytracer.core;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -15,6 +17,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
 
 class RendererTest {
@@ -144,5 +147,112 @@ class RendererTest {
     void constructor_badResolution_throws() {
         assertThrows(IllegalArgumentException.class, () -> new Renderer(new RecordingScene(), 0, 10, 1));
         assertThrows(IllegalArgumentException.class, () -> new Renderer(new RecordingScene(), 10, 10, 0));
+    }
+
+    @Test
+    void sampler_jitterAndSobol_sameImageForAnyThreadCountAndWorkUnit() throws Exception {
+        final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+        for (final SamplePattern pattern : List.of(SamplePattern.JITTER, SamplePattern.SOBOL)) {
+            final Renderer renderer = new Renderer(scene, 48, 32, 3).sampler(pattern, 11);
+
+            final int[] whole = renderer.render(0, 0, 48, 32).call().pixels;
+            final int[] tiled = TileRenderer.render(renderer, 48, 32, 2);
+
+            assertArrayEquals(whole, tiled, pattern.id());
+        }
+    }
+
+    @Test
+    void sampler_otherSeed_changesTheImage() throws Exception {
+        final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+
+        final int[] one = new Renderer(scene, 48, 32, 2).sampler(SamplePattern.JITTER, 1).render(0, 0, 48, 32).call().pixels;
+        final int[] two = new Renderer(scene, 48, 32, 2).sampler(SamplePattern.JITTER, 2).render(0, 0, 48, 32).call().pixels;
+
+        assertFalse(Arrays.equals(one, two));
+    }
+
+    @Test
+    void sampler_course_isTheDefault() throws Exception {
+        final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+
+        assertArrayEquals(new Renderer(scene, 48, 32, 3).render(0, 0, 48, 32).call().pixels,
+                new Renderer(scene, 48, 32, 3).sampler(SamplePattern.COURSE, 99).render(0, 0, 48, 32).call().pixels);
+    }
+
+    @Test
+    void errorAdaptive_zeroThreshold_takesEverySampleAsAFixedCountDoes() throws Exception {
+        final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
+        final Renderer fixed = new Renderer(scene, 48, 32, 4).sampler(SamplePattern.SOBOL, 3);
+
+        final float[] all = fixed.renderLinear(0, 0, 48, 32).call();
+        final float[] adaptive = fixed.errorAdaptive(0, 2).renderLinear(0, 0, 48, 32).call();
+
+        assertArrayEquals(all, adaptive);
+    }
+
+    @Test
+    void errorAdaptive_flatPixel_stopsAfterTheMinimum() throws Exception {
+        final RecordingScene scene = new RecordingScene();
+
+        new Renderer(scene, 10, 10, 8).sampler(SamplePattern.SOBOL, 1).errorAdaptive(1, 6).render(2, 3, 1, 1).call();
+
+        assertEquals(6, scene.casts.size());
+    }
+
+    @Test
+    void errorAdaptive_noisyPixel_takesEverySample() throws Exception {
+        final RecordingScene scene = new RecordingScene() {
+            private int n;
+
+            @Override
+            public Color getBackground() {
+                return n++ % 2 == 0 ? Color.WHITE : Color.BLACK;
+            }
+        };
+
+        new Renderer(scene, 10, 10, 5).sampler(SamplePattern.JITTER, 1).errorAdaptive(1, 4).render(0, 0, 1, 1).call();
+
+        assertEquals(25, scene.casts.size());
+    }
+
+    @Test
+    void errorAdaptive_stopsOnceTheErrorIsBelowTheThreshold() throws Exception {
+        // Samples alternate between black and 20 levels of grey: after n samples the standard error of
+        // the mean is about 10/√n levels, so a threshold of 2.5 levels is met at n = 16 (of 64).
+        final Color grey = new Color(20 / 255f, 20 / 255f, 20 / 255f);
+        final RecordingScene scene = new RecordingScene() {
+            private int n;
+
+            @Override
+            public Color getBackground() {
+                return n++ % 2 == 0 ? grey : Color.BLACK;
+            }
+        };
+
+        new Renderer(scene, 10, 10, 8).sampler(SamplePattern.SOBOL, 1).errorAdaptive(2.6f, 4).render(0, 0, 1, 1).call();
+
+        assertEquals(16, scene.casts.size());
+    }
+
+    @Test
+    void adaptive_withAnotherSampler_throws() {
+        final Renderer jitter = new Renderer(new RecordingScene(), 4, 4, 3).sampler(SamplePattern.JITTER, 1);
+
+        assertThrows(IllegalArgumentException.class, () -> jitter.adaptive(0.01f));
+        assertThrows(IllegalArgumentException.class,
+                () -> new Renderer(new RecordingScene(), 4, 4, 3).adaptive(0.01f).sampler(SamplePattern.SOBOL, 1));
+    }
+
+    @Test
+    void errorAdaptive_badArguments_throw() {
+        final Renderer r = new Renderer(new RecordingScene(), 4, 4, 3);
+
+        assertThrows(IllegalArgumentException.class, () -> r.errorAdaptive(-1, 4));
+        assertThrows(IllegalArgumentException.class, () -> r.errorAdaptive(Float.NaN, 4));
+        assertThrows(IllegalArgumentException.class, () -> r.errorAdaptive(256, 4));
+        assertThrows(IllegalArgumentException.class, () -> r.errorAdaptive(1, 1));
+        assertThrows(IllegalArgumentException.class, () -> r.adaptive(0.01f).errorAdaptive(1, 4));
+        assertThrows(IllegalArgumentException.class, () -> r.sampler(null, 1));
     }
 }

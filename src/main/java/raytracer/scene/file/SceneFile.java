@@ -12,6 +12,8 @@ import java.util.List;
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
 import raytracer.core.PerspectiveCamera;
+import raytracer.core.Renderer;
+import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.def.Accelerator;
@@ -39,7 +41,8 @@ import raytracer.scene.MeshStats;
 public final class SceneFile {
 
     /** A loaded scene and how it wants to be rendered. */
-    public record Loaded(Scene scene, int width, int height, int superSample, int objects, int triangles,
+    public record Loaded(Scene scene, int width, int height, int superSample, SamplePattern sampler, long seed,
+            int objects, int triangles,
             boolean modelReplaced, List<MeshStats> meshes) {
     }
 
@@ -97,7 +100,8 @@ public final class SceneFile {
         final Section root = new Section(name, "", rootNode, "image", "camera", "lights", "materials", "objects",
                 "accelerator");
         // Without an image section (or a key of it), the course's image: 640 × 480 at supersample 2.
-        final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "background")
+        final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "sampler", "seed",
+                "background")
                 : Section.empty(name, "image");
         final int fileWidth = section.bounded("width", CourseScene.WIDTH, 1, RenderLimits.MAX_SIDE);
         final int fileHeight = section.bounded("height", CourseScene.HEIGHT, 1, RenderLimits.MAX_SIDE);
@@ -108,6 +112,8 @@ public final class SceneFile {
         final String tooBig = RenderLimits.image(width, height, superSample, image.bytesPerPixel());
         if (tooBig != null)
             throw root.error("image", tooBig);
+        final SamplePattern sampler = sampler(section);
+        final long seed = section.bounded("seed", (int) Renderer.DEFAULT_SEED, 0, 1_000_000_000);
         final Color background = section.has("background") ? section.color("background") : Color.BLACK;
         section.done();
         final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
@@ -130,8 +136,20 @@ public final class SceneFile {
         if (accel instanceof BVH)
             ((BVH) accel).buildBVH();
         root.done();
-        return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, objects,
+        return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, sampler, seed,
+                objects,
                 meshes.triangles(), meshes.modelReplaced(), meshes.stats());
+    }
+
+    private static SamplePattern sampler(final Section image) {
+        if (!image.has("sampler"))
+            return SamplePattern.COURSE;
+        final String id = image.string("sampler");
+        try {
+            return SamplePattern.byId(id);
+        } catch (final IllegalArgumentException e) {
+            throw image.error("sampler", "should be course, jitter or sobol, found '" + id + "'");
+        }
     }
 
     /** The camera for an image of width × height; reshaped: of another aspect ratio than the file's. */

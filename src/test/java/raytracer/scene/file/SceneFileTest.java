@@ -19,6 +19,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 import raytracer.app.Cli;
 import raytracer.app.RenderCommand;
 import raytracer.core.Hit;
+import raytracer.core.SamplePattern;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
@@ -67,7 +68,31 @@ class SceneFileTest {
         final SceneFileException e = rejected("image: { width: 64, heigth: 48 }\n");
 
         assertTrue(e.getMessage().endsWith("scene.yaml:1: 'image.heigth': is not a known key; expected background, "
-                + "height, supersample, width"), e.getMessage());
+                + "height, sampler, seed, supersample, width"), e.getMessage());
+    }
+
+    @Test
+    void load_samplerAndSeed_areRead() throws Exception {
+        final SceneFile.Loaded s = SceneFile.load(write(HEAD.replace("supersample: 1", "supersample: 1, sampler: sobol, seed: 7")
+                + "objects: []\n"), null);
+
+        assertEquals(SamplePattern.SOBOL, s.sampler());
+        assertEquals(7, s.seed());
+    }
+
+    @Test
+    void load_noSampler_isTheCourseGrid() throws Exception {
+        final SceneFile.Loaded s = SceneFile.load(write(HEAD + "objects: []\n"), null);
+
+        assertEquals(SamplePattern.COURSE, s.sampler());
+    }
+
+    @Test
+    void load_unknownSampler_namesLineKeyAndChoices() throws Exception {
+        final SceneFileException e = rejected("image: { width: 64,\n  sampler: halton }\n");
+
+        assertTrue(e.getMessage().endsWith("scene.yaml:2: 'image.sampler': should be course, jitter or sobol, found 'halton'"),
+                e.getMessage());
     }
 
     @Test

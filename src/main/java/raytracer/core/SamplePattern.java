@@ -1,0 +1,36 @@
+package raytracer.core;
+
+import java.util.Locale;
+
+/**
+ * Where a pixel's superSample² samples go. All three cover the course's pixel, the square from half
+ * a pixel up and left of the pixel's corner ({@link SampleGrid}); only the course's grid puts every
+ * sample on the left and upper edge of its cell, so that its mean is shifted by half a cell.
+ */
+public enum SamplePattern {
+    /** The course's regular grid ({@link SampleGrid}): the course's picture, exactly. */
+    COURSE,
+    /**
+     * Stratified jitter: one uniformly random sample in each of the s × s cells. Turns the grid's
+     * aliasing into noise, and its expected error on an edge falls as s⁻³ᐟ² instead of s⁻¹.
+     */
+    JITTER,
+    /**
+     * Owen-scrambled Sobol points: stratified like jitter at every power of two at once, so that
+     * any prefix of the samples (what adaptive sampling takes) is spread over the pixel too.
+     */
+    SOBOL;
+
+    /** The name the command line and scene files use. */
+    public String id() {
+        return name().toLowerCase(Locale.ROOT);
+    }
+
+    /** The pattern of that name, or an IllegalArgumentException that lists the names. */
+    public static SamplePattern byId(final String id) {
+        for (final SamplePattern p : values())
+            if (p.id().equals(id))
+                return p;
+        throw new IllegalArgumentException("unknown sampler '" + id + "' (course, jitter or sobol)");
+    }
+}
