@@ -23,7 +23,8 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--scene", paramLabel = "NAME", description = "course, bigmesh, far or horizon; repeat for "
             + "several (default: all)")
     List<String> scenes = new ArrayList<>();
-    @Option(names = "--regenerate-references", description = "render the stored ground truths again first")
+    @Option(names = "--regenerate-references", description = "only render the stored ground truths (reference/bench)"
+            + " again: the --scene ones, or all")
     boolean regenerate;
 
     @Override

@@ -10,13 +10,16 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.EnumMap;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
 
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
+import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.engine.Shapes;
 import raytracer.render.TileRenderer;
@@ -24,22 +27,35 @@ import raytracer.render.TileRenderer;
 /**
  * The benchmark: render time against error for every render configuration the project has, on fixed
  * scenes, against stored ground truths; plus the geometry kernels' accuracy. Writes results.csv,
- * results.md (also printed) and time-vs-error.png.
+ * results.md (also printed) and time-vs-error.png. With --regenerate-references it renders the
+ * chosen scenes' stored ground truths again, and only that.
  *
  * <pre>java -cp target/raytracer.jar raytracer.bench.Bench [--quick] [--out DIR] [--scene NAME]... [--regenerate-references]</pre>
  */
 public final class Bench {
 
     static final int WIDTH = 640, HEIGHT = 480, QUICK_WIDTH = 160, QUICK_HEIGHT = 120;
-    /** Samples per pixel of a stored ground truth, per axis; 8 for the quick mode's on-the-fly ones. */
-    static final int TRUTH_SAMPLES = 16, QUICK_TRUTH_SAMPLES = 8;
+    /**
+     * Samples per pixel, per axis, of each of a ground truth's two halves: 32 × 32 (2 × 1,024 in all)
+     * for the stored ones, 16 × 16 for the quick mode's on-the-fly ones.
+     */
+    static final int TRUTH_SAMPLES = 32, QUICK_TRUTH_SAMPLES = 16;
+    /** The error thresholds (0–255 levels) of the error-driven configurations, at 8 × 8 samples at most. */
+    static final float[] MAX_ERRORS = { 4, 2, 1 }, QUICK_MAX_ERRORS = { 2 };
+    static final int ERROR_DRIVEN_SAMPLES = 8;
     static final Path REFERENCES = Path.of("reference/bench");
     /** Untimed renders between the cold one and the timed ones. */
     static final int WARM_UPS = 3;
 
     /** One measured configuration. */
-    record Result(BenchScene scene, String model, Config config, double buildMs, double coldMs, double warmMs,
-            long primaryRays, long shadowRays, double peakHeapMb, double compiledBytesPerTriangle, ErrorStats error) {
+    record Result(BenchScene scene, String model, Config config, int pixels, double buildMs, double coldMs,
+            double warmMs, long primaryRays, long shadowRays, double peakHeapMb, double compiledBytesPerTriangle,
+            ErrorStats error) {
+
+        /** Camera rays per pixel: what the adaptive rules took on average (shaders of these scenes spawn none). */
+        double samplesPerPixel() {
+            return (double) primaryRays / pixels;
+        }
 
         double raysPerSecond() {
             return (primaryRays + shadowRays) / (warmMs / 1e3);
@@ -108,22 +124,25 @@ public final class Bench {
         if (out == null)
             out = Path.of("bench-results", LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
         final Bench bench = new Bench(quick);
-        if (regenerate)
+        if (regenerate) {
             bench.regenerate(scenes);
+            return 0;
+        }
         final long start = System.nanoTime();
         final List<Result> results = new ArrayList<>();
+        final Map<BenchScene, Double> truthErrors = new EnumMap<>(BenchScene.class);
         for (final BenchScene scene : scenes)
-            results.addAll(bench.measure(scene));
+            results.addAll(bench.measure(scene, truthErrors));
         final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
         Files.createDirectories(out);
         final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
         System.err.println("bench: whole command-line renders, each in a fresh JVM");
         final ProcessTimes processes = ProcessTimes.measure(out, quick);
-        final String md = Report.markdown(results, kernels, objSpeed, processes, quick, bench.width, bench.height,
+        final String md = Report.markdown(results, truthErrors, kernels, objSpeed, processes, quick, bench.width, bench.height,
                 bench.runs, (System.nanoTime() - start) / 1e9);
         Files.writeString(out.resolve("results.md"), md);
         Files.writeString(out.resolve("results.csv"), Report.csv(results));
-        Report.plot(results, out.resolve("time-vs-error.png"));
+        TimeErrorPlot.write(results, out.resolve("time-vs-error.png"));
         System.out.println(md);
         System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");
         return 0;
@@ -142,7 +161,13 @@ public final class Bench {
         }
         for (final int s : samples)
             if (s >= 3)
-                configs.add(new Config(Config.Accelerator.COMPILED, s, cores, true));
+                configs.add(Config.cornerRule(s, cores));
+        for (final SamplePattern p : List.of(SamplePattern.JITTER, SamplePattern.SOBOL))
+            for (final int s : samples)
+                configs.add(Config.sampled(p, s, cores, -1));
+        for (final SamplePattern p : List.of(SamplePattern.JITTER, SamplePattern.SOBOL))
+            for (final float e : quick ? QUICK_MAX_ERRORS : MAX_ERRORS)
+                configs.add(Config.sampled(p, ERROR_DRIVEN_SAMPLES, cores, e));
         if (cores > 1) {
             configs.add(new Config(Config.Accelerator.COMPILED, 2, 1));
             if (scene != BenchScene.BIGMESH || !quick)
@@ -151,8 +176,9 @@ public final class Bench {
         return configs;
     }
 
-    private List<Result> measure(final BenchScene scene) throws Exception {
+    private List<Result> measure(final BenchScene scene, final Map<BenchScene, Double> truthErrors) throws Exception {
         final GroundTruth truth = truth(scene);
+        truthErrors.put(scene, quick ? truth.ownError() : Manifest.ownError(truthFile(scene)));
         final List<Result> results = new ArrayList<>();
         for (final Config config : configs(scene)) {
             System.err.printf(Locale.ROOT, "bench: %s, %s%n", scene.id, config.label());
@@ -179,7 +205,7 @@ public final class Bench {
                 times[r] = (System.nanoTime() - s) / 1e6;
             }
             Arrays.sort(times);
-            results.add(new Result(scene, scene.modelName(quick), config, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
+            results.add(new Result(scene, scene.modelName(quick), config, width * height, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
                     times[runs / 2], cold.primaryRays(), cold.shadowRays(), peakHeapMb(),
                     bytesPerTriangle(traced), ErrorStats.of(image, truth)));
         }
@@ -210,12 +236,13 @@ public final class Bench {
     private void regenerate(final Set<BenchScene> scenes) throws IOException {
         for (final BenchScene scene : scenes) {
             final Path file = truthFile(scene);
-            System.err.printf("bench: rendering the ground truth of %s (%dx%d, %dx%d samples) into %s%n", scene.id, WIDTH,
-                    HEIGHT, TRUTH_SAMPLES, TRUTH_SAMPLES, file);
+            System.err.printf("bench: rendering the ground truth of %s (%dx%d, 2 x %dx%d jittered samples) into %s%n",
+                    scene.id, WIDTH, HEIGHT, TRUTH_SAMPLES, TRUTH_SAMPLES, file);
             final long t0 = System.nanoTime();
-            GroundTruth.render(scene.build(Config.Accelerator.COMPILED.form, WIDTH, HEIGHT, false), WIDTH, HEIGHT,
-                    TRUTH_SAMPLES, cores).write(file);
-            Manifest.record(file, scene, scene.modelName(false), WIDTH, HEIGHT, TRUTH_SAMPLES,
+            final GroundTruth truth = GroundTruth.render(scene.build(Config.Accelerator.COMPILED.form, WIDTH, HEIGHT,
+                    false), WIDTH, HEIGHT, TRUTH_SAMPLES, cores);
+            truth.write(file);
+            Manifest.record(file, scene, scene.modelName(false), WIDTH, HEIGHT, TRUTH_SAMPLES, truth.ownError(),
                     (System.nanoTime() - t0) / 1e9);
         }
     }

@@ -1,18 +1,50 @@
 package raytracer.bench;
 
 import java.io.FileNotFoundException;
+import java.util.Locale;
 
 import raytracer.core.Renderer;
+import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.compile.CompiledScene;
 import raytracer.scene.CourseScene;
 
-/** One way of rendering: which accelerator or engine, how many samples, how many threads. */
-record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive) {
+/**
+ * One way of rendering: which accelerator or engine, how many samples where, how many threads, and
+ * whether pixels stop early: by the corner rule (adaptive, the course grid only) or when their
+ * estimated standard error falls below maxError levels (negative: off).
+ */
+record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive, SamplePattern sampler,
+        float maxError) {
 
+    /** The fewest samples an error-driven pixel takes in the benchmark. */
+    static final int MIN_SAMPLES = Renderer.ERROR_MIN_SAMPLES;
 
     Config(final Accelerator accelerator, final int superSample, final int threads) {
-        this(accelerator, superSample, threads, false);
+        this(accelerator, superSample, threads, false, SamplePattern.COURSE, -1);
+    }
+
+    /** The course grid with the corner rule. */
+    static Config cornerRule(final int superSample, final int threads) {
+        return new Config(Accelerator.COMPILED, superSample, threads, true, SamplePattern.COURSE, -1);
+    }
+
+    /** The compiled engine with another sampler, every sample taken (maxError negative) or error-driven. */
+    static Config sampled(final SamplePattern sampler, final int superSample, final int threads, final float maxError) {
+        return new Config(Accelerator.COMPILED, superSample, threads, false, sampler, maxError);
+    }
+
+    boolean errorDriven() {
+        return maxError >= 0;
+    }
+
+    /** How pixels stop early, for the tables: "", "corners" or "error < 2". */
+    String stopping() {
+        return adaptive ? "corners" : errorDriven() ? String.format(Locale.ROOT, "error < %s", trim(maxError)) : "";
+    }
+
+    private static String trim(final float f) {
+        return f == Math.rint(f) ? Integer.toString((int) f) : Float.toString(f);
     }
 
     /** Every accelerator the project has. */
@@ -36,8 +68,9 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
     }
 
     String label() {
-        return accelerator.label + ", " + superSample + "x" + superSample + (adaptive ? " adaptive" : "") + " spp, "
-                + threads + " thread" + (threads == 1 ? "" : "s");
+        return accelerator.label + ", " + sampler.id() + " " + superSample + "x" + superSample
+                + (stopping().isEmpty() ? "" : " (" + stopping() + ")") + " spp, " + threads + " thread"
+                + (threads == 1 ? "" : "s");
     }
 
     Scene scene(final BenchScene scene, final int width, final int height, final boolean quick)
@@ -52,7 +85,10 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
 
     Renderer renderer(final Scene traced, final int width, final int height) {
         final Renderer r = new Renderer(traced, width, height, superSample,
-                accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE);
-        return adaptive ? r.adaptive(Renderer.ADAPTIVE_THRESHOLD) : r;
+                accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE)
+                .sampler(sampler, Renderer.DEFAULT_SEED);
+        if (adaptive)
+            return r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
+        return errorDriven() ? r.errorAdaptive(maxError, MIN_SAMPLES) : r;
     }
 }

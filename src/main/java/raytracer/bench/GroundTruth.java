@@ -16,50 +16,82 @@ import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
-import raytracer.core.SampleGrid;
+import raytracer.core.Renderer;
+import raytracer.core.SamplePattern;
+import raytracer.core.SamplePositions;
 import raytracer.core.Scene;
 import raytracer.compile.Sampler;
 import raytracer.image.AtomicFile;
 
 /**
- * A scene's ground truth: the mean of s × s samples per pixel on the course's grid, kept in double
- * and stored as a 16-bit PNG (so its rounding, 1/65535, is far below what it measures).
+ * A scene's ground truth: per pixel the mean, kept in double, of two independent stratified-jitter
+ * renders of s × s samples each (seeds no measured configuration uses), box-filtered over the
+ * course's pixel; stored as a 16-bit PNG (its rounding, 1/65535, is far below what it measures).
+ * The two halves also estimate its own error: the mean of two independent estimates is off by
+ * about half the RMS of their difference.
  */
 final class GroundTruth {
+
+    /** The seeds of the two halves; the benchmark's configurations use {@link Renderer#DEFAULT_SEED}. */
+    static final long SEED_A = 0x5EED_0A, SEED_B = 0x5EED_0B;
 
     private final int width, height;
     /** Linear RGB in [0, 1], three values per pixel. */
     private final float[] rgb;
+    /** The estimated RMSE of this truth itself, on the 0–255 scale; NaN when not known (read from a file). */
+    private final double ownError;
 
     GroundTruth(final int width, final int height, final float[] rgb) {
+        this(width, height, rgb, Double.NaN);
+    }
+
+    private GroundTruth(final int width, final int height, final float[] rgb, final double ownError) {
         this.width = width;
         this.height = height;
         this.rgb = rgb;
+        this.ownError = ownError;
     }
 
-    /** Renders the ground truth with s × s samples per pixel on all cores, through the compiled scene. */
+    /** Renders the ground truth, two halves of s × s samples per pixel, on all cores, through the compiled scene. */
     static GroundTruth render(final Scene scene, final int width, final int height, final int s, final int threads) {
+        final double[] a = half(scene, width, height, s, threads, SEED_A), b = half(scene, width, height, s, threads, SEED_B);
+        final float[] rgb = new float[a.length];
+        double squares = 0;
+        for (int i = 0; i < a.length; i++) {
+            rgb[i] = (float) ((a[i] + b[i]) / 2);
+            squares += square(255 * (a[i] - b[i]));
+        }
+        return new GroundTruth(width, height, rgb, Math.sqrt(squares / a.length) / 2);
+    }
+
+    private static double square(final double x) {
+        return x * x;
+    }
+
+    /** The mean of s × s jittered samples per pixel, in double. */
+    private static double[] half(final Scene scene, final int width, final int height, final int s, final int threads,
+            final long seed) {
         final Supplier<Sampler> samplers = Sampler.compiled(scene);
-        final float[] rgb = new float[3 * width * height];
+        final double[] rgb = new double[3 * width * height];
         final AtomicInteger nextRow = new AtomicInteger();
         final Runnable worker = () -> {
             final Sampler sampler = samplers.get();
             final float[] c = new float[3];
             for (int y = nextRow.getAndIncrement(); y < height; y = nextRow.getAndIncrement()) {
-                final SampleGrid grid = new SampleGrid(width, height, s, 0, y);
-                for (int x = 0; x < width; x++, grid.nextPixel()) {
+                final SamplePositions positions = new SamplePositions(SamplePattern.JITTER, seed, width, height, s, 0, y,
+                        false);
+                for (int x = 0; x < width; x++, positions.nextPixel()) {
                     double r = 0, g = 0, b = 0;
-                    for (int j = 0; j < s; j++)
-                        for (int i = 0; i < s; i++) {
-                            sampler.sample(grid.x(i), grid.y(j), c, 0);
-                            r += c[0];
-                            g += c[1];
-                            b += c[2];
-                        }
-                    final int k = 3 * (y * width + x);
-                    rgb[k] = (float) (r / (s * s));
-                    rgb[k + 1] = (float) (g / (s * s));
-                    rgb[k + 2] = (float) (b / (s * s));
+                    for (int k = 0; k < positions.count(); k++) {
+                        sampler.sample(positions.x(k), positions.y(k), c, 0);
+                        r += c[0];
+                        g += c[1];
+                        b += c[2];
+                    }
+                    final int i = 3 * (y * width + x);
+                    rgb[i] = r / positions.count();
+                    rgb[i + 1] = g / positions.count();
+                    rgb[i + 2] = b / positions.count();
                 }
             }
         };
@@ -73,7 +105,12 @@ final class GroundTruth {
             Thread.currentThread().interrupt();
             throw new IllegalStateException("interrupted while rendering a ground truth", e);
         }
-        return new GroundTruth(width, height, rgb);
+        return rgb;
+    }
+
+    /** The estimated RMSE of this truth itself (0–255 scale), NaN for one read from a file. */
+    double ownError() {
+        return ownError;
     }
 
     int width() {

@@ -1,31 +1,23 @@
 package raytracer.bench;
 
-import java.awt.image.BufferedImage;
-import java.io.IOException;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
-import org.knowm.xchart.BitmapEncoder;
-import org.knowm.xchart.XYChart;
-import org.knowm.xchart.XYChartBuilder;
-import org.knowm.xchart.XYSeries;
-import org.knowm.xchart.style.markers.SeriesMarkers;
+import raytracer.core.SamplePattern;
 
-import raytracer.image.Png;
-
-/** The benchmark's tables and plot. */
+/** The benchmark's tables. */
 final class Report {
 
     private Report() {
     }
 
-    static String markdown(final List<Bench.Result> results, final List<KernelAccuracy.Row> kernels,
-            final ObjSpeed objSpeed, final ProcessTimes processes, final boolean quick, final int width, final int height, final int runs, final double seconds) {
+    static String markdown(final List<Bench.Result> results, final Map<BenchScene, Double> truthErrors,
+            final List<KernelAccuracy.Row> kernels,
+            final ObjSpeed objSpeed, final ProcessTimes processes, final boolean quick, final int width, final int height,
+            final int runs, final double seconds) {
         final StringBuilder b = new StringBuilder();
         b.append("# Benchmark: render time against error\n\n");
         b.append(String.format(Locale.ROOT,
@@ -33,19 +25,32 @@ final class Report {
                         + " untimed warm-ups (none for the linear search); cold = the first render of a configuration "
                         + "(all run in one JVM), counting its rays; build = loading the model and building the course "
                         + "BVH or compiling the scene; errors on the "
-                        + "0–255 scale against a ground truth of %s samples per pixel; %d cores; %.0f s in all.%n%n",
+                        + "0–255 scale against a ground truth of %s stratified-jitter samples per pixel "
+                        + "(two independent halves); %d cores; %.0f s in all.%s%n%n",
                 quick ? "Quick" : "Full", width, height, runs,
-                quick ? Bench.QUICK_TRUTH_SAMPLES + "×" + Bench.QUICK_TRUTH_SAMPLES + " (rendered on the fly)"
-                        : Bench.TRUTH_SAMPLES + "×" + Bench.TRUTH_SAMPLES + " (reference/bench)",
-                Runtime.getRuntime().availableProcessors(), seconds));
-        b.append("| scene | model | accelerator | spp | threads | build ms | cold ms | warm ms | primary rays | shadow rays"
-                + " | M rays/s | peak heap MB | compiled B/tri | RMSE | PSNR dB | max err | > 2 levels |\n");
-        b.append("| --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+                quick ? "2 × " + Bench.QUICK_TRUTH_SAMPLES + "×" + Bench.QUICK_TRUTH_SAMPLES + " (rendered on the fly)"
+                        : "2 × " + Bench.TRUTH_SAMPLES + "×" + Bench.TRUTH_SAMPLES + " (reference/bench)",
+                Runtime.getRuntime().availableProcessors(), seconds,
+                quick ? " Quick mode: small images and few runs, so its times are indicative only." : ""));
+        b.append("Sampler: where a pixel's samples go (course: the course's grid; jitter: one random sample per cell; "
+                + "sobol: Owen-scrambled Sobol points). Stop: corners = the corner rule (`--adaptive`); error < L = "
+                + "samples in batches until the pixel's estimated standard error is below L levels (`--max-error L`), "
+                + "at least " + Config.MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
+                + "the spp column.\n\n");
+        b.append("Each ground truth's own error (RMSE, estimated from its two halves): ");
+        final List<String> own = new ArrayList<>();
+        for (final Map.Entry<BenchScene, Double> e : truthErrors.entrySet())
+            own.add(String.format(Locale.ROOT, "%s %.3f", e.getKey().id, e.getValue()));
+        b.append(String.join(", ", own)).append(".\n\n");
+        b.append("| scene | model | accelerator | sampler | stop | spp | threads | build ms | cold ms | warm ms | primary rays"
+                + " | shadow rays | M rays/s | peak heap MB | compiled B/tri | RMSE | PSNR dB | max err | > 2 levels |\n");
+        b.append("| --- | --- | --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
         for (final Bench.Result r : results)
             b.append(String.format(Locale.ROOT,
-                    "| %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% |%n",
-                    r.scene().id, r.model(), r.config().accelerator().label + (r.config().adaptive() ? ", adaptive" : ""),
-                    r.config().superSample(), r.config().superSample(), r.config().threads(), r.buildMs(), r.coldMs(),
+                    "| %s | %s | %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% |%n",
+                    r.scene().id, r.model(), r.config().accelerator().label, r.config().sampler().id(),
+                    stop(r), r.config().superSample(), r.config().superSample(), r.config().threads(),
+                    r.buildMs(), r.coldMs(),
                     r.warmMs(), r.primaryRays(), r.shadowRays(), r.raysPerSecond() / 1e6, r.peakHeapMb(),
                     Double.isNaN(r.compiledBytesPerTriangle()) ? "" : String.format(Locale.ROOT, "%.1f",
                             r.compiledBytesPerTriangle()),
@@ -54,7 +59,8 @@ final class Report {
         b.append("\n## Speed-up of the compiled engine over the course BVH (same scene, samples and threads)\n\n");
         b.append("| scene | spp | threads | course BVH ms | compiled ms | speed-up |\n| --- | --- | --- | ---: | ---: | ---: |\n");
         for (final Bench.Result c : results) {
-            if (c.config().accelerator() != Config.Accelerator.COMPILED || c.config().adaptive())
+            if (c.config().accelerator() != Config.Accelerator.COMPILED || c.config().adaptive()
+                    || c.config().sampler() != SamplePattern.COURSE)
                 continue;
             for (final Bench.Result o : results)
                 if (o.scene() == c.scene() && o.config().accelerator() == Config.Accelerator.COURSE_BVH && !o.config().adaptive()
@@ -64,6 +70,7 @@ final class Report {
                             c.config().superSample(), c.config().superSample(), c.config().threads(), o.warmMs(),
                             c.warmMs(), o.warmMs() / c.warmMs()));
         }
+        samplers(b, results);
         b.append("\n## Geometry kernels against an exact reference\n\n");
         b.append("Relative distance error of the hits both find; false misses among rays aimed to hit, false hits among"
                 + " rays aimed to miss (by a clear margin). Distances 1 … 10⁵, world offsets 0 … 10⁵.\n\n");
@@ -80,52 +87,80 @@ final class Report {
         return b.toString();
     }
 
+    /**
+     * The samplers side by side: RMSE at equal samples per pixel, and for each point of the course
+     * grid's Pareto front the best that jitter or Sobol (adaptive or not) reach in no more time.
+     */
+    private static void samplers(final StringBuilder b, final List<Bench.Result> results) {
+        final int cores = Runtime.getRuntime().availableProcessors();
+        final List<Bench.Result> engine = results.stream().filter(r -> r.config().threads() == cores
+                && r.config().accelerator() == Config.Accelerator.COMPILED).toList();
+        b.append("\n## Samplers at equal samples per pixel (compiled engine, all cores)\n\n");
+        b.append("| scene | spp | course grid RMSE | jitter RMSE | sobol RMSE |\n| --- | --- | ---: | ---: | ---: |\n");
+        for (final Bench.Result grid : engine) {
+            if (grid.config().sampler() != SamplePattern.COURSE || grid.config().adaptive())
+                continue;
+            final Bench.Result jitter = fixed(engine, grid, SamplePattern.JITTER), sobol = fixed(engine, grid, SamplePattern.SOBOL);
+            if (jitter == null || sobol == null)
+                continue;
+            b.append(String.format(Locale.ROOT, "| %s | %d | %.3f | %s | %s |%n", grid.scene().id,
+                    grid.config().superSample() * grid.config().superSample(), grid.error().rmse(),
+                    relative(jitter, grid), relative(sobol, grid)));
+        }
+        b.append("\n## The course grid's Pareto front against jitter and Sobol in no more time\n\n");
+        b.append("| scene | course grid config | its ms | its RMSE | best jitter/sobol config within that time | its ms |"
+                + " its RMSE |\n| --- | --- | ---: | ---: | --- | ---: | ---: |\n");
+        final Map<BenchScene, List<Bench.Result>> byScene = new java.util.LinkedHashMap<>();
+        for (final Bench.Result r : engine)
+            byScene.computeIfAbsent(r.scene(), s -> new ArrayList<>()).add(r);
+        for (final List<Bench.Result> rs : byScene.values()) {
+            final List<Bench.Result> others = rs.stream().filter(r -> r.config().sampler() != SamplePattern.COURSE).toList();
+            for (final Bench.Result g : pareto(rs.stream().filter(r -> r.config().sampler() == SamplePattern.COURSE).toList())) {
+                final Bench.Result best = others.stream().filter(o -> o.warmMs() <= g.warmMs())
+                        .min(Comparator.comparingDouble(o -> o.error().rmse())).orElse(null);
+                b.append(String.format(Locale.ROOT, "| %s | %s | %.1f | %.3f | %s | %s | %s |%n", g.scene().id, name(g),
+                        g.warmMs(), g.error().rmse(), best == null ? "none as fast" : name(best),
+                        best == null ? "" : String.format(Locale.ROOT, "%.1f", best.warmMs()),
+                        best == null ? "" : String.format(Locale.ROOT, "%.3f", best.error().rmse())));
+            }
+        }
+    }
+
+    private static Bench.Result fixed(final List<Bench.Result> rs, final Bench.Result like, final SamplePattern sampler) {
+        return rs.stream().filter(r -> r.scene() == like.scene() && r.config().sampler() == sampler
+                && !r.config().errorDriven() && r.config().superSample() == like.config().superSample()).findFirst()
+                .orElse(null);
+    }
+
+    private static String relative(final Bench.Result r, final Bench.Result to) {
+        return String.format(Locale.ROOT, "%.3f (%+.0f %%)", r.error().rmse(), 100 * (r.error().rmse() / to.error().rmse() - 1));
+    }
+
+    private static String name(final Bench.Result r) {
+        final Config c = r.config();
+        return c.sampler().id() + " " + c.superSample() + "×" + c.superSample() + (c.stopping().isEmpty() ? ""
+                : ", " + c.stopping());
+    }
+
+    /** The stop rule with the samples per pixel it took on average. */
+    private static String stop(final Bench.Result r) {
+        return r.config().stopping().isEmpty() ? ""
+                : String.format(Locale.ROOT, "%s (%.1f spp)", r.config().stopping(), r.samplesPerPixel());
+    }
+
     static String csv(final List<Bench.Result> results) {
-        final StringBuilder b = new StringBuilder("scene,model,accelerator,spp,threads,build_ms,cold_ms,warm_ms,"
+        final StringBuilder b = new StringBuilder("scene,model,accelerator,sampler,max_error_levels,spp,threads,build_ms,cold_ms,warm_ms,"
                 + "primary_rays,shadow_rays,rays_per_s,peak_heap_mb,compiled_bytes_per_triangle,rmse,psnr_db,max_abs_error,"
                 + "share_over_2_levels\n");
         for (final Bench.Result r : results)
-            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
+            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%s,%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
                     r.scene().id, r.model(), r.config().accelerator().name() + (r.config().adaptive() ? "_ADAPTIVE" : ""),
+                    r.config().sampler().id(), r.config().errorDriven() ? Float.toString(r.config().maxError()) : "",
                     r.config().superSample(),
                     r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(), r.shadowRays(),
                     r.raysPerSecond(), r.peakHeapMb(), r.compiledBytesPerTriangle(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
                     r.error().shareOver2()));
         return b.toString();
-    }
-
-    /** Log-log: warm time against RMSE, a series per scene, each scene's Pareto front as a line. */
-    static void plot(final List<Bench.Result> results, final Path file) throws IOException {
-        final XYChart chart = new XYChartBuilder().width(900).height(600).title("Render time against error")
-                .xAxisTitle("warm render time (ms, log)").yAxisTitle("RMSE against ground truth (0–255, log)").build();
-        chart.getStyler().setXAxisLogarithmic(true);
-        chart.getStyler().setYAxisLogarithmic(true);
-        chart.getStyler().setLegendPosition(org.knowm.xchart.style.Styler.LegendPosition.OutsideE);
-        final Map<BenchScene, List<Bench.Result>> byScene = new LinkedHashMap<>();
-        for (final Bench.Result r : results)
-            if (r.config().threads() == Runtime.getRuntime().availableProcessors())
-                byScene.computeIfAbsent(r.scene(), s -> new ArrayList<>()).add(r);
-        final java.awt.Color[] palette = { new java.awt.Color(0x1f77b4), new java.awt.Color(0xd62728),
-                new java.awt.Color(0x2ca02c), new java.awt.Color(0x9467bd) };
-        for (final Map.Entry<BenchScene, List<Bench.Result>> e : byScene.entrySet()) {
-            final List<Bench.Result> rs = e.getValue();
-            final java.awt.Color colour = palette[e.getKey().ordinal() % palette.length];
-            final XYSeries points = chart.addSeries(e.getKey().id, rs.stream().mapToDouble(Bench.Result::warmMs).toArray(),
-                    rs.stream().mapToDouble(r -> Math.max(1e-3, r.error().rmse())).toArray());
-            points.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
-            points.setMarker(SeriesMarkers.CIRCLE);
-            points.setMarkerColor(colour);
-            final List<Bench.Result> front = pareto(rs);
-            final XYSeries line = chart.addSeries(e.getKey().id + " Pareto front",
-                    front.stream().mapToDouble(Bench.Result::warmMs).toArray(),
-                    front.stream().mapToDouble(r -> Math.max(1e-3, r.error().rmse())).toArray());
-            line.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
-            line.setMarker(SeriesMarkers.NONE);
-            line.setLineColor(colour);
-        }
-        final BufferedImage image = BitmapEncoder.getBufferedImage(chart);
-        final int w = image.getWidth(), h = image.getHeight();
-        Png.writeAtomically(image.getRGB(0, 0, w, h, null, 0, w), w, h, file);
     }
 
     /** The configurations no other one beats in both time and error, by increasing time. */

@@ -21,12 +21,15 @@ public final class SamplePositions {
 
     private final SamplePattern pattern;
     private final long seed;
-    private final int xRes, yRes, s;
+    private final int s;
+    private final double invX, invY;
     private final SampleGrid grid;
     /** The course grid's cell order when progressive, else null (row by row). */
     private final int[] courseOrder;
     private final float[] xs, ys, column, row;
     private final int[] cells;
+    /** The plain Sobol points 0 … s²−1, both dimensions, interleaved; null for the other patterns. */
+    private final int[] sobol;
     private final int startX;
     private int px, py;
 
@@ -34,8 +37,8 @@ public final class SamplePositions {
             final int superSample, final int sx, final int sy, final boolean progressive) {
         this.pattern = pattern;
         this.seed = seed;
-        this.xRes = xRes;
-        this.yRes = yRes;
+        this.invX = 1.0 / xRes;
+        this.invY = 1.0 / yRes;
         this.s = superSample;
         this.grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
         this.courseOrder = pattern == SamplePattern.COURSE && progressive ? spreadOrder(superSample) : null;
@@ -44,6 +47,7 @@ public final class SamplePositions {
         this.column = new float[s];
         this.row = new float[s];
         this.cells = new int[s * s];
+        this.sobol = pattern == SamplePattern.SOBOL ? OwenSobol.points(s * s) : null;
         this.startX = sx;
         this.px = sx;
         this.py = sy;
@@ -104,7 +108,7 @@ public final class SamplePositions {
             cells[k] = k;
         int n = 0;
         for (int k = cells.length - 1; k > 0; k--) {
-            final int other = (int) Long.remainderUnsigned(Hash.at(key, n++), k + 1);
+            final int other = Hash.below(Hash.at(key, n++), k + 1);
             final int c = cells[k];
             cells[k] = cells[other];
             cells[other] = c;
@@ -117,15 +121,16 @@ public final class SamplePositions {
     }
 
     private void placeSobol() {
-        final long key = Hash.pixel(seed, px, py), key0 = Hash.at(key, 0), key1 = Hash.at(key, 1);
+        final long key = Hash.pixel(seed, px, py);
+        final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
         for (int k = 0; k < xs.length; k++)
-            place(k, OwenSobol.point(k, 0, key0), OwenSobol.point(k, 1, key1));
+            place(k, OwenSobol.scrambled(sobol[2 * k], seed0), OwenSobol.scrambled(sobol[2 * k + 1], seed1));
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */
     private void place(final int k, final float u, final float v) {
-        xs[k] = (float) ((px - 0.5 + u) / xRes);
-        ys[k] = (float) ((py - 0.5 + v) / yRes);
+        xs[k] = (float) ((px - 0.5 + u) * invX);
+        ys[k] = (float) ((py - 0.5 + v) * invY);
     }
 
     /**

@@ -25,6 +25,11 @@ public final class Hash {
         return mix(key + GOLDEN * (n + 1L));
     }
 
+    /** A whole number in [0, n) from the top 32 bits of h, by multiplication (Lemire), without a division. */
+    public static int below(final long h, final int n) {
+        return (int) (((h >>> 32) * n) >>> 32);
+    }
+
     /** A float in [0, 1) on the 2⁻²⁴ grid, from the top 24 bits of h, so that 1 is never reached. */
     public static float unit(final long h) {
         return (h >>> 40) * 0x1p-24f;

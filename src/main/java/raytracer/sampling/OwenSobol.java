@@ -24,7 +24,27 @@ public final class OwenSobol {
 
     /** Coordinate dim (0 or 1) of point index, scrambled with seed, in [0, 1). */
     public static float point(final int index, final int dim, final long seed) {
-        return (scramble(sobol(index, dim), (int) seed ^ (int) (seed >>> 32)) >>> 8) * 0x1p-24f;
+        return scrambled(sobol(index, dim), seed(seed));
+    }
+
+    /** The first n points of the plain sequence, as binary fractions, dimensions 0 and 1 interleaved. */
+    public static int[] points(final int n) {
+        final int[] p = new int[2 * n];
+        for (int k = 0; k < n; k++) {
+            p[2 * k] = sobol(k, 0);
+            p[2 * k + 1] = sobol(k, 1);
+        }
+        return p;
+    }
+
+    /** The 32-bit scrambling seed of a 64-bit key. */
+    public static int seed(final long key) {
+        return (int) key ^ (int) (key >>> 32);
+    }
+
+    /** The binary fraction bits, Owen-scrambled with seed, as a float in [0, 1). */
+    public static float scrambled(final int bits, final int seed) {
+        return (scramble(bits, seed) >>> 8) * 0x1p-24f;
     }
 
     /** Coordinate dim of point index of the plain sequence, as a 32-bit binary fraction. */

@@ -29,7 +29,10 @@ class BenchTest {
         final String md = Files.readString(out.resolve("results.md"));
         assertTrue(md.contains("| course |"), md);
         assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
-        assertTrue(md.contains("compiled engine, adaptive | 3×3"), md);
+        assertTrue(md.contains("| compiled engine | course | corners ("), md);
+        assertTrue(md.contains("| compiled engine | jitter |  | 3×3 |") && md.contains("| compiled engine | sobol |  | 1×1 |"), md);
+        assertTrue(md.contains("| compiled engine | sobol | error < 2 ("), md);
+        assertTrue(md.contains("Each ground truth's own error (RMSE, estimated from its two halves): course "), md);
         assertTrue(md.contains("| triangle | project (watertight)"), md);
         assertTrue(md.contains("| course scene, bundled model (`--width 160 --height 120`) | 1 |"), md);
         assertTrue(!md.contains("failed:"), md);
@@ -59,6 +62,6 @@ class BenchTest {
     }
 
     private static Bench.Result result(final Config c, final double ms, final double rmse) {
-        return new Bench.Result(BenchScene.HORIZON, "none", c, 0, ms, ms, 1, 0, 1, Double.NaN, new ErrorStats(rmse, 0, 0, 0));
+        return new Bench.Result(BenchScene.HORIZON, "none", c, 1, 0, ms, ms, 1, 0, 1, Double.NaN, new ErrorStats(rmse, 0, 0, 0));
     }
 }
