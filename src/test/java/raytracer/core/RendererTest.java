@@ -255,4 +255,19 @@ class RendererTest {
         assertThrows(IllegalArgumentException.class, () -> r.adaptive(0.01f).errorAdaptive(1, 4));
         assertThrows(IllegalArgumentException.class, () -> r.sampler(null, 1));
     }
+
+    @Test
+    void errorAdaptive_courseGrid_spreadsItsFirstSamplesOverThePixel() throws Exception {
+        final RecordingScene scene = new RecordingScene();
+        final int s = 4, xRes = 10, yRes = 10;
+
+        new Renderer(scene, xRes, yRes, s).errorAdaptive(1, 4).render(0, 0, 1, 1).call();
+
+        // A flat pixel stops after the minimum: the four samples must lie in four different quadrants.
+        assertEquals(4, scene.casts.size());
+        final boolean[] quadrant = new boolean[4];
+        for (final float[] c : scene.casts)
+            quadrant[(c[0] * xRes + 0.5f >= 0.5f ? 1 : 0) + (c[1] * yRes + 0.5f >= 0.5f ? 2 : 0)] = true;
+        assertArrayEquals(new boolean[] { true, true, true, true }, quadrant);
+    }
 }
