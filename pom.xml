@@ -73,12 +73,23 @@
   <build>
     <finalName>raytracer</finalName>
     <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
       <!-- The default model ships inside the jar so Main works from any directory. -->
       <resource>
         <directory>scenes</directory>
         <targetPath>scenes</targetPath>
         <includes>
           <include>*.obj</include>
+        </includes>
+      </resource>
+      <!-- The picture check compares the course scene with, so check works from any directory. -->
+      <resource>
+        <directory>reference</directory>
+        <targetPath>reference</targetPath>
+        <includes>
+          <include>course-pebble-640x480.png</include>
         </includes>
       </resource>
     </resources>
