@@ -13,15 +13,15 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Model.OptionSpec;
 
 /**
- * The command line: {@code render} (the default when no subcommand is named), {@code bench} and
- * {@code info}, each with --help and --version. Exit codes: 0 done, 1 rendering failed, 2 bad
+ * The command line: {@code render} (the default when no subcommand is named), {@code bench},
+ * {@code info} and {@code check}, each with --help and --version. Exit codes: 0 done, 1 rendering failed, 2 bad
  * command line or input; errors are one line on standard error.
  */
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
         description = { "The Prog2 course ray tracer.",
                 "Without a subcommand it renders: raytracer [SCENE] [options], the options of 'render --help'." },
         subcommands = { RenderCommand.class, BenchCommand.class,
-                InfoCommand.class, CommandLine.HelpCommand.class })
+                InfoCommand.class, CheckCommand.class, CommandLine.HelpCommand.class })
 public final class Cli {
 
     /** Words that are the top-level command's own when they come first. */
@@ -47,6 +47,8 @@ public final class Cli {
                     return type.cast(new RenderCommand(out, err));
                 if (type == InfoCommand.class)
                     return type.cast(new InfoCommand(out));
+                if (type == CheckCommand.class)
+                    return type.cast(new CheckCommand(out));
                 return CommandLine.defaultFactory().create(type);
             }
         });

@@ -1,0 +1,165 @@
+package raytracer.check;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.stream.Stream;
+
+import raytracer.check.course.Catalog;
+import raytracer.check.course.Check;
+import raytracer.check.course.Status;
+import raytracer.check.course.Verdict;
+import raytracer.image.ImageDiff;
+import raytracer.image.Png;
+
+/**
+ * Grades an implementation of the course API: runs the checks of {@link Catalog} in a child JVM
+ * holding the implementation, compares its picture of the course scene with a reference and its
+ * times with the project's own, measured the same way in a second child JVM.
+ */
+public final class Checker {
+
+    /** A picture passes when at most this share of its pixels is off by more than PIXEL_LEVELS. */
+    public static final double PIXEL_SHARE = 0.001;
+    public static final int PIXEL_LEVELS = 8;
+    /** A time fails when it is more than this many times the project's. */
+    public static final double SLOWER = 10;
+    /** Times below this are noise; ratios are taken against it at least. */
+    private static final double NOISE_SECONDS = 0.02;
+
+    /**
+     * What to check: the implementation (a class directory or jar; null for the project itself), the
+     * model and picture of the fidelity check (null for the bundled ones) and each check's time limit.
+     */
+    public record Options(Path impl, Path model, Path reference, double timeoutSeconds) {
+    }
+
+    private Checker() {
+    }
+
+    /** Every check. */
+    public static List<Result> run(final Options options) throws IOException, InterruptedException {
+        return run(options, Catalog.all().stream().map(Check::name).toList());
+    }
+
+    /**
+     * The named checks, in the catalog's order.
+     *
+     * @throws IllegalArgumentException if the reference picture is no picture
+     */
+    public static List<Result> run(final Options options, final Collection<String> names)
+            throws IOException, InterruptedException {
+        final List<Check> chosen = Catalog.all().stream().filter(c -> names.contains(c.name())).toList();
+        final Path work = Files.createTempDirectory("raytracer-check-");
+        try {
+            return run(options, chosen, work);
+        } finally {
+            try (Stream<Path> files = Files.walk(work)) {
+                files.sorted(Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
+            }
+        }
+    }
+
+    private static List<Result> run(final Options options, final List<Check> chosen, final Path work)
+            throws IOException, InterruptedException {
+        final Path model = options.model() != null ? options.model() : Bundled.find(Bundled.MODEL, work);
+        final Path reference = options.reference() != null ? options.reference()
+                : options.model() == null ? Bundled.find(Bundled.PICTURE, work) : null;
+        final Map<String, String> skipped = new HashMap<>();
+        final List<String> args = new ArrayList<>(List.of("--work", work.toString()));
+        if (model != null)
+            args.addAll(List.of("--model", model.toString()));
+        int[] picture = null;
+        final int[] size = new int[2];
+        if (reference != null) {
+            try {
+                picture = Png.read(reference, size);
+            } catch (final IOException e) {
+                throw new IllegalArgumentException("cannot read the reference picture '" + reference + "': "
+                        + e.getMessage(), e);
+            }
+            args.addAll(List.of("--size", size[0] + "x" + size[1]));
+        }
+        if (model == null) {
+            skipped.put(Catalog.PICTURE, "no model: " + Bundled.MODEL + " is neither in the jar nor here");
+            for (final Check c : chosen)
+                if (c.name().startsWith("render-"))
+                    skipped.put(c.name(), skipped.get(Catalog.PICTURE));
+        } else if (reference == null) {
+            skipped.put(Catalog.PICTURE, options.model() != null ? "no picture to compare --model with (give --reference)"
+                    : "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
+        }
+        if (chosen.stream().anyMatch(c -> c.name().endsWith("-200k"))) {
+            final Path large = work.resolve("large-200k.obj");
+            LargeObj.write(large);
+            args.addAll(List.of("--large-obj", large.toString()));
+        }
+
+        final List<String> first = new ArrayList<>(), speed = new ArrayList<>();
+        for (final Check c : chosen)
+            if (!skipped.containsKey(c.name()))
+                (c.section().equals(Catalog.SPEED) ? speed : first).add(c.name());
+        final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args);
+        final Map<String, Verdict> got = new HashMap<>(impl.run(first));
+        // A fresh JVM for the times, as the project's own get: neither is warmed by the other checks.
+        got.putAll(impl.run(speed));
+        final Map<String, Verdict> own = options.impl() == null ? null
+                : new ChildJvm(null, options.timeoutSeconds(), args).run(speed);
+
+        final List<Result> results = new ArrayList<>();
+        for (final Check c : chosen) {
+            final String name = c.name();
+            Verdict v = skipped.containsKey(name) ? Verdict.skip(skipped.get(name)) : got.get(name);
+            if (name.equals(Catalog.PICTURE) && v.status() == Status.PASS)
+                v = compare(Catalog.picture(work), picture);
+            else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
+                v = beside(v, own == null ? null : own.get(name));
+            results.add(new Result(c.section(), name, v.status(), v.figure()));
+        }
+        return results;
+    }
+
+    /** The rendered picture against the reference. */
+    private static Verdict compare(final Path rendered, final int[] reference) {
+        final int[] size = new int[2];
+        final int[] pixels;
+        try {
+            pixels = Png.read(rendered, size);
+        } catch (final IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        final ImageDiff diff = ImageDiff.of(pixels, reference);
+        final long off = Math.round(diff.fractionOver(PIXEL_LEVELS) * pixels.length);
+        final String figure = count(off) + " of " + count(pixels.length) + " pixels off by more than " + PIXEL_LEVELS
+                + " levels" + (off == 0 ? "" : String.format(Locale.ROOT, " (%.3f %%)", 100.0 * off / pixels.length))
+                + ", largest difference " + diff.maxError();
+        final boolean passed = off <= PIXEL_SHARE * pixels.length;
+        return Verdict.of(passed, passed ? figure : figure + String.format(Locale.ROOT, " (limit %.1f %%)", 100 * PIXEL_SHARE));
+    }
+
+    /** A measured time beside the project's own: fails when it is more than {@link #SLOWER} times as long. */
+    private static Verdict beside(final Verdict measured, final Verdict own) {
+        final String ownFigure = own == null ? "the project itself"
+                : own.status() == Status.PASS ? "project " + own.figure() : "project: " + own.figure();
+        if (measured.status() != Status.PASS)
+            return new Verdict(measured.status(), measured.figure() + " (" + ownFigure + ")", Double.NaN);
+        if (own == null || own.status() != Status.PASS)
+            return Verdict.pass(measured.figure() + " (" + ownFigure + ")");
+        final double ratio = measured.seconds() / Math.max(own.seconds(), NOISE_SECONDS);
+        final String figure = measured.figure() + ", " + ownFigure + String.format(Locale.ROOT, " (%.1f×)", ratio);
+        return ratio > SLOWER ? Verdict.fail(figure + String.format(Locale.ROOT, ", limit %.0f×", SLOWER))
+                : Verdict.pass(figure);
+    }
+
+    static String count(final long n) {
+        return String.format(Locale.ROOT, "%,d", n);
+    }
+}

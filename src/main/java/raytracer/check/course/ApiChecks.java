@@ -1,0 +1,39 @@
+package raytracer.check.course;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/** One check per package of the course API: are all its classes and members there, as listed? */
+final class ApiChecks {
+
+    private ApiChecks() {
+    }
+
+    static List<Check> all() {
+        final List<String> packages = new ArrayList<>();
+        for (final ApiSignatures.Declared c : ApiSignatures.bundled())
+            if (!packages.contains(c.packageName()))
+                packages.add(c.packageName());
+        packages.sort(null);
+        final List<Check> checks = new ArrayList<>();
+        for (final String p : packages)
+            checks.add(new Check(Catalog.API, p, setup -> inPackage(p)));
+        return checks;
+    }
+
+    private static Verdict inPackage(final String name) {
+        int classes = 0, members = 0;
+        final List<String> problems = new ArrayList<>();
+        for (final ApiSignatures.Declared c : ApiSignatures.bundled()) {
+            if (!c.packageName().equals(name))
+                continue;
+            classes++;
+            members += c.members().size();
+            problems.addAll(c.problems());
+        }
+        final String size = classes + " classes, " + members + " members";
+        if (problems.isEmpty())
+            return Verdict.pass(size);
+        return Verdict.fail(problems.size() + " problems in " + size + ": " + String.join("; ", problems));
+    }
+}

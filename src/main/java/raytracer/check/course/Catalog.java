@@ -1,0 +1,40 @@
+package raytracer.check.course;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/** Every check, in the report's order, by section. */
+public final class Catalog {
+
+    public static final String API = "api", BEHAVIOUR = "behaviour", ROBUSTNESS = "robustness",
+            FIDELITY = "fidelity", SPEED = "speed";
+    /** The fidelity check: the course scene rendered, for the parent to compare with a picture. */
+    public static final String PICTURE = "course-scene";
+
+    private Catalog() {
+    }
+
+    public static List<Check> all() {
+        final List<Check> all = new ArrayList<>(ApiChecks.all());
+        all.addAll(BehaviourChecks.all());
+        all.addAll(RobustnessChecks.all());
+        all.addAll(CourseSceneChecks.fidelity());
+        all.addAll(CourseSceneChecks.speed());
+        return all;
+    }
+
+    static Map<String, Check> byName() {
+        final Map<String, Check> byName = new LinkedHashMap<>();
+        for (final Check c : all())
+            byName.put(c.name(), c);
+        return byName;
+    }
+
+    /** Where the fidelity check leaves its picture in the work directory. */
+    public static Path picture(final Path work) {
+        return CourseSceneChecks.picturePath(work);
+    }
+}

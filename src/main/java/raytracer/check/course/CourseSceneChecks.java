@@ -1,0 +1,117 @@
+package raytracer.check.course;
+
+import java.awt.image.BufferedImage;
+import java.io.FileNotFoundException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+
+import javax.imageio.ImageIO;
+
+import raytracer.core.OBJReader;
+import raytracer.core.PerspectiveCamera;
+import raytracer.core.Scene;
+import raytracer.core.Shader;
+import raytracer.core.def.Accelerator;
+import raytracer.core.def.BVH;
+import raytracer.core.def.PointLightSource;
+import raytracer.core.def.SimpleAccelerator;
+import raytracer.core.def.StandardObj;
+import raytracer.core.def.StandardScene;
+import raytracer.geom.GeomFactory;
+import raytracer.math.Color;
+import raytracer.math.Point;
+import raytracer.math.Vec3;
+import raytracer.shade.ShaderFactory;
+import raytracer.shade.SingleColor;
+
+/**
+ * The course's reference scene, built as the course's Main builds it (the model read by OBJReader
+ * into a BVH) and rendered by {@link CourseRender}, for the fidelity check's picture and the speed
+ * checks' times.
+ */
+final class CourseSceneChecks {
+
+    /** The warm render's size: a quarter of the course's pixels keeps the run short. */
+    static final int SPEED_WIDTH = 320, SPEED_HEIGHT = 240;
+
+    private CourseSceneChecks() {
+    }
+
+    static List<Check> fidelity() {
+        return List.of(new Check(Catalog.FIDELITY, Catalog.PICTURE, CourseSceneChecks::picture));
+    }
+
+    static List<Check> speed() {
+        final String s = Catalog.SPEED;
+        return List.of(new Check(s, "read-200k", CourseSceneChecks::readLarge),
+                new Check(s, "build-200k", CourseSceneChecks::buildLarge),
+                new Check(s, "render-warm-" + SPEED_WIDTH + "x" + SPEED_HEIGHT, CourseSceneChecks::renderWarm));
+    }
+
+    /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */
+    static Scene build(final Path model, final int width, final int height) throws FileNotFoundException {
+        final Color ambient = Color.WHITE.scale(0.05f);
+        final Accelerator accel = new SimpleAccelerator();
+        accel.add(new StandardObj(GeomFactory.createTriangle(new Point(-3, .5f, -1.5f), new Point(-1, 2.5f, -1.5f),
+                new Point(1, .5f, -1.5f)), new SingleColor(Color.YELLOW)));
+        accel.add(new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN),
+                ShaderFactory.createCheckerBoard(new SingleColor(Color.BLACK), new SingleColor(Color.WHITE), 2)));
+        accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 1, 0), 1),
+                ShaderFactory.createPhong(new SingleColor(Color.BLUE), ambient, 0.4f, 1.0f, 15)));
+        accel.add(new StandardObj(GeomFactory.createSphere(new Point(1, 1.3f, 0), 1),
+                ShaderFactory.createPhong(new SingleColor(Color.RED), ambient, 0.4f, 1.0f, 15)));
+        final BVH bvh = new BVH();
+        final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1, 0.5f, 50);
+        OBJReader.read(model.toString(), bvh, green, 25, new Vec3(-3, 0, 0));
+        bvh.buildBVH();
+        accel.add(bvh);
+        return new StandardScene(new PerspectiveCamera(new Point(0, 4, -10), Point.ORIGIN, new Vec3(0, 5, 0), 3, 4,
+                4f * height / width), List.of(new PointLightSource(new Point(-10, 10, -10), Color.WHITE)), accel);
+    }
+
+    /** Renders the scene at the size the parent's reference has and leaves it in the work directory. */
+    private static Verdict picture(final Setup setup) throws Exception {
+        final int w = setup.width(), h = setup.height();
+        final int[] rgb = CourseRender.render(build(setup.model(), w, h), w, h, 2);
+        final BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        image.setRGB(0, 0, w, h, rgb, 0, w);
+        ImageIO.write(image, "png", picturePath(setup.work()).toFile());
+        return Verdict.pass("rendered " + w + "x" + h);
+    }
+
+    /** Where the fidelity check leaves its picture for the parent. */
+    static Path picturePath(final Path work) {
+        return work.resolve(Catalog.PICTURE + ".png");
+    }
+
+    private static String seconds(final double s) {
+        return String.format(Locale.ROOT, "%.2f s", s);
+    }
+
+    private static Verdict readLarge(final Setup setup) throws Exception {
+        final long t0 = System.nanoTime();
+        OBJReader.read(setup.largeObj().toString(), new SimpleAccelerator(), new SingleColor(Color.GRAY), 1, Vec3.ZERO);
+        final double s = (System.nanoTime() - t0) / 1e9;
+        return Verdict.timed(s, seconds(s));
+    }
+
+    private static Verdict buildLarge(final Setup setup) throws Exception {
+        final BVH bvh = new BVH();
+        OBJReader.read(setup.largeObj().toString(), bvh, new SingleColor(Color.GRAY), 1, Vec3.ZERO);
+        final long t0 = System.nanoTime();
+        bvh.buildBVH();
+        final double s = (System.nanoTime() - t0) / 1e9;
+        return Verdict.timed(s, seconds(s));
+    }
+
+    /** A render after one of the same size, so that the JIT has compiled what the render runs. */
+    private static Verdict renderWarm(final Setup setup) throws Exception {
+        final Scene scene = build(setup.model(), SPEED_WIDTH, SPEED_HEIGHT);
+        CourseRender.render(scene, SPEED_WIDTH, SPEED_HEIGHT, 2);
+        final long t0 = System.nanoTime();
+        CourseRender.render(scene, SPEED_WIDTH, SPEED_HEIGHT, 2);
+        final double s = (System.nanoTime() - t0) / 1e9;
+        return Verdict.timed(s, seconds(s));
+    }
+}
