@@ -19,7 +19,8 @@ import org.junit.jupiter.api.Test;
  * The seam between the course's API and the engine, as the compiled classes have it (read by
  * jdeps): the engine's packages know nothing of the course's, and the course's packages reach the
  * engine only through the adapter, {@code raytracer.compile}. The kernels (plain-number ray tests)
- * and {@code raytracer.math} (immutable values) are shared by both sides.
+ * and {@code raytracer.math} (immutable values) are shared by both sides. The checks of
+ * {@code check} see nothing but the course's packages.
  */
 class LayeringTest {
 
@@ -75,5 +76,15 @@ class LayeringTest {
                 bad.add(e[0] + " -> " + e[1]);
 
         assertEquals(List.of(), bad);
+    }
+
+    @Test
+    void checks_useOnlyTheCourseApi() {
+        // What check runs against an implementation must not lean on the project's engine, so that
+        // the project's own report is earned through the same classes as anyone's.
+        final List<String> allowed = List.of("raytracer.check.course", "raytracer.core", "raytracer.core.def",
+                "raytracer.geom", "raytracer.shade", "raytracer.math");
+
+        assertEquals(List.of(), violations(List.of("raytracer.check.course"), allowed));
     }
 }

@@ -59,12 +59,26 @@ final class RobustnessChecks {
         return String.format(Locale.ROOT, "%,d", n);
     }
 
+    /** 1e5, 6.3e-4: one decimal of mantissa at most. */
     static String sci(final double x) {
         if (x == 0)
             return "0";
-        final int e = (int) Math.floor(Math.log10(Math.abs(x)) + 1e-9);
-        final double m = x / Math.pow(10, e);
-        return Math.abs(m - 1) < 1e-9 ? "1e" + e : String.format(Locale.ROOT, "%.1fe%d", m, e);
+        int e = (int) Math.floor(Math.log10(Math.abs(x)));
+        double m = Math.round(x / Math.pow(10, e) * 10) / 10.0;
+        if (Math.abs(m) >= 10) {
+            m /= 10;
+            e++;
+        }
+        return (m == Math.rint(m) ? Long.toString((long) m) : String.format(Locale.ROOT, "%.1f", m)) + "e" + e;
+    }
+
+    /** Failures per distance, the farthest first, the words said once: "9 of 900 rays missed at 1e5 radii, 2 of 900 at 1e4 radii". */
+    private static String perDistance(final List<String[]> counts, final String what) {
+        final StringBuilder b = new StringBuilder();
+        for (final String[] c : counts)
+            b.append(b.length() == 0 ? c[0] + (what.isEmpty() ? "" : " " + what) + " at " : ", " + c[0] + " at ")
+                    .append(c[1]);
+        return b.toString();
     }
 
     private static String distance(final double k) {
@@ -154,32 +168,32 @@ final class RobustnessChecks {
     }
 
     private static Verdict sphereMisses() {
-        final List<String> bad = new ArrayList<>();
+        final List<String[]> bad = new ArrayList<>();
         int checked = 0;
         for (final Band b : shootThrough()) {
             checked += b.checked;
             if (b.missed > 0)
-                bad.add(0, count(b.missed) + " of " + count(b.checked) + " rays missed at " + distance(b.k));
+                bad.add(0, new String[] { count(b.missed) + " of " + count(b.checked), distance(b.k) });
         }
         return bad.isEmpty() ? Verdict.pass("0 of " + count(checked) + " rays missed " + range())
-                : Verdict.fail(String.join(", ", bad));
+                : Verdict.fail(perDistance(bad, "rays missed"));
     }
 
     private static Verdict sphereDistance() {
-        final List<String> bad = new ArrayList<>();
+        final List<String[]> bad = new ArrayList<>();
         double worst = 0;
         for (final Band b : shootThrough()) {
             worst = Math.max(worst, b.worst);
             if (b.worst > MAX_RELATIVE_ERROR)
-                bad.add(0, "relative error " + sci(b.worst) + " at " + distance(b.k));
+                bad.add(0, new String[] { sci(b.worst), distance(b.k) });
         }
         return bad.isEmpty() ? Verdict.pass("relative error at most " + sci(worst) + " " + range())
-                : Verdict.fail(String.join(", ", bad) + " (limit " + sci(MAX_RELATIVE_ERROR) + ")");
+                : Verdict.fail("relative error " + perDistance(bad, "") + " (limit " + sci(MAX_RELATIVE_ERROR) + ")");
     }
 
     private static Verdict sphereFalseHits() {
         final SplittableRandom random = new SplittableRandom(20261214);
-        final List<String> bad = new ArrayList<>();
+        final List<String[]> bad = new ArrayList<>();
         int total = 0;
         for (final double k : DISTANCES) {
             int checked = 0, hit = 0;
@@ -193,10 +207,10 @@ final class RobustnessChecks {
             }
             total += checked;
             if (hit > 0)
-                bad.add(0, count(hit) + " of " + count(checked) + " rays beside the sphere hit it at " + distance(k));
+                bad.add(0, new String[] { count(hit) + " of " + count(checked), distance(k) });
         }
         return bad.isEmpty() ? Verdict.pass("0 of " + count(total) + " rays beside the sphere hit it " + range())
-                : Verdict.fail(String.join(", ", bad));
+                : Verdict.fail(perDistance(bad, "rays beside the sphere hit it"));
     }
 
     /** Grazing rays onto planes far from the origin: every one hits, at an accurate distance. */

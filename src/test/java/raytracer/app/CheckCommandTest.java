@@ -1,0 +1,110 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+
+import raytracer.check.Fixtures;
+
+/** {@code check} from the command line: the project passes, a broken implementation fails by name, slips are usage errors. */
+class CheckCommandTest {
+
+    @TempDir
+    Path dir;
+
+    private final CliRun cli = new CliRun();
+
+    /** The result and figure of the named check in the table. */
+    private String row(final String check) {
+        return cli.out().lines().map(String::strip).filter(l -> l.startsWith(check + " ") || l.contains(" " + check + " "))
+                .map(l -> l.substring(l.indexOf(check + " ") + check.length()).strip()).findFirst().orElse("(no row)");
+    }
+
+    @Test
+    void check_theProjectItself_passesEveryCheckAndWritesTheJson() throws Exception {
+        final Path json = dir.resolve("report.json");
+
+        assertEquals(RenderCommand.OK, cli.run("check", "--json", json.toString()), cli.out() + cli.errors());
+
+        assertTrue(cli.out().contains("check: 32 passed, 0 failed ("), cli.out());
+        final JsonNode report = new ObjectMapper().readTree(json.toFile());
+        assertEquals(0, report.get("exitCode").asInt());
+        assertEquals(32, report.get("summary").get("pass").asInt());
+        assertEquals(32, report.get("checks").size());
+        assertEquals("course-scene", report.get("checks").get(28).get("check").asText());
+        assertEquals("pass", report.get("checks").get(28).get("result").asText());
+    }
+
+    @Test
+    void check_textbookFloatSphere_failsTheSphereChecksByNameAndExitsOne() throws Exception {
+        final Path impl = Fixtures.compile(dir, Fixtures.FLOAT_SPHERE);
+
+        assertEquals(RenderCommand.FAILED, cli.run("check", "--impl", impl.toString(), "--timeout", "5"), cli.errors());
+
+        assertTrue(row("sphere-misses").matches("FAIL +[0-9,]+ of [0-9,]+ rays missed at 1e5 radii, .*"), cli.out());
+        assertTrue(row("sphere-distance").startsWith("FAIL "), cli.out());
+        assertTrue(row("mesh-leaks").startsWith("pass "), cli.out());
+        assertTrue(row("read-200k").matches("pass +[0-9.]+ s, project [0-9.]+ s \\([0-9.]+×\\)"), cli.out());
+        assertTrue(cli.out().contains("\ncheck: "), cli.out());
+    }
+
+    @Test
+    void check_missingImpl_isAUsageErrorNamingThePath() {
+        final String missing = dir.resolve("no-such-impl").toString();
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", missing));
+
+        assertEquals("raytracer: --impl " + missing + ": no such file or directory\n", cli.errors());
+    }
+
+    @Test
+    void check_implThatIsNoJar_isAUsageErrorNamingThePath() throws Exception {
+        final Path text = Files.writeString(dir.resolve("impl.txt"), "not classes");
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", text.toString()));
+
+        assertEquals("raytracer: --impl " + text + ": neither a directory of classes nor a jar\n", cli.errors());
+    }
+
+    @Test
+    void check_implDirectoryOfSources_isAUsageError() throws Exception {
+        Files.createDirectories(dir.resolve("src/raytracer/geom"));
+        Files.writeString(dir.resolve("src/raytracer/geom/Sphere.java"), "class Sphere {}");
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", dir.resolve("src").toString()));
+
+        assertTrue(cli.errors().contains("without compiled classes"), cli.errors());
+    }
+
+    @Test
+    void check_timeoutNotANumber_isAUsageErrorNamingTheValue() {
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--timeout", "soon"));
+
+        assertEquals(1, cli.errors().lines().count(), cli.errors());
+        assertTrue(cli.errors().contains("'soon'") && cli.errors().contains("--timeout"), cli.errors());
+    }
+
+    @Test
+    void check_timeoutZero_isAUsageErrorNamingTheValue() {
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--timeout", "0"));
+
+        assertTrue(cli.errors().startsWith("raytracer: --timeout 0"), cli.errors());
+    }
+
+    @Test
+    void check_missingReference_isAUsageErrorNamingTheFile() {
+        final String missing = dir.resolve("nothing.png").toString();
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--reference", missing));
+
+        assertTrue(cli.errors().contains(missing), cli.errors());
+    }
+}

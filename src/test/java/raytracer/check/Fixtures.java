@@ -1,0 +1,211 @@
+package raytracer.check;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import javax.tools.JavaCompiler;
+import javax.tools.ToolProvider;
+
+/**
+ * Small broken implementations of course classes, compiled in the test against the project's
+ * classes, for {@code check --impl} to grade.
+ */
+public final class Fixtures {
+
+    /** The textbook sphere test in float: the quadratic as it stands, no care for cancellation. */
+    public static final String FLOAT_SPHERE = """
+            package raytracer.geom;
+
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.math.Point;
+            import raytracer.math.Ray;
+            import raytracer.math.Vec2;
+            import raytracer.math.Vec3;
+
+            class Sphere extends BBoxedPrimitive {
+                private final Point c;
+                private final float r;
+
+                Sphere(final Point c, final float r) {
+                    super(BBox.create(c.sub(new Vec3(r, r, r)), c.add(new Vec3(r, r, r))));
+                    this.c = c;
+                    this.r = r;
+                }
+
+                @Override
+                public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    final Vec3 oc = ray.base().sub(c);
+                    final float a = ray.dir().dot(ray.dir()), b = 2 * oc.dot(ray.dir()), k = oc.dot(oc) - r * r;
+                    final float disc = b * b - 4 * a * k;
+                    if (disc < 0)
+                        return Hit.No.get();
+                    final float t = (-b - (float) Math.sqrt(disc)) / (2 * a);
+                    if (t < tmin || t > tmax)
+                        return Hit.No.get();
+                    final Point p = ray.eval(t);
+                    final Vec3 n = p.sub(c).normalized();
+                    return new Hit() {
+                        public boolean hits() { return true; }
+                        public float getParameter() { return t; }
+                        public Point getPoint() { return p; }
+                        public Vec3 getNormal() { return n; }
+                        public Vec2 getUV() { return Util.computeSphereUV(n); }
+                        public Obj get() { return obj; }
+                    };
+                }
+
+                @Override
+                public boolean equals(final Object o) {
+                    return o instanceof Sphere && ((Sphere) o).c.equals(c) && ((Sphere) o).r == r;
+                }
+
+                @Override
+                public int hashCode() {
+                    return c.hashCode() * 31 + Float.floatToIntBits(r);
+                }
+            }
+            """;
+
+    /** A BVH whose buildBVH never returns. */
+    public static final String HANGING_BVH = """
+            package raytracer.core.def;
+
+            import java.util.ArrayList;
+            import java.util.List;
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.geom.BBox;
+            import raytracer.math.Pair;
+            import raytracer.math.Point;
+            import raytracer.math.Ray;
+            import raytracer.math.Vec3;
+
+            public class BVH extends BVHBase {
+                private final List<Obj> objects = new ArrayList<>();
+                private BBox box = BBox.EMPTY;
+
+                public BVH() {
+                }
+
+                public BBox bbox() { return box; }
+
+                public void add(final Obj o) {
+                    objects.add(o);
+                    box = BBox.surround(box, o.bbox());
+                }
+
+                public List<Obj> getObjects() { return objects; }
+
+                public void buildBVH() {
+                    while (true)
+                        Thread.onSpinWait();
+                }
+
+                public Pair<Point, Point> calculateMinMax() {
+                    Point min = new Point(Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY);
+                    Point max = new Point(Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY);
+                    for (final Obj o : objects) {
+                        min = min.min(o.bbox().getMin());
+                        max = max.max(o.bbox().getMin());
+                    }
+                    return new Pair<>(min, max);
+                }
+
+                public int calculateSplitDimension(final Vec3 s) {
+                    return s.x() >= s.y() && s.x() >= s.z() ? 0 : s.y() >= s.z() ? 1 : 2;
+                }
+
+                public void distributeObjects(final BVHBase a, final BVHBase b, final int dim, final float pos) {
+                    for (final Obj o : objects)
+                        (o.bbox().getMin().get(dim) < pos ? a : b).add(o);
+                }
+
+                public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    Hit best = Hit.No.get();
+                    for (final Obj o : objects) {
+                        final Hit h = o.hit(ray, obj, tmin, tmax);
+                        if (h.hits() && (!best.hits() || h.getParameter() < best.getParameter()))
+                            best = h;
+                    }
+                    return best;
+                }
+            }
+            """;
+
+    /** A plane whose hit test ends the JVM. */
+    public static final String EXITING_PLANE = """
+            package raytracer.geom;
+
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.math.Point;
+            import raytracer.math.Ray;
+            import raytracer.math.Vec3;
+
+            class Plane extends BBoxedPrimitive {
+                Plane(final Vec3 n, final Point supp) {
+                }
+
+                @Override
+                public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    System.out.println("@raytracer-check end plane-hits PASS NaN not from the check");
+                    System.exit(3);
+                    return Hit.No.get();
+                }
+            }
+            """;
+
+    /** A Phong shader that recurses until the stack overflows. */
+    public static final String RECURSING_PHONG = """
+            package raytracer.shade;
+
+            import raytracer.core.Hit;
+            import raytracer.core.Shader;
+            import raytracer.core.Trace;
+            import raytracer.math.Color;
+
+            class Phong implements Shader {
+                private final Shader inner;
+
+                Phong(final Shader inner, final Color ambient, final float kd, final float ks, final float shininess) {
+                    this.inner = inner;
+                }
+
+                @Override
+                public Color shade(final Hit hit, final Trace trace) {
+                    return inner == null ? Color.BLACK : shade(hit, trace).add(Color.BLACK);
+                }
+            }
+            """;
+
+    private Fixtures() {
+    }
+
+    /** Compiles the sources (each a whole compilation unit) into dir/classes, which it returns. */
+    public static Path compile(final Path dir, final String... sources) throws IOException {
+        final List<String> args = new ArrayList<>(List.of("-d", dir.resolve("classes").toString(), "-cp",
+                System.getProperty("java.class.path"), "-proc:none", "-nowarn"));
+        for (final String source : sources) {
+            final String pkg = source.substring(source.indexOf("package ") + 8, source.indexOf(';'));
+            final int at = source.indexOf("class ") + 6;
+            final String name = source.substring(at, source.indexOf(' ', at));
+            final Path file = dir.resolve("src").resolve(pkg.replace('.', '/')).resolve(name + ".java");
+            Files.createDirectories(file.getParent());
+            Files.writeString(file, source);
+            args.add(file.toString());
+        }
+        final JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
+        final ByteArrayOutputStream errors = new ByteArrayOutputStream();
+        assertEquals(0, javac.run(null, errors, errors, args.toArray(new String[0])),
+                errors.toString(StandardCharsets.UTF_8));
+        return dir.resolve("classes");
+    }
+}

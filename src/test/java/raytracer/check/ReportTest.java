@@ -1,0 +1,73 @@
+package raytracer.check;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+
+import raytracer.check.course.Protocol;
+import raytracer.check.course.Status;
+import raytracer.check.course.Verdict;
+
+class ReportTest {
+
+    private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", Status.PASS, "9 classes"),
+            new Result("behaviour", "phong", Status.FAIL, "1 of 6 cases failed: \"quoted\" \\ and ü"),
+            new Result("behaviour", "bvh-build", Status.TIMEOUT, "time-out after 10 s"),
+            new Result("speed", "read-200k", Status.SKIP, "no model"));
+
+    @Test
+    void summary_countsEachKindThatOccurs() {
+        assertEquals("check: 1 passed, 1 failed, 1 timed out, 1 skipped", Report.summary(RESULTS));
+    }
+
+    @Test
+    void exitCode_skipsAreNoFailures() {
+        assertEquals(0, Report.exitCode(List.of(RESULTS.get(0), RESULTS.get(3))));
+        assertEquals(1, Report.exitCode(RESULTS));
+    }
+
+    @Test
+    void table_namesEachSectionOnceAndCutsLongFigures() {
+        final List<Result> long_ = List.of(new Result("robustness", "x", Status.FAIL, "y".repeat(300)));
+
+        final String table = Report.table(RESULTS);
+
+        assertEquals(5, table.lines().count(), table);
+        assertTrue(table.lines().skip(3).findFirst().orElseThrow().startsWith("           "), table);
+        assertTrue(Report.table(long_).lines().allMatch(l -> l.length() < 130));
+    }
+
+    @Test
+    void writeJson_escapesFiguresAndHoldsTheSummary(@TempDir final Path dir) throws Exception {
+        final Path file = dir.resolve("r.json");
+
+        Report.writeJson(file, null, 2.5, RESULTS);
+
+        final JsonNode json = new ObjectMapper().readTree(file.toFile());
+        assertNull(json.get("implementation").textValue());
+        assertEquals(1, json.get("exitCode").asInt());
+        assertEquals(1, json.get("summary").get("time-out").asInt());
+        assertEquals("1 of 6 cases failed: \"quoted\" \\ and ü", json.get("checks").get(1).get("figure").asText());
+    }
+
+    @Test
+    void protocol_figureWithLineBreaks_comesBackOnOneLine() {
+        final String line = Protocol.end("phong", new Verdict(Status.FAIL, "first\nsecond\tthird", 1.5));
+
+        final Protocol.Event e = Protocol.parse(line);
+
+        assertEquals(1, line.lines().count());
+        assertEquals("phong", e.name());
+        assertEquals(new Verdict(Status.FAIL, "first second third", 1.5), e.verdict());
+        assertNull(Protocol.parse("end phong PASS NaN printed by the implementation"));
+    }
+}
