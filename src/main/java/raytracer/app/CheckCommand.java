@@ -19,9 +19,10 @@ import raytracer.check.Result;
 
 /** {@code check [--impl PATH] ...}: grades an implementation of the course API, or the project itself. */
 @Command(name = "check", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
-        description = { "Grades an implementation of the course API (or, without --impl, this project): "
-                + "API signatures, behaviour, numerical robustness, fidelity of the course scene and speed "
-                + "beside this project's, each check in a separate JVM with a time limit.",
+        description = { "Grades an implementation of the course API, or this project: API, behaviour, robustness, "
+                + "fidelity and speed.",
+                "Each check runs in a separate JVM with a time limit; the speed checks run this project's classes "
+                        + "beside the implementation's, the same way.",
                 "Exit code 0 when every check passes (skips aside), 1 when one fails, 2 for bad usage." })
 final class CheckCommand implements Callable<Integer> {
 
@@ -49,7 +50,7 @@ final class CheckCommand implements Callable<Integer> {
     @Override
     public Integer call() throws UsageException, IOException, InterruptedException {
         if (!(timeout > 0) || timeout > 86_400)
-            throw new UsageException("--timeout " + timeout + ": give a number of seconds above 0 (and at most a day)");
+            throw new UsageException("--timeout " + seconds(timeout) + ": give a number of seconds above 0 (and at most a day)");
         if (impl != null)
             implementation(impl);
         RenderCommand.readable(model, "model");
@@ -57,7 +58,7 @@ final class CheckCommand implements Callable<Integer> {
         final long t0 = System.nanoTime();
         final List<Result> results = Checker.run(new Checker.Options(impl, model, reference, timeout));
         out.println("check of " + (impl == null ? "this project's own classes" : impl) + " (time limit "
-                + String.format(Locale.ROOT, "%s", timeout).replaceAll("\\.0$", "") + " s per check)");
+                + seconds(timeout) + " s per check)");
         out.print(Report.table(results));
         out.println(Report.summary(results) + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
         out.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
@@ -66,6 +67,11 @@ final class CheckCommand implements Callable<Integer> {
         if (json != null)
             Report.writeJson(json, impl == null ? null : impl.toString(), timeout, results);
         return Report.exitCode(results);
+    }
+
+    /** 10 for 10.0, 2.5 for 2.5. */
+    private static String seconds(final double s) {
+        return s == Math.rint(s) && Math.abs(s) < 1e15 ? Long.toString((long) s) : Double.toString(s);
     }
 
     /** The implementation must be a class directory or a jar with classes of the course's packages. */

@@ -71,8 +71,8 @@ final class ChildJvm {
                 .toString(), MAX_HEAP, "-Djava.awt.headless=true", "-cp", classPath, CheckProcess.class.getName()));
         command.addAll(setup);
         command.addAll(remaining);
+        // The child's standard input stays open while this JVM lives: its end tells the child to stop.
         final Process child = new ProcessBuilder(command).start();
-        child.getOutputStream().close();
         final BlockingQueue<Optional<String>> lines = new LinkedBlockingQueue<>();
         final Deque<String> errors = new ArrayDeque<>();
         daemon(() -> readLines(child.getInputStream(), lines::add), "check-protocol");
@@ -117,6 +117,7 @@ final class ChildJvm {
         } finally {
             child.destroyForcibly();
             child.waitFor();
+            child.getOutputStream().close();
         }
     }
 

@@ -2,6 +2,7 @@ package raytracer.check.course;
 
 import java.io.FileDescriptor;
 import java.io.FileOutputStream;
+import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
@@ -27,6 +28,7 @@ public final class CheckProcess {
         final PrintStream protocol = new PrintStream(new FileOutputStream(FileDescriptor.out), true,
                 StandardCharsets.UTF_8);
         System.setOut(System.err);
+        watchParent();
         final Map<String, Check> all = Catalog.byName();
         Path model = null, work = null, largeObj = null;
         int width = 0, height = 0;
@@ -51,6 +53,25 @@ public final class CheckProcess {
         }
         // Threads an implementation left running must not keep this JVM alive.
         System.exit(0);
+    }
+
+    /**
+     * Ends this JVM when the parent goes (its end of standard input closes), so that a check left
+     * spinning does not outlive a check run that was interrupted.
+     */
+    private static void watchParent() {
+        final Thread watch = new Thread(() -> {
+            try {
+                while (System.in.read() >= 0) {
+                    // The parent writes nothing; only the end of the stream matters.
+                }
+            } catch (final IOException e) {
+                // A broken pipe means the same as its end.
+            }
+            Runtime.getRuntime().halt(2);
+        }, "check-parent-watch");
+        watch.setDaemon(true);
+        watch.start();
     }
 
     private static Verdict run(final Check check, final String name, final Setup setup) {

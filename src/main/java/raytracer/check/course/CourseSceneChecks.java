@@ -105,10 +105,10 @@ final class CourseSceneChecks {
         return Verdict.timed(s, seconds(s));
     }
 
-    /** A render after one of the same size, so that the JIT has compiled what the render runs. */
+    /** A render after a smaller one, so that the JIT has compiled what the render runs. */
     private static Verdict renderWarm(final Setup setup) throws Exception {
         final Scene scene = build(setup.model(), SPEED_WIDTH, SPEED_HEIGHT);
-        CourseRender.render(scene, SPEED_WIDTH, SPEED_HEIGHT, 2);
+        CourseRender.render(scene, SPEED_WIDTH / 2, SPEED_HEIGHT / 2, 2);
         final long t0 = System.nanoTime();
         CourseRender.render(scene, SPEED_WIDTH, SPEED_HEIGHT, 2);
         final double s = (System.nanoTime() - t0) / 1e9;
