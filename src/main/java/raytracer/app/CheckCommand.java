@@ -55,6 +55,7 @@ final class CheckCommand implements Callable<Integer> {
             implementation(impl);
         RenderCommand.readable(model, "model");
         RenderCommand.readable(reference, "reference picture");
+        writable(json);
         final long t0 = System.nanoTime();
         final List<Result> results = Checker.run(new Checker.Options(impl, model, reference, timeout));
         out.println("check of " + (impl == null ? "this project's own classes" : impl) + " (time limit "
@@ -67,6 +68,17 @@ final class CheckCommand implements Callable<Integer> {
         if (json != null)
             Report.writeJson(json, impl == null ? null : impl.toString(), timeout, results);
         return Report.exitCode(results);
+    }
+
+    /** Said before the run, not after it: the JSON file must have a directory to go into. */
+    private static void writable(final Path file) throws UsageException {
+        if (file == null)
+            return;
+        final Path dir = file.toAbsolutePath().getParent();
+        if (Files.isDirectory(file))
+            throw new UsageException("--json " + file + ": is a directory, not a file");
+        if (dir == null || !Files.isDirectory(dir))
+            throw new UsageException("--json " + file + ": the directory " + dir + " does not exist");
     }
 
     /** 10 for 10.0, 2.5 for 2.5. */

@@ -18,6 +18,7 @@ import java.util.Optional;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
 
 import raytracer.check.course.CheckProcess;
 import raytracer.check.course.Protocol;
@@ -158,12 +159,8 @@ final class ChildJvm {
         return s == Math.rint(s) ? String.format(Locale.ROOT, "%.0f s", s) : String.format(Locale.ROOT, "%.1f s", s);
     }
 
-    private interface LineSink {
-        void accept(Optional<String> line);
-    }
-
     /** Passes each line on, then an empty Optional at the end of the stream. */
-    private static void readLines(final InputStream in, final LineSink sink) {
+    private static void readLines(final InputStream in, final Consumer<Optional<String>> sink) {
         try (BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))) {
             for (String line = r.readLine(); line != null; line = r.readLine())
                 sink.accept(Optional.of(line));

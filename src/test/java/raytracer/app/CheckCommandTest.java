@@ -107,4 +107,14 @@ class CheckCommandTest {
 
         assertTrue(cli.errors().contains(missing), cli.errors());
     }
+
+    @Test
+    void check_jsonIntoMissingDirectory_isAUsageErrorBeforeAnyCheck() {
+        final String target = dir.resolve("no-such-dir/report.json").toString();
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--json", target));
+
+        assertTrue(cli.errors().startsWith("raytracer: --json " + target + ": the directory "), cli.errors());
+        assertEquals("", cli.out());
+    }
 }

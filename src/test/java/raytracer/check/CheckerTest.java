@@ -46,6 +46,21 @@ class CheckerTest {
     }
 
     @Test
+    void run_factoryWithOtherSignatures_namesTheMembersInTheApiCheck(@TempDir final Path dir) throws Exception {
+        final Path impl = Fixtures.compile(dir, Fixtures.OTHER_FACTORY);
+
+        final Map<String, Result> r = run(impl, 10, "raytracer.geom", "raytracer.math");
+
+        assertStatus(Status.FAIL, r.get("raytracer.geom"));
+        final String figure = r.get("raytracer.geom").figure();
+        assertTrue(figure.startsWith("2 problems in 6 classes"), figure);
+        assertTrue(figure.contains("createSphere(raytracer.math.Point, float)"), figure);
+        assertTrue(figure.contains("createTriangle(raytracer.math.Point, raytracer.math.Point, raytracer.math.Point)"),
+                figure);
+        assertStatus(Status.PASS, r.get("raytracer.math"));
+    }
+
+    @Test
     void run_buildBvhNeverReturns_timesOutThoseChecksAndGoesOn(@TempDir final Path dir) throws Exception {
         final Path impl = Fixtures.compile(dir, Fixtures.HANGING_BVH);
 

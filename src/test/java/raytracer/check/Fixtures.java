@@ -74,6 +74,31 @@ public final class Fixtures {
             }
             """;
 
+    /** A factory whose sphere takes a double radius and that has no triangles. */
+    public static final String OTHER_FACTORY = """
+            package raytracer.geom;
+
+            import raytracer.math.Point;
+            import raytracer.math.Vec3;
+
+            public final class GeomFactory {
+                private GeomFactory() {
+                }
+
+                public static Primitive createPlane(final Point a, final Point b, final Point c) {
+                    return null;
+                }
+
+                public static Primitive createPlane(final Vec3 n, final Point supp) {
+                    return null;
+                }
+
+                public static Primitive createSphere(final Point m, final double r) {
+                    return null;
+                }
+            }
+            """;
+
     /** A BVH whose buildBVH never returns. */
     public static final String HANGING_BVH = """
             package raytracer.core.def;

@@ -110,8 +110,11 @@ public final class ApiSignatures {
         try {
             // Not initialised: a broken static initialiser is a behaviour problem, not an API one.
             c = Class.forName(name, false, ApiSignatures.class.getClassLoader());
-        } catch (final ClassNotFoundException | LinkageError e) {
+        } catch (final ClassNotFoundException e) {
             problems.add("missing class " + name);
+            return null;
+        } catch (final LinkageError e) {
+            problems.add("class " + name + " cannot be loaded: " + e);
             return null;
         }
         final String expected = String.join(" ", words.subList(0, kindAt + 1));
