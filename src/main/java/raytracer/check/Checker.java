@@ -90,14 +90,13 @@ public final class Checker {
         }
         if (model == null) {
             skipped.put(Catalog.PICTURE, "no model: " + Bundled.MODEL + " is neither in the jar nor here");
-            for (final Check c : chosen)
-                if (c.name().startsWith("render-"))
-                    skipped.put(c.name(), skipped.get(Catalog.PICTURE));
+            skipped.put(Catalog.RENDER, skipped.get(Catalog.PICTURE));
         } else if (reference == null) {
-            skipped.put(Catalog.PICTURE, options.model() != null ? "no picture to compare --model with (give --reference)"
+            skipped.put(Catalog.PICTURE, options.model() != null
+                    ? "no picture to compare --model with (give --reference)"
                     : "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
         }
-        if (chosen.stream().anyMatch(c -> c.name().endsWith("-200k"))) {
+        if (chosen.stream().anyMatch(c -> c.name().equals(Catalog.READ_LARGE) || c.name().equals(Catalog.BUILD_LARGE))) {
             final Path large = work.resolve("large-200k.obj");
             LargeObj.write(large);
             args.addAll(List.of("--large-obj", large.toString()));

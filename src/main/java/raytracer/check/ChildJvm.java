@@ -92,10 +92,14 @@ final class ChildJvm {
             while (true) {
                 final Optional<String> line = lines.poll(deadline - System.nanoTime(), TimeUnit.NANOSECONDS);
                 if (line == null) {
-                    final String name = current != null ? current : remaining.peekFirst();
+                    // Out of time: in a check, before the next one or, all done, in the JVM's exit (the
+                    // implementation's shutdown hooks); only the first two cost a check.
+                    final String name = current != null ? current : remaining.pollFirst();
                     remaining.remove(name);
-                    results.put(name, new Verdict(Status.TIMEOUT, current != null ? "time-out after " + seconds()
-                            : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos), Double.NaN));
+                    if (name != null)
+                        results.put(name, new Verdict(Status.TIMEOUT, started ? "time-out after " + seconds()
+                                : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos),
+                                Double.NaN));
                     return;
                 }
                 if (line.isEmpty()) {

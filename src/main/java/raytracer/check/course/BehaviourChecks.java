@@ -44,9 +44,13 @@ import raytracer.shade.SingleColor;
 final class BehaviourChecks {
 
     private static final float INF = Float.POSITIVE_INFINITY;
-    private static final Shader GRAY = new SingleColor(Color.GRAY);
 
     private BehaviourChecks() {
+    }
+
+    /** A plain shader, made by each check (not when the catalog is read: it may be the implementation's). */
+    private static Shader gray() {
+        return new SingleColor(Color.GRAY);
     }
 
     static List<Check> all() {
@@ -68,7 +72,7 @@ final class BehaviourChecks {
     }
 
     private static Hit hit(final Primitive p, final Ray ray, final float tmin, final float tmax) {
-        return p.hit(ray, new StandardObj(p, GRAY), tmin, tmax);
+        return p.hit(ray, new StandardObj(p, gray()), tmin, tmax);
     }
 
     /** Hits and misses at the edges of [tmin, tmax] for a ray whose hit lies at distance t. */
@@ -88,7 +92,7 @@ final class BehaviourChecks {
         final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
         final Ray down = new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg());
         intervalEdges(tally, "plane from above", plane, down, 5);
-        final Obj obj = new StandardObj(plane, GRAY);
+        final Obj obj = new StandardObj(plane, gray());
         final Hit h = plane.hit(down, obj, 0, INF);
         tally.that(h.hits() && h.get() == obj, "the hit does not report the object it was given");
         tally.that(h.hits() && h.getPoint().equals(new Point(0.3f, 0, 0.2f)), "hit point " + (h.hits() ? h.getPoint() : null));
@@ -236,7 +240,7 @@ final class BehaviourChecks {
 
     private static Verdict shaderFactoryErrors() {
         final Tally tally = new Tally();
-        final Shader s = GRAY;
+        final Shader s = gray();
         final Color amb = Color.WHITE.scale(0.05f);
         final float nan = Float.NaN;
         final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
@@ -279,9 +283,20 @@ final class BehaviourChecks {
         }
     }
 
-    private static final String SMALL_OBJ = "# two triangles, a normal and statements to ignore\n" + "o thing\n"
-            + "v 0 0 0\n" + "v 1 0 0\n" + "\n" + "v 0 1 0\n" + "v 0 0 1\n" + "vn 0 0 1\n" + "g group\n" + "f 1 2 3\n"
-            + "# the second\n" + "f 1 3 4\n";
+    private static final String SMALL_OBJ = """
+            # two triangles, a normal and statements to skip
+            o thing
+            v 0 0 0
+            v 1 0 0
+
+            v 0 1 0
+            v 0 0 1
+            vn 0 0 1
+            g group
+            f 1 2 3
+            # the second
+            f 1 3 4
+            """;
 
     /** Reads the two-triangle file with scale 2 and translate (1, 2, 3) and checks what arrived. */
     private static void checkRead(final Tally tally, final String how, final Collected into) {
@@ -306,35 +321,35 @@ final class BehaviourChecks {
         Files.writeString(file, SMALL_OBJ, StandardCharsets.US_ASCII);
         final Vec3 move = new Vec3(1, 2, 3);
         final Collected fromFile = new Collected();
-        OBJReader.read(file.toString(), fromFile, GRAY, 2, move);
+        OBJReader.read(file.toString(), fromFile, gray(), 2, move);
         checkRead(tally, "from a file", fromFile);
         final Collected fromStream = new Collected();
         try (InputStream in = new ByteArrayInputStream(SMALL_OBJ.getBytes(StandardCharsets.US_ASCII))) {
-            OBJReader.read(in, fromStream, GRAY, 2, move);
+            OBJReader.read(in, fromStream, gray(), 2, move);
         }
         checkRead(tally, "from a stream", fromStream);
         final String missing = setup.work().resolve("no-such-model.obj").toString();
         tally.throwsOf(FileNotFoundException.class, "read(missing file)",
-                () -> OBJReader.read(missing, new Collected(), GRAY, 1, Vec3.ZERO));
+                () -> OBJReader.read(missing, new Collected(), gray(), 1, Vec3.ZERO));
         final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
         final String f = file.toString();
-        tally.throwsOf(iae, "read((String) null, ...)", () -> OBJReader.read((String) null, new Collected(), GRAY, 1, move));
-        tally.throwsOf(iae, "read(\"\", ...)", () -> OBJReader.read("", new Collected(), GRAY, 1, move));
+        tally.throwsOf(iae, "read((String) null, ...)", () -> OBJReader.read((String) null, new Collected(), gray(), 1, move));
+        tally.throwsOf(iae, "read(\"\", ...)", () -> OBJReader.read("", new Collected(), gray(), 1, move));
         tally.throwsOf(iae, "read((InputStream) null, ...)",
-                () -> OBJReader.read((InputStream) null, new Collected(), GRAY, 1, move));
-        tally.throwsOf(iae, "read(file, null accelerator, ...)", () -> OBJReader.read(f, null, GRAY, 1, move));
+                () -> OBJReader.read((InputStream) null, new Collected(), gray(), 1, move));
+        tally.throwsOf(iae, "read(file, null accelerator, ...)", () -> OBJReader.read(f, null, gray(), 1, move));
         tally.throwsOf(iae, "read(file, acc, null shader, ...)", () -> OBJReader.read(f, new Collected(), null, 1, move));
         tally.throwsOf(iae, "read(file, ..., scale NaN, ...)",
-                () -> OBJReader.read(f, new Collected(), GRAY, Float.NaN, move));
-        tally.throwsOf(iae, "read(file, ..., null translate)", () -> OBJReader.read(f, new Collected(), GRAY, 1, null));
+                () -> OBJReader.read(f, new Collected(), gray(), Float.NaN, move));
+        tally.throwsOf(iae, "read(file, ..., null translate)", () -> OBJReader.read(f, new Collected(), gray(), 1, null));
         tally.throwsOf(iae, "read(file, ..., infinite translate)",
-                () -> OBJReader.read(f, new Collected(), GRAY, 1, new Vec3(INF, 0, 0)));
+                () -> OBJReader.read(f, new Collected(), gray(), 1, new Vec3(INF, 0, 0)));
         return tally.verdict();
     }
 
     /** A sphere of radius 0.5 whose box minimum is the given point. */
     private static Obj sphereAtMin(final float x, final float y, final float z) {
-        return new StandardObj(GeomFactory.createSphere(new Point(x + 0.5f, y + 0.5f, z + 0.5f), 0.5f), GRAY);
+        return new StandardObj(GeomFactory.createSphere(new Point(x + 0.5f, y + 0.5f, z + 0.5f), 0.5f), gray());
     }
 
     private static Verdict bvhParts() {
@@ -368,7 +383,7 @@ final class BehaviourChecks {
         for (int i = 0; i < count; i++)
             objects.add(new StandardObj(GeomFactory.createSphere(new Point((float) random.nextDouble(-20, 20),
                     (float) random.nextDouble(-20, 20), (float) random.nextDouble(-20, 20)),
-                    (float) random.nextDouble(0.1, 1.5)), GRAY));
+                    (float) random.nextDouble(0.1, 1.5)), gray()));
         return objects;
     }
 

@@ -13,6 +13,11 @@ public final class Catalog {
             FIDELITY = "fidelity", SPEED = "speed";
     /** The fidelity check: the course scene rendered, for the parent to compare with a picture. */
     public static final String PICTURE = "course-scene";
+    /** The speed checks that read the large OBJ the parent writes. */
+    public static final String READ_LARGE = "read-200k", BUILD_LARGE = "build-200k";
+    /** The speed check that renders the course scene, which needs a model as the picture does. */
+    public static final String RENDER = "render-warm-" + CourseSceneChecks.SPEED_WIDTH + "x"
+            + CourseSceneChecks.SPEED_HEIGHT;
 
     private Catalog() {
     }

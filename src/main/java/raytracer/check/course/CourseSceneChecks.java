@@ -44,9 +44,9 @@ final class CourseSceneChecks {
 
     static List<Check> speed() {
         final String s = Catalog.SPEED;
-        return List.of(new Check(s, "read-200k", CourseSceneChecks::readLarge),
-                new Check(s, "build-200k", CourseSceneChecks::buildLarge),
-                new Check(s, "render-warm-" + SPEED_WIDTH + "x" + SPEED_HEIGHT, CourseSceneChecks::renderWarm));
+        return List.of(new Check(s, Catalog.READ_LARGE, CourseSceneChecks::readLarge),
+                new Check(s, Catalog.BUILD_LARGE, CourseSceneChecks::buildLarge),
+                new Check(s, Catalog.RENDER, CourseSceneChecks::renderWarm));
     }
 
     /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */

@@ -36,10 +36,17 @@ final class RobustnessChecks {
     private static final double[] DISTANCES = { 1e1, 1e2, 1e3, 1e4, 1e5 };
     private static final int RAYS = 1000;
     private static final double MAX_RELATIVE_ERROR = 1e-4;
-    /** White, diffuse only, no ambient: a point is black exactly when it is shadowed. */
-    private static final Shader DIFFUSE = ShaderFactory.createPhong(new SingleColor(Color.WHITE), Color.BLACK, 1, 0, 1);
 
     private RobustnessChecks() {
+    }
+
+    /**
+     * White, diffuse only, no ambient: a point is black exactly when it is shadowed. Made by the
+     * check that needs it, never when the catalog is read, so that a broken factory fails checks,
+     * not the check JVM.
+     */
+    private static Shader diffuse() {
+        return ShaderFactory.createPhong(new SingleColor(Color.WHITE), Color.BLACK, 1, 0, 1);
     }
 
     static List<Check> all() {
@@ -90,7 +97,7 @@ final class RobustnessChecks {
 
         Hit hit() {
             final Primitive sphere = GeomFactory.createSphere(centre, radius);
-            return sphere.hit(ray, new StandardObj(sphere, DIFFUSE), 0, INF);
+            return sphere.hit(ray, new StandardObj(sphere, diffuse()), 0, INF);
         }
     }
 
@@ -232,7 +239,7 @@ final class RobustnessChecks {
                 final Vec3 d = along.scale((float) Math.cos(angle)).sub(n.scale((float) Math.sin(angle))).normalized();
                 final Point o = supp.sub(d.scale(distance));
                 final Primitive plane = GeomFactory.createPlane(n, supp);
-                final Hit h = plane.hit(new Ray(o, d), new StandardObj(plane, DIFFUSE), 0, INF);
+                final Hit h = plane.hit(new Ray(o, d), new StandardObj(plane, diffuse()), 0, INF);
                 total++;
                 if (!h.hits()) {
                     missed++;
@@ -314,7 +321,7 @@ final class RobustnessChecks {
             final float r = c[0], offset = c[1];
             final Point centre = new Point(offset, -offset, offset / 2);
             final Point light = centre.add(new Vec3(7, 11, -5).scale(r));
-            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createSphere(centre, r), DIFFUSE));
+            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createSphere(centre, r), diffuse()));
             final SplittableRandom random = new SplittableRandom(1);
             int black = 0, checked = 0;
             for (int i = 0; i < RAYS; i++) {
@@ -342,7 +349,7 @@ final class RobustnessChecks {
             final Vec3 n = new Vec3(0.3f, 1, -0.2f).normalized(), along = n.cross(Vec3.X).normalized();
             final Point light = supp.add(along.scale((float) (1000 * Math.cos(elevation)))
                     .add(n.scale((float) (1000 * Math.sin(elevation)))));
-            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createPlane(n, supp), DIFFUSE));
+            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createPlane(n, supp), diffuse()));
             final SplittableRandom random = new SplittableRandom(3);
             int black = 0, checked = 0;
             for (int i = 0; i < RAYS; i++) {
@@ -373,7 +380,7 @@ final class RobustnessChecks {
             // A sphere twice as wide halfway to the light covers the whole lit cap.
             final Obj occluder = new StandardObj(GeomFactory.createSphere(centre.add(new Vec3(0, 5 * r, 0)), 2 * r),
                     new SingleColor(Color.RED));
-            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createSphere(centre, r), DIFFUSE),
+            final Scene scene = Scenes.withLight(light, new StandardObj(GeomFactory.createSphere(centre, r), diffuse()),
                     occluder);
             final SplittableRandom random = new SplittableRandom(2);
             int leaks = 0, checked = 0;
