@@ -98,4 +98,16 @@ class CheckerTest {
                 r.get("phong").figure());
         assertStatus(Status.PASS, r.get("sphere-hits"));
     }
+
+    @Test
+    void run_outOfMemoryInAHitTest_isThatChecksResult(@TempDir final Path dir) throws Exception {
+        final Path impl = Fixtures.compile(dir, Fixtures.HOARDING_SPHERE);
+
+        final Map<String, Result> r = run(impl, 10, "sphere-hits", "plane-hits");
+
+        assertStatus(Status.ERROR, r.get("sphere-hits"));
+        assertTrue(r.get("sphere-hits").figure().startsWith("exception: java.lang.OutOfMemoryError"),
+                r.get("sphere-hits").figure());
+        assertStatus(Status.PASS, r.get("plane-hits"));
+    }
 }

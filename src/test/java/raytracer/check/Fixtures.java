@@ -188,6 +188,30 @@ public final class Fixtures {
             }
             """;
 
+    /** A sphere whose hit test keeps everything it allocates. */
+    public static final String HOARDING_SPHERE = """
+            package raytracer.geom;
+
+            import java.util.ArrayList;
+            import java.util.List;
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.math.Point;
+            import raytracer.math.Ray;
+
+            class Sphere extends BBoxedPrimitive {
+                Sphere(final Point c, final float r) {
+                }
+
+                @Override
+                public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    final List<long[]> kept = new ArrayList<>();
+                    while (true)
+                        kept.add(new long[1 << 20]);
+                }
+            }
+            """;
+
     /** A Phong shader that recurses until the stack overflows. */
     public static final String RECURSING_PHONG = """
             package raytracer.shade;
