@@ -112,12 +112,12 @@ final class RobustnessChecks {
     }
 
     /**
-     * A ray from k radii away aimed at aim radii beside the centre: radii 0.01 … 100, the centre at
+     * A ray from k radii away aimed at aim radii beside the centre: radii 0.01 … 1e5, the centre at
      * the origin or up to 1e5 from it. The distances are computed in double from the float inputs.
      */
     private static Shot shot(final SplittableRandom random, final double k, final double aim) {
         while (true) {
-            final float r = (float) Math.pow(10, random.nextDouble(-2, 2));
+            final float r = (float) Math.pow(10, random.nextDouble(-2, 5));
             final double offset = random.nextBoolean() ? 0 : Math.pow(10, random.nextDouble(0, 5));
             final Point c = Point.ORIGIN.add(unit(random).scale((float) offset));
             final Vec3 d = unit(random), perpendicular = d.cross(unit(random)).normalized();
@@ -315,7 +315,7 @@ final class RobustnessChecks {
 
     private static Verdict sphereSelfShadow() {
         final float[][] cases = { { 0.01f, 0 }, { 0.01f, 1e2f }, { 0.01f, 1e4f }, { 0.01f, 1e5f }, { 1, 0 }, { 1, 1e4f },
-                { 1, 1e5f }, { 100, 0 }, { 100, 1e4f }, { 100, 1e5f } };
+                { 1, 1e5f }, { 100, 0 }, { 100, 1e4f }, { 100, 1e5f }, { 1e4f, 0 }, { 1e4f, 1e5f } };
         final Worst worst = new Worst();
         for (final float[] c : cases) {
             final float r = c[0], offset = c[1];
@@ -371,7 +371,7 @@ final class RobustnessChecks {
 
     private static Verdict shadowLeaks() {
         final float[][] cases = { { 0.01f, 0 }, { 0.01f, 1e4f }, { 1, 0 }, { 1, 1e4f }, { 1, 1e5f }, { 100, 0 },
-                { 100, 1e4f } };
+                { 100, 1e4f }, { 1e4f, 0 }, { 1e4f, 1e5f } };
         final Worst worst = new Worst();
         for (final float[] c : cases) {
             final float r = c[0], offset = c[1];
