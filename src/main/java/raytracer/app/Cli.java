@@ -40,11 +40,34 @@ public final class Cli {
     }
 
     public static int run(final String[] args, final PrintStream out, final PrintStream err) {
+        return run(args, out, err, null);
+    }
+
+    /**
+     * Runs the command line as its process's own work (Main): a render may then also set the JIT's
+     * policy for the process ({@link ShortRunJit}).
+     */
+    public static int runAsProcess(final String[] args) {
+        return run(args, System.out, System.err, rendersOnly(args) ? ShortRunJit.start() : null);
+    }
+
+    /** Whether the arguments name no subcommand but render, nor ask for help or the version. */
+    private static boolean rendersOnly(final String[] args) {
+        for (final String a : args)
+            if (NOT_A_RENDER.contains(a))
+                return false;
+        return true;
+    }
+
+    private static final Set<String> NOT_A_RENDER = Set.of("bench", "check", "info", "help", "-h", "--help", "-V",
+            "--version");
+
+    private static int run(final String[] args, final PrintStream out, final PrintStream err, final ShortRunJit jit) {
         final CommandLine cli = new CommandLine(new Cli(), new CommandLine.IFactory() {
             @Override
             public <K> K create(final Class<K> type) throws Exception {
                 if (type == RenderCommand.class)
-                    return type.cast(new RenderCommand(out, err));
+                    return type.cast(new RenderCommand(out, err, jit));
                 if (type == InfoCommand.class)
                     return type.cast(new InfoCommand(out));
                 if (type == CheckCommand.class)

@@ -80,10 +80,13 @@ public final class RenderCommand implements Callable<Integer> {
     boolean window;
 
     private final PrintStream out, err;
+    /** The process's JIT policy, when this render is its process's work (null in other programs and tests). */
+    private final ShortRunJit jit;
 
-    RenderCommand(final PrintStream out, final PrintStream err) {
+    RenderCommand(final PrintStream out, final PrintStream err, final ShortRunJit jit) {
         this.out = out;
         this.err = err;
+        this.jit = jit;
     }
 
     /** What is rendered, ready, with how it was made. */
@@ -96,6 +99,8 @@ public final class RenderCommand implements Callable<Integer> {
     public Integer call() throws UsageException {
         final boolean courseEngine = check();
         final Job job = load(courseEngine);
+        if (jit != null)
+            jit.settle((long) job.width * job.height * job.superSample * job.superSample);
         final int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         final long t0 = System.nanoTime();
         final Scene compiled = courseEngine ? null : CompiledScene.of(job.scene);
@@ -218,7 +223,7 @@ public final class RenderCommand implements Callable<Integer> {
             return;
         if (!Files.exists(file))
             throw new UsageException("cannot read the " + what + " '" + file + "': no such file"
-                    + (file.toString().matches("[a-z]+") ? " (nor a subcommand: render, info, bench, help)" : ""));
+                    + (file.toString().matches("[a-z]+") ? " (nor a subcommand: render, info, bench, check, help)" : ""));
         if (Files.isDirectory(file))
             throw new UsageException("the " + what + " '" + file + "' is a directory, not a file");
         if (!Files.isReadable(file))

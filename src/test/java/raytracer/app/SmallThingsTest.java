@@ -185,7 +185,7 @@ class SmallThingsTest {
     void run_misspeltSubcommand_namesTheSubcommands() {
         assertEquals(RenderCommand.USAGE, cli.run("rendr"));
 
-        assertTrue(cli.errors().contains("nor a subcommand: render, info, bench, help"), cli.errors());
+        assertTrue(cli.errors().contains("nor a subcommand: render, info, bench, check, help"), cli.errors());
     }
 
     @Test

@@ -12,7 +12,7 @@ public class Main {
     }
 
     public static void main(final String[] args) {
-        final int code = raytracer.app.Cli.run(args, System.out, System.err);
+        final int code = raytracer.app.Cli.runAsProcess(args);
         // Exiting only on failure lets an open --window keep the program alive.
         if (code != RenderCommand.OK)
             System.exit(code);

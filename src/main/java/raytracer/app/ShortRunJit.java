@@ -1,0 +1,101 @@
+package raytracer.app;
+
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import javax.management.JMException;
+import javax.management.ObjectName;
+
+/**
+ * The JIT policy of a render run as its own process. HotSpot's optimising compiler (C2) spends about
+ * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that time
+ * from the render threads; its first tier (C1) compiles at once, to code that renders about 1.4 times
+ * slower once warm. Measured whole (README, "Whole command-line renders"), C1 alone is the faster up
+ * to renders of several seconds. So for a render of at most {@link #SHORT_SAMPLES} samples the command
+ * line asks the JVM, through its DiagnosticCommand MBean (what {@code jcmd Compiler.directives_add}
+ * does), to compile nothing with C2; a longer render keeps the JIT's defaults. Java's float arithmetic
+ * is the same in every tier, so the pixels are too.
+ *
+ * <p>Asking costs about 0.1 s (the platform MBean server starts), so it starts with the process and
+ * runs in the background while the command line is read and the scene loads. Where the MBean or a temporary file is not to be had, the JIT keeps its defaults,
+ * which changes nothing but the time.
+ */
+final class ShortRunJit {
+
+    /**
+     * Renders of at most this many samples are short: 640 × 480 at 10 × 10 is 30.7 million, some 3 s
+     * here, where C1 alone still wins; at 20 × 20 C2 does.
+     */
+    static final long SHORT_SAMPLES = 32_000_000L;
+    /** Every method: C2 excluded, so HotSpot compiles it with C1 alone (its tier 1). */
+    private static final String DIRECTIVE = "[ { match: \"*.*\", c2: { Exclude: true } } ]";
+
+    private final Thread installer;
+    private volatile boolean installed;
+
+    private ShortRunJit() {
+        installer = new Thread(this::install, "jit-policy");
+        installer.setDaemon(true);
+        installer.start();
+    }
+
+    /** Starts asking for C1 alone, in the background; {@link #settle} decides before the render. */
+    static ShortRunJit start() {
+        return new ShortRunJit();
+    }
+
+    static boolean isShort(final long samples) {
+        return samples <= SHORT_SAMPLES;
+    }
+
+    /**
+     * Called once the render's real size is known, before it starts. A short render starts at once
+     * (the directive lands while its code is still at the first tiers); for a long one after all (a
+     * scene file's own size) the directive is taken back first, and only the code compiled until
+     * then (command line and loading) keeps C1's code.
+     */
+    void settle(final long samples) {
+        if (isShort(samples))
+            return;
+        try {
+            installer.join();
+        } catch (final InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return;
+        }
+        if (installed)
+            invoke("compilerDirectivesRemove", new Object[0], new String[0]);
+    }
+
+    private void install() {
+        Path file = null;
+        try {
+            file = Files.createTempFile("raytracer-jit-", ".json");
+            Files.writeString(file, DIRECTIVE);
+            final Object said = invoke("compilerDirectivesAdd", new Object[] { new String[] { file.toString() } },
+                    new String[] { String[].class.getName() });
+            installed = said != null && said.toString().contains("added");
+        } catch (final IOException e) {
+            // No temporary file: the JIT keeps its defaults.
+        } finally {
+            if (file != null)
+                try {
+                    Files.deleteIfExists(file);
+                } catch (final IOException e) {
+                    file.toFile().deleteOnExit();
+                }
+        }
+    }
+
+    /** The DiagnosticCommand operation's answer, or null where there is no such MBean or operation. */
+    private static Object invoke(final String operation, final Object[] arguments, final String[] signature) {
+        try {
+            return ManagementFactory.getPlatformMBeanServer().invoke(
+                    new ObjectName("com.sun.management:type=DiagnosticCommand"), operation, arguments, signature);
+        } catch (final JMException | RuntimeException | LinkageError e) {
+            return null;
+        }
+    }
+}

@@ -1,0 +1,67 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.image.Png;
+
+class ShortRunJitTest {
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void isShort_upToTheLimit() {
+        assertTrue(ShortRunJit.isShort(640L * 480 * 4));
+        assertTrue(ShortRunJit.isShort(ShortRunJit.SHORT_SAMPLES));
+        assertFalse(ShortRunJit.isShort(ShortRunJit.SHORT_SAMPLES + 1));
+    }
+
+    @Test
+    void main_shortRender_compilesWithoutC2AndGivesTheSamePixels() throws Exception {
+        final Path child = dir.resolve("child.png"), here = dir.resolve("here.png");
+        final String[] render = { "--width", "96", "--height", "72", "-s", "3", "--quiet" };
+
+        // The JVM says which methods the directive kept from C2 when it prints its compilations.
+        final String printed = main(child, render, "-XX:+PrintCompilation");
+        final CliRun cli = new CliRun();
+        final String[] args = new String[render.length + 2];
+        System.arraycopy(render, 0, args, 0, render.length);
+        args[render.length] = "-o";
+        args[render.length + 1] = here.toString();
+        assertEquals(RenderCommand.OK, cli.run(args), cli.errors());
+
+        assertTrue(printed.contains("excluded by CompileCommand"), "no method was kept from C2");
+        assertArrayEquals(Png.read(here, new int[2]), Png.read(child, new int[2]));
+    }
+
+    /** Runs Main in a JVM of its own (the policy is a process's); returns what it printed. */
+    private static String main(final Path png, final String[] render, final String jvmOption)
+            throws IOException, InterruptedException {
+        final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        final String[] command = new String[render.length + 7];
+        command[0] = java;
+        command[1] = jvmOption;
+        command[2] = "-cp";
+        command[3] = System.getProperty("java.class.path");
+        command[4] = "raytracer.core.def.Main";
+        System.arraycopy(render, 0, command, 5, render.length);
+        command[render.length + 5] = "-o";
+        command[render.length + 6] = png.toString();
+        final Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
+        final String printed = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS), "the render did not finish");
+        assertEquals(0, p.exitValue(), printed);
+        return printed;
+    }
+}
