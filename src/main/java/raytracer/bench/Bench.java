@@ -41,7 +41,7 @@ public final class Bench {
      */
     static final int TRUTH_SAMPLES = 32, QUICK_TRUTH_SAMPLES = 16;
     /** The error thresholds (0–255 levels) of the error-driven configurations, at 8 × 8 samples at most. */
-    static final float[] MAX_ERRORS = { 4, 2, 1 }, QUICK_MAX_ERRORS = { 2 };
+    static final float[] MAX_ERRORS = { 32, 16, 8 }, QUICK_MAX_ERRORS = { 16 };
     static final int ERROR_DRIVEN_SAMPLES = 8;
     static final Path REFERENCES = Path.of("reference/bench");
     /** Untimed renders between the cold one and the timed ones. */

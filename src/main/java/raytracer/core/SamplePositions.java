@@ -20,7 +20,8 @@ import raytracer.sampling.OwenSobol;
 public final class SamplePositions {
 
     private final SamplePattern pattern;
-    private final long seed;
+    /** The seed's key ({@link Hash#pixel}). */
+    private final long seedKey;
     private final int s;
     private final double invX, invY;
     private final SampleGrid grid;
@@ -28,7 +29,7 @@ public final class SamplePositions {
     private final int[] courseOrder;
     private final float[] xs, ys, column, row;
     private final int[] cells;
-    /** The plain Sobol points 0 … s²−1, both dimensions, interleaved; null for the other patterns. */
+    /** The plain Sobol points 0 … s²−1 as {@link OwenSobol#reversedPoints}; null for the other patterns. */
     private final int[] sobol;
     private final int startX;
     private int px, py;
@@ -36,7 +37,7 @@ public final class SamplePositions {
     public SamplePositions(final SamplePattern pattern, final long seed, final int xRes, final int yRes,
             final int superSample, final int sx, final int sy, final boolean progressive) {
         this.pattern = pattern;
-        this.seed = seed;
+        this.seedKey = Hash.mix(seed);
         this.invX = 1.0 / xRes;
         this.invY = 1.0 / yRes;
         this.s = superSample;
@@ -47,7 +48,7 @@ public final class SamplePositions {
         this.column = new float[s];
         this.row = new float[s];
         this.cells = new int[s * s];
-        this.sobol = pattern == SamplePattern.SOBOL ? OwenSobol.points(s * s) : null;
+        this.sobol = pattern == SamplePattern.SOBOL ? OwenSobol.reversedPoints(s * s) : null;
         this.startX = sx;
         this.px = sx;
         this.py = sy;
@@ -103,7 +104,7 @@ public final class SamplePositions {
     }
 
     private void placeJitter() {
-        final long key = Hash.pixel(seed, px, py);
+        final long key = Hash.pixel(seedKey, px, py);
         for (int k = 0; k < cells.length; k++)
             cells[k] = k;
         int n = 0;
@@ -121,10 +122,11 @@ public final class SamplePositions {
     }
 
     private void placeSobol() {
-        final long key = Hash.pixel(seed, px, py);
+        final long key = Hash.pixel(seedKey, px, py);
         final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
         for (int k = 0; k < xs.length; k++)
-            place(k, OwenSobol.scrambled(sobol[2 * k], seed0), OwenSobol.scrambled(sobol[2 * k + 1], seed1));
+            place(k, OwenSobol.scrambledReversed(sobol[2 * k], seed0),
+                    OwenSobol.scrambledReversed(sobol[2 * k + 1], seed1));
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */

@@ -15,9 +15,12 @@ public final class Hash {
         return z ^ (z >>> 31);
     }
 
-    /** The key of pixel (x, y) of a render with this seed: distinct pixels and seeds get unrelated keys. */
-    public static long pixel(final long seed, final int x, final int y) {
-        return mix(mix(seed) + GOLDEN * (((long) y << 32) | (x & 0xFFFFFFFFL)));
+    /**
+     * The key of pixel (x, y) of a render whose seed has the key seedKey = {@link #mix}(seed):
+     * distinct pixels and seeds get unrelated keys.
+     */
+    public static long pixel(final long seedKey, final int x, final int y) {
+        return mix(seedKey + GOLDEN * (((long) y << 32) | (x & 0xFFFFFFFFL)));
     }
 
     /** The n-th value of the stream with this key. */

@@ -24,15 +24,19 @@ public final class OwenSobol {
 
     /** Coordinate dim (0 or 1) of point index, scrambled with seed, in [0, 1). */
     public static float point(final int index, final int dim, final long seed) {
-        return scrambled(sobol(index, dim), seed(seed));
+        return scrambledReversed(Integer.reverse(sobol(index, dim)), seed(seed));
     }
 
-    /** The first n points of the plain sequence, as binary fractions, dimensions 0 and 1 interleaved. */
-    public static int[] points(final int n) {
+    /**
+     * The first n points of the plain sequence, dimensions 0 and 1 interleaved, each a binary
+     * fraction with its bits reversed: the form {@link #scrambledReversed} takes, which spares a
+     * reversal per coordinate.
+     */
+    public static int[] reversedPoints(final int n) {
         final int[] p = new int[2 * n];
         for (int k = 0; k < n; k++) {
-            p[2 * k] = sobol(k, 0);
-            p[2 * k + 1] = sobol(k, 1);
+            p[2 * k] = Integer.reverse(sobol(k, 0));
+            p[2 * k + 1] = Integer.reverse(sobol(k, 1));
         }
         return p;
     }
@@ -42,9 +46,9 @@ public final class OwenSobol {
         return (int) key ^ (int) (key >>> 32);
     }
 
-    /** The binary fraction bits, Owen-scrambled with seed, as a float in [0, 1). */
-    public static float scrambled(final int bits, final int seed) {
-        return (scramble(bits, seed) >>> 8) * 0x1p-24f;
+    /** The binary fraction whose bits reversed are given, Owen-scrambled with seed, as a float in [0, 1). */
+    public static float scrambledReversed(final int reversedBits, final int seed) {
+        return (Integer.reverse(laineKarras(reversedBits, seed)) >>> 8) * 0x1p-24f;
     }
 
     /** Coordinate dim of point index of the plain sequence, as a 32-bit binary fraction. */
@@ -65,13 +69,17 @@ public final class OwenSobol {
      * above it. The Laine–Karras permutation does this for the bits below each bit, hence the
      * reversals around it.
      */
-    static int scramble(int x, final int seed) {
-        x = Integer.reverse(x);
+    static int scramble(final int x, final int seed) {
+        return Integer.reverse(laineKarras(Integer.reverse(x), seed));
+    }
+
+    /** Flips each bit of x or not by a hash of the bits below it and the seed. */
+    private static int laineKarras(int x, final int seed) {
         x += seed;
         x ^= x * 0x6C50B47C;
         x ^= x * 0xB82F1E52;
         x ^= x * 0xC7AFE638;
         x ^= x * 0x8D22F6E6;
-        return Integer.reverse(x);
+        return x;
     }
 }

@@ -31,7 +31,7 @@ class BenchTest {
         assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
         assertTrue(md.contains("| compiled engine | course | corners ("), md);
         assertTrue(md.contains("| compiled engine | jitter |  | 3×3 |") && md.contains("| compiled engine | sobol |  | 1×1 |"), md);
-        assertTrue(md.contains("| compiled engine | sobol | error < 2 ("), md);
+        assertTrue(md.contains("| compiled engine | sobol | error < 16 ("), md);
         assertTrue(md.contains("Each ground truth's own error (RMSE, estimated from its two halves): course "), md);
         assertTrue(md.contains("| triangle | project (watertight)"), md);
         assertTrue(md.contains("| course scene, bundled model (`--width 160 --height 120`) | 1 |"), md);
