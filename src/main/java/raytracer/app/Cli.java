@@ -48,19 +48,8 @@ public final class Cli {
      * policy for the process ({@link ShortRunJit}).
      */
     public static int runAsProcess(final String[] args) {
-        return run(args, System.out, System.err, rendersOnly(args) ? ShortRunJit.start() : null);
+        return run(args, System.out, System.err, ShortRunJit.startFor(args));
     }
-
-    /** Whether the arguments name no subcommand but render, nor ask for help or the version. */
-    private static boolean rendersOnly(final String[] args) {
-        for (final String a : args)
-            if (NOT_A_RENDER.contains(a))
-                return false;
-        return true;
-    }
-
-    private static final Set<String> NOT_A_RENDER = Set.of("bench", "check", "info", "help", "-h", "--help", "-V",
-            "--version");
 
     private static int run(final String[] args, final PrintStream out, final PrintStream err, final ShortRunJit jit) {
         final CommandLine cli = new CommandLine(new Cli(), new CommandLine.IFactory() {

@@ -1,9 +1,11 @@
 package raytracer.app;
 
+import java.io.File;
 import java.io.IOException;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Set;
 
 import javax.management.JMException;
 import javax.management.ObjectName;
@@ -13,9 +15,10 @@ import javax.management.ObjectName;
  * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that time
  * from the render threads; its first tier (C1) compiles at once, to code that renders about 1.4 times
  * slower once warm. Measured whole (README, "Whole command-line renders"), C1 alone is the faster up
- * to renders of several seconds. So for a render of at most {@link #SHORT_SAMPLES} samples the command
- * line asks the JVM, through its DiagnosticCommand MBean (what {@code jcmd Compiler.directives_add}
- * does), to compile nothing with C2; a longer render keeps the JIT's defaults. Java's float arithmetic
+ * to renders of several seconds. So for a render of at most {@link #SHORT_SAMPLES} samples, of a model
+ * of at most {@link #SHORT_MODEL_BYTES}, the command line asks the JVM, through its DiagnosticCommand
+ * MBean (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render
+ * keeps the JIT's defaults. Java's float arithmetic
  * is the same in every tier, so the pixels are too.
  *
  * <p>Asking costs about 0.1 s (the platform MBean server starts), so it starts with the process and
@@ -29,6 +32,12 @@ final class ShortRunJit {
      * here, where C1 alone still wins; at 20 × 20 C2 does.
      */
     static final long SHORT_SAMPLES = 32_000_000L;
+    /**
+     * Models of at most this many bytes are read and built with C1 alone: a 500,000-triangle OBJ (20
+     * MB) is, here, at 1 spp 0.82–0.93 s in all against 0.94–1.11 s; at a million triangles (41 MB)
+     * C2's faster parsing and tree building make up for its compiling.
+     */
+    static final long SHORT_MODEL_BYTES = 32L << 20;
     /** Every method: C2 excluded, so HotSpot compiles it with C1 alone (its tier 1). */
     private static final String DIRECTIVE = "[ { match: \"*.*\", c2: { Exclude: true } } ]";
 
@@ -41,10 +50,25 @@ final class ShortRunJit {
         installer.start();
     }
 
-    /** Starts asking for C1 alone, in the background; {@link #settle} decides before the render. */
-    static ShortRunJit start() {
+    /**
+     * Starts asking for C1 alone, in the background, for a command line that renders (names no other
+     * subcommand, nor asks for help or the version) a model of at most {@link #SHORT_MODEL_BYTES}; else
+     * null. {@link #settle} decides again before the render.
+     */
+    static ShortRunJit startFor(final String[] args) {
+        for (int i = 0; i < args.length; i++) {
+            if (NOT_A_RENDER.contains(args[i]))
+                return null;
+            final String model = args[i].startsWith("--model=") ? args[i].substring("--model=".length())
+                    : args[i].equals("--model") && i + 1 < args.length ? args[i + 1] : null;
+            if (model != null && new File(model).length() > SHORT_MODEL_BYTES)
+                return null;
+        }
         return new ShortRunJit();
     }
+
+    private static final Set<String> NOT_A_RENDER = Set.of("bench", "check", "info", "help", "-h", "--help", "-V",
+            "--version");
 
     static boolean isShort(final long samples) {
         return samples <= SHORT_SAMPLES;

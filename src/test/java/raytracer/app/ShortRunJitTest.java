@@ -3,9 +3,11 @@ package raytracer.app;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
+import java.io.RandomAccessFile;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
@@ -25,6 +27,20 @@ class ShortRunJitTest {
         assertTrue(ShortRunJit.isShort(640L * 480 * 4));
         assertTrue(ShortRunJit.isShort(ShortRunJit.SHORT_SAMPLES));
         assertFalse(ShortRunJit.isShort(ShortRunJit.SHORT_SAMPLES + 1));
+    }
+
+    @Test
+    void startFor_otherSubcommandsHelpAndBigModels_startNothing() throws IOException {
+        final Path big = dir.resolve("big.obj");
+        try (RandomAccessFile f = new RandomAccessFile(big.toFile(), "rw")) {
+            f.setLength(ShortRunJit.SHORT_MODEL_BYTES + 1);
+        }
+
+        assertNull(ShortRunJit.startFor(new String[] { "bench", "--quick" }));
+        assertNull(ShortRunJit.startFor(new String[] { "--quiet", "check" }));
+        assertNull(ShortRunJit.startFor(new String[] { "render", "--help" }));
+        assertNull(ShortRunJit.startFor(new String[] { "--model", big.toString() }));
+        assertNull(ShortRunJit.startFor(new String[] { "--model=" + big }));
     }
 
     @Test
