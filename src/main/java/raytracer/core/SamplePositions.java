@@ -12,10 +12,11 @@ import raytracer.sampling.OwenSobol;
  *
  * <p>The course's grid keeps the course's order (row by row) and float arithmetic. Jitter and Sobol
  * positions depend only on the seed, the pixel and k, so a render is the same for any thread count
- * and work unit size; their samples come in an order whose every prefix is an unbiased estimate of
- * the pixel (jitter: the cells in a random order per pixel; Sobol: the sequence's own order).
- * With {@code progressive}, the course's grid too is visited in an order that spreads its prefixes
- * (a fixed one, the same for every pixel).
+ * and work unit size. They come cell by cell, row by row, as the grid's do (neighbouring rays in
+ * turn trace faster), except with {@code progressive}, for adaptive sampling: then every prefix of
+ * the samples is spread over the pixel and, for jitter and Sobol, an unbiased estimate of it
+ * (jitter: a spread order of the cells, rotated at random per pixel; Sobol: the sequence's own
+ * order; the course's grid: the spread order as it is).
  */
 public final class SamplePositions {
 
@@ -25,10 +26,14 @@ public final class SamplePositions {
     private final int s;
     private final double invX, invY;
     private final SampleGrid grid;
-    /** The course grid's cell order when progressive, else null (row by row). */
-    private final int[] courseOrder;
+    /**
+     * When progressive (course grid, jitter), the cells in an order that spreads every prefix, as
+     * column and row; else null (row by row).
+     */
+    private final int[] spreadColumn, spreadRow;
+    /** log₂ s for Sobol points placed row by row (s a power of two, not progressive), else 0. */
+    private final int cellBits;
     private final float[] xs, ys, column, row;
-    private final int[] cells;
     /** The plain Sobol points 0 … s²−1 as {@link OwenSobol#reversedPoints}; null for the other patterns. */
     private final int[] sobol;
     private final int startX;
@@ -42,12 +47,19 @@ public final class SamplePositions {
         this.invY = 1.0 / yRes;
         this.s = superSample;
         this.grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
-        this.courseOrder = pattern == SamplePattern.COURSE && progressive ? spreadOrder(superSample) : null;
+        final int[] order = progressive && pattern != SamplePattern.SOBOL ? spreadOrder(superSample) : null;
+        this.spreadColumn = order == null ? null : new int[order.length];
+        this.spreadRow = order == null ? null : new int[order.length];
+        for (int k = 0; order != null && k < order.length; k++) {
+            spreadColumn[k] = order[k] % superSample;
+            spreadRow[k] = order[k] / superSample;
+        }
+        this.cellBits = pattern == SamplePattern.SOBOL && !progressive && superSample > 1
+                && Integer.bitCount(superSample) == 1 ? Integer.numberOfTrailingZeros(superSample) : 0;
         this.xs = new float[s * s];
         this.ys = new float[s * s];
         this.column = new float[s];
         this.row = new float[s];
-        this.cells = new int[s * s];
         this.sobol = pattern == SamplePattern.SOBOL ? OwenSobol.reversedPoints(s * s) : null;
         this.startX = sx;
         this.px = sx;
@@ -96,37 +108,53 @@ public final class SamplePositions {
             column[i] = grid.x(i);
             row[i] = grid.y(i);
         }
+        if (spreadColumn == null) {
+            for (int j = 0, k = 0; j < s; j++)
+                for (int i = 0; i < s; i++, k++) {
+                    xs[k] = column[i];
+                    ys[k] = row[j];
+                }
+            return;
+        }
         for (int k = 0; k < xs.length; k++) {
-            final int cell = courseOrder == null ? k : courseOrder[k];
-            xs[k] = column[cell % s];
-            ys[k] = row[cell / s];
+            xs[k] = column[spreadColumn[k]];
+            ys[k] = row[spreadRow[k]];
         }
     }
 
     private void placeJitter() {
         final long key = Hash.pixel(seedKey, px, py);
-        for (int k = 0; k < cells.length; k++)
-            cells[k] = k;
-        int n = 0;
-        for (int k = cells.length - 1; k > 0; k--) {
-            final int other = Hash.below(Hash.at(key, n++), k + 1);
-            final int c = cells[k];
-            cells[k] = cells[other];
-            cells[other] = c;
+        if (spreadColumn == null) {
+            // Cell by cell, row by row: neighbouring rays in turn, as on the grid.
+            for (int j = 0, k = 0; j < s; j++)
+                for (int i = 0; i < s; i++, k++)
+                    jitter(k, i, j, Hash.at(key, k));
+            return;
         }
-        for (int k = 0; k < cells.length; k++) {
-            final int cell = cells[k];
-            final long h = Hash.at(key, n++);
-            place(k, (cell % s + Hash.unit(h)) / s, (cell / s + Hash.unit(Hash.mix(h))) / s);
+        // The spread order, rotated by a random amount per pixel: each sample's cell is then
+        // uniformly distributed, so that every prefix is an unbiased estimate, and still spread.
+        final int n = spreadColumn.length, shift = Hash.below(key, n);
+        for (int k = 0; k < n; k++) {
+            final int at = k + shift < n ? k + shift : k + shift - n;
+            jitter(k, spreadColumn[at], spreadRow[at], Hash.at(key, k));
         }
+    }
+
+    /** Sample k uniformly in cell (i, j), from the two halves of the hash h. */
+    private void jitter(final int k, final int i, final int j, final long h) {
+        place(k, (i + Hash.unit(h)) / s, (j + Hash.secondUnit(h)) / s);
     }
 
     private void placeSobol() {
         final long key = Hash.pixel(seedKey, px, py);
         final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
-        for (int k = 0; k < xs.length; k++)
-            place(k, OwenSobol.scrambledReversed(sobol[2 * k], seed0),
-                    OwenSobol.scrambledReversed(sobol[2 * k + 1], seed1));
+        for (int k = 0; k < xs.length; k++) {
+            final int x = OwenSobol.scrambleReversed(sobol[2 * k], seed0),
+                    y = OwenSobol.scrambleReversed(sobol[2 * k + 1], seed1);
+            // With s a power of two, the s² points hold one cell each: taken row by row, as the grid's.
+            final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : k;
+            place(slot, OwenSobol.unit(x), OwenSobol.unit(y));
+        }
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */

@@ -37,4 +37,9 @@ public final class Hash {
     public static float unit(final long h) {
         return (h >>> 40) * 0x1p-24f;
     }
+
+    /** Another float in [0, 1) from the same h: its bits 16 to 39, which {@link #unit} does not use. */
+    public static float secondUnit(final long h) {
+        return (h >>> 16 & 0xFFFFFF) * 0x1p-24f;
+    }
 }

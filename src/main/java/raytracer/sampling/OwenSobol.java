@@ -48,7 +48,17 @@ public final class OwenSobol {
 
     /** The binary fraction whose bits reversed are given, Owen-scrambled with seed, as a float in [0, 1). */
     public static float scrambledReversed(final int reversedBits, final int seed) {
-        return (Integer.reverse(laineKarras(reversedBits, seed)) >>> 8) * 0x1p-24f;
+        return unit(scrambleReversed(reversedBits, seed));
+    }
+
+    /** The binary fraction whose bits reversed are given, Owen-scrambled with seed (its bits in order). */
+    public static int scrambleReversed(final int reversedBits, final int seed) {
+        return Integer.reverse(laineKarras(reversedBits, seed));
+    }
+
+    /** The binary fraction's top 24 bits as a float in [0, 1). */
+    public static float unit(final int bits) {
+        return (bits >>> 8) * 0x1p-24f;
     }
 
     /** Coordinate dim of point index of the plain sequence, as a 32-bit binary fraction. */

@@ -181,14 +181,12 @@ class RendererTest {
     }
 
     @Test
-    void errorAdaptive_zeroThreshold_takesEverySampleAsAFixedCountDoes() throws Exception {
-        final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
-        final Renderer fixed = new Renderer(scene, 48, 32, 4).sampler(SamplePattern.SOBOL, 3);
+    void errorAdaptive_zeroThreshold_takesEverySample() throws Exception {
+        final RecordingScene scene = new RecordingScene();
 
-        final float[] all = fixed.renderLinear(0, 0, 48, 32).call();
-        final float[] adaptive = fixed.errorAdaptive(0, 2).renderLinear(0, 0, 48, 32).call();
+        new Renderer(scene, 10, 10, 4).sampler(SamplePattern.SOBOL, 3).errorAdaptive(0, 2).render(0, 0, 2, 1).call();
 
-        assertArrayEquals(all, adaptive);
+        assertEquals(2 * 16, scene.casts.size());
     }
 
     @Test

@@ -74,6 +74,32 @@ class SamplePositionsTest {
         }
     }
 
+    @ParameterizedTest
+    @EnumSource(value = SamplePattern.class, names = { "JITTER", "SOBOL" })
+    void randomised_notProgressive_comeCellByCellRowByRow(final SamplePattern pattern) {
+        final int s = 4;
+        final SamplePositions p = new SamplePositions(pattern, 2, X_RES, Y_RES, s, 5, 6, false);
+
+        for (int k = 0; k < s * s; k++)
+            assertEquals(k, cellOf(p, k, 5, 6, s), "sample " + k);
+    }
+
+    @Test
+    void jitter_progressive_visitsEveryCellOnceInASpreadOrder() {
+        final int s = 4;
+        final SamplePositions p = new SamplePositions(SamplePattern.JITTER, 2, X_RES, Y_RES, s, 5, 6, true);
+
+        final boolean[] hit = new boolean[s * s], quadrant = new boolean[4];
+        for (int k = 0; k < s * s; k++) {
+            final int c = cellOf(p, k, 5, 6, s);
+            assertFalse(hit[c], "cell " + c + " twice");
+            hit[c] = true;
+            if (k < 4)
+                quadrant[(c % s) / 2 + 2 * ((c / s) / 2)] = true;
+        }
+        assertArrayEquals(new boolean[] { true, true, true, true }, quadrant);
+    }
+
     @Test
     void sobol_sixteenSamples_stratifyThePixelAsANet() {
         final SamplePositions p = new SamplePositions(SamplePattern.SOBOL, 5, X_RES, Y_RES, 4, 7, 2, false);
