@@ -1,5 +1,5 @@
 # scenes/horizon.yaml with the same 4 x 4 samples per pixel placed as Owen-scrambled Sobol points:
-# the moire turns into fine noise, and the error against the benchmark's ground truth is lower.
+# the moire turns mostly into fine noise (faint arcs remain), and the error is lower.
 #   java -jar target/raytracer.jar render scenes/horizon-sobol.yaml -o docs/gallery/horizon-sobol.png
 image: { width: 640, height: 480, supersample: 4, sampler: sobol, seed: 1 }
 camera: { position: [0, 2, 0], lookAt: [0, 0.5, 20], up: [0, 1, 0], distance: 3, width: 4, height: 3 }

@@ -20,8 +20,9 @@ final class BenchCommand implements Callable<Integer> {
     boolean quick;
     @Option(names = "--out", paramLabel = "DIR", description = "where the results go (default: bench-results/<time>)")
     Path out;
-    @Option(names = "--scene", paramLabel = "NAME", description = "course, bigmesh, far or horizon; repeat for "
-            + "several (default: all)")
+    @Option(names = "--scene", paramLabel = "NAME", description = "course, bigmesh, far or horizon: the scenes of the"
+            + " render tables; repeat for several (default: all). The kernel, OBJ-reading and whole command-line"
+            + " measurements always run")
     List<String> scenes = new ArrayList<>();
     @Option(names = "--regenerate-references", description = "only render the stored ground truths (reference/bench)"
             + " again: the --scene ones, or all")

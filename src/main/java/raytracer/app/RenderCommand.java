@@ -48,21 +48,26 @@ public final class RenderCommand implements Callable<Integer> {
     Integer width;
     @Option(names = "--height", paramLabel = "N", description = "image height (default: 480, or the scene's)")
     Integer height;
-    @Option(names = { "-s", "--supersample" }, paramLabel = "N", description = "N x N samples per pixel (default: 2)")
+    @Option(names = { "-s", "--supersample" }, paramLabel = "N",
+            description = "N x N samples per pixel, the most an adaptive pixel takes (default: 2, or the scene's)")
     Integer superSample;
     @Option(names = "--sampler", paramLabel = "NAME", description = "where a pixel's samples go: course (the course's"
-            + " grid, default), jitter (one random sample per cell) or sobol (scrambled Sobol points)")
+            + " grid), jitter (one random sample per cell) or sobol (scrambled Sobol points); default: course, or the"
+            + " scene's")
     String sampler;
-    @Option(names = "--seed", paramLabel = "N", description = "the jitter and sobol samplers' seed (default: 1)")
+    @Option(names = "--seed", paramLabel = "N", description = "0 to " + RenderLimits.MAX_SEED
+            + ": where the jitter and sobol samplers put their samples (default: 1, or the scene's)")
     Long seed;
-    @Option(names = "--adaptive", description = "take a pixel's other samples only where its 4 corner samples differ"
-            + " (course sampler)")
+    @Option(names = "--adaptive", description = "course sampler only: take a pixel's 4 corner samples first and the"
+            + " others only where those differ by more than 2 of 255 levels; not with --max-error")
     boolean adaptive;
-    @Option(names = "--max-error", paramLabel = "LEVELS", description = "take samples in batches until the pixel's"
-            + " estimated standard error is below LEVELS (0-255 scale), up to N x N")
+    @Option(names = "--max-error", paramLabel = "LEVELS", description = "0 to 255: take a pixel's samples in batches"
+            + " of 4 until the estimated standard error of its mean is below LEVELS (of 255), at most N x N (-s);"
+            + " 0 takes them all")
     Float maxError;
-    @Option(names = "--min-samples", paramLabel = "N", description = "with --max-error: samples every pixel takes"
-            + " first (default: " + Renderer.ERROR_MIN_SAMPLES + ")")
+    @Option(names = "--min-samples", paramLabel = "N", description = "with --max-error: 2 to "
+            + RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE + " samples every pixel takes first"
+            + " (default: " + Renderer.ERROR_MIN_SAMPLES + ")")
     Integer minSamples;
     @Option(names = "--smooth", negatable = true,
             description = "shade meshes smooth (--smooth; without vn normals they are computed) or flat (--no-smooth);"
@@ -137,24 +142,34 @@ public final class RenderCommand implements Callable<Integer> {
                 courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED).sampler(job.sampler, job.seed);
         if (adaptive && job.sampler != SamplePattern.COURSE)
             throw new UsageException("option '--adaptive' (the corner rule) needs the course sampler, not "
-                    + job.sampler.id() + "; use --max-error LEVELS with it");
+                    + job.sampler.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
+                    + "; use --max-error LEVELS with it");
+        if (seed != null && job.sampler == SamplePattern.COURSE)
+            err.println("raytracer: warning: --seed moves only the jitter and sobol samplers' samples; the course"
+                    + " sampler has none to move");
         if (adaptive)
             r = r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
         if (maxError != null)
-            r = r.errorAdaptive(maxError, minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES);
+            r = r.errorAdaptive(maxError, minSamples());
         return r;
     }
 
-    /** How the samples were taken, for the report. */
-    private String sampling(final Job job) {
+    private int minSamples() {
+        return minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES;
+    }
+
+    /** How the samples were taken, for the report: the sampler, and what an adaptive rule took. */
+    private String sampling(final Job job, final Renderer renderer) {
         final StringBuilder b = new StringBuilder();
         if (job.sampler != SamplePattern.COURSE)
-            b.append(", ").append(job.sampler.id()).append(" sampler (seed ").append(job.seed).append(')');
+            b.append(", ").append(job.sampler.id()).append(" sampler, seed ").append(job.seed);
+        final double perPixel = (double) renderer.primaryRays() / ((long) job.width * job.height);
+        final int most = job.superSample * job.superSample;
         if (adaptive)
-            b.append(" (adaptive)");
+            b.append(String.format(Locale.ROOT, ", corner rule: %.1f samples per pixel", perPixel));
         if (maxError != null)
-            b.append(String.format(Locale.ROOT, " (adaptive to %s level%s, at least %d samples)", maxError,
-                    maxError == 1 ? "" : "s", minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES));
+            b.append(String.format(Locale.ROOT, ", error-driven below %s level%s: %.1f samples per pixel (%d to %d)",
+                    maxError, maxError == 1 ? "" : "s", perPixel, Math.min(minSamples(), most), most));
         return b.toString();
     }
 
@@ -165,7 +180,7 @@ public final class RenderCommand implements Callable<Integer> {
         final PrintStream report = output.toStdout() ? err : out;
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s engine%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
-                sampling(job), threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
+                sampling(job, renderer), threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
                     MeshStats.count(job.skippedFaces, "face", "faces"), sceneFile == null ? "" : "s",
@@ -188,16 +203,16 @@ public final class RenderCommand implements Callable<Integer> {
             } catch (final IllegalArgumentException e) {
                 throw new UsageException("option '--sampler' takes course, jitter or sobol, got '" + sampler + "'");
             }
-        if (seed != null && seed < 0)
-            throw new UsageException("option '--seed' must not be negative, got " + seed);
+        if (seed != null && (seed < 0 || seed > RenderLimits.MAX_SEED))
+            throw new UsageException("option '--seed' must be between 0 and " + RenderLimits.MAX_SEED + ", got " + seed);
         if (maxError != null && !(maxError >= 0 && maxError <= 255))
             throw new UsageException("option '--max-error' must be between 0 and 255 levels, got " + maxError);
         if (minSamples != null && maxError == null)
             throw new UsageException("option '--min-samples' only counts with --max-error");
-        range("--min-samples", minSamples, RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE);
-        if (minSamples != null && minSamples < 2)
-            throw new UsageException("option '--min-samples' must be at least 2 (an error needs two samples), got "
-                    + minSamples);
+        final int mostSamples = RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE;
+        if (minSamples != null && (minSamples < 2 || minSamples > mostSamples))
+            throw new UsageException("option '--min-samples' must be between 2 and " + mostSamples
+                    + " (an error needs two samples), got " + minSamples);
         if (adaptive && maxError != null)
             throw new UsageException("options '--adaptive' and '--max-error' exclude each other");
         if (!engine.equals("compiled") && !engine.equals("course"))

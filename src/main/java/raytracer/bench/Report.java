@@ -36,7 +36,8 @@ final class Report {
                 + "sobol: Owen-scrambled Sobol points). Stop: corners = the corner rule (`--adaptive`); error < L = "
                 + "samples in batches until the pixel's estimated standard error is below L levels (`--max-error L`), "
                 + "at least " + Config.MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
-                + "the spp column.\n\n");
+                + "the spp column. Errors take each 8-bit level v of a render at v + 0.5, the middle of the values it "
+                + "stands for, so a channel's largest possible error is 255.5.\n\n");
         b.append("Each ground truth's own error (RMSE, estimated from its two halves): ");
         final List<String> own = new ArrayList<>();
         for (final Map.Entry<BenchScene, Double> e : truthErrors.entrySet())
@@ -149,14 +150,15 @@ final class Report {
     }
 
     static String csv(final List<Bench.Result> results) {
-        final StringBuilder b = new StringBuilder("scene,model,accelerator,sampler,max_error_levels,spp,threads,build_ms,cold_ms,warm_ms,"
+        final StringBuilder b = new StringBuilder("scene,model,accelerator,sampler,stop,max_error_levels,spp,mean_spp,threads,build_ms,cold_ms,warm_ms,"
                 + "primary_rays,shadow_rays,rays_per_s,peak_heap_mb,compiled_bytes_per_triangle,rmse,psnr_db,max_abs_error,"
                 + "share_over_2_levels\n");
         for (final Bench.Result r : results)
-            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%s,%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
-                    r.scene().id, r.model(), r.config().accelerator().name() + (r.config().adaptive() ? "_ADAPTIVE" : ""),
-                    r.config().sampler().id(), r.config().errorDriven() ? Float.toString(r.config().maxError()) : "",
-                    r.config().superSample(),
+            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%s,%s,%s,%d,%.2f,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
+                    r.scene().id, r.model(), r.config().accelerator().name(), r.config().sampler().id(),
+                    r.config().adaptive() ? "corners" : r.config().errorDriven() ? "error" : "",
+                    r.config().errorDriven() ? Float.toString(r.config().maxError()) : "",
+                    r.config().superSample(), r.samplesPerPixel(),
                     r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(), r.shadowRays(),
                     r.raysPerSecond(), r.peakHeapMb(), r.compiledBytesPerTriangle(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
                     r.error().shareOver2()));

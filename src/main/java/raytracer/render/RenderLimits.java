@@ -11,6 +11,8 @@ public final class RenderLimits {
     public static final int MAX_SIDE = 1 << 15;
     /** The largest supersampling: N × N samples per pixel. */
     public static final int MAX_SUPERSAMPLE = 64;
+    /** The largest seed of the jitter and Sobol samplers: what a scene file's whole numbers reach. */
+    public static final int MAX_SEED = 1_000_000_000;
     /** Samples per image at most. */
     public static final long MAX_SAMPLES = 1L << 32;
     /** Bytes a pixel takes while it is rendered and written: 4 for the 8-bit image, 12 for linear floats. */

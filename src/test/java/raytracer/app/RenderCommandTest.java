@@ -164,8 +164,8 @@ class RenderCommandTest {
                     sampler, "--seed", "5", "--max-error", "2", "--min-samples", "4");
 
             assertEquals(RenderCommand.OK, code, cli.errors());
-            assertTrue(cli.out().contains(sampler + " sampler (seed 5) (adaptive to 2.0 levels, at least 4 samples)"),
-                    cli.out());
+            assertTrue(cli.out().contains(sampler + " sampler, seed 5, error-driven below 2.0 levels: "), cli.out());
+            assertTrue(cli.out().contains(" samples per pixel (4 to 9)"), cli.out());
             assertTrue(Files.size(png) > 0);
         }
     }
@@ -174,7 +174,8 @@ class RenderCommandTest {
     void run_badSamplingOptions_exitTwoNamingTheOptionAndWriteNothing() {
         final Path png = dir.resolve("never.png");
         final String[][] bad = { { "--sampler", "halton" }, { "--seed", "-3" }, { "--max-error", "-1" },
-                { "--max-error", "300" }, { "--min-samples", "4" }, { "--min-samples", "1", "--max-error", "1" },
+                { "--max-error", "300" }, { "--min-samples", "4" }, { "--min-samples", "1", "--max-error", "1" }, { "--min-samples", "5000", "--max-error", "1" },
+                { "--seed", "1000000001" },
                 { "--adaptive", "--max-error", "1" }, { "--adaptive", "--sampler", "sobol" } };
         for (final String[] options : bad) {
             cli.reset();
@@ -188,5 +189,13 @@ class RenderCommandTest {
             assertTrue(cli.errors().contains(options[0]), String.join(" ", options) + ": " + cli.errors());
             assertFalse(Files.exists(png));
         }
+    }
+
+    @Test
+    void run_seedWithTheCourseSampler_warnsThatItMovesNothing() {
+        final int code = cli.run("-o", dir.resolve("s.png").toString(), "--width", "16", "--height", "12", "--seed", "4");
+
+        assertEquals(RenderCommand.OK, code, cli.errors());
+        assertTrue(cli.errors().contains("warning: --seed moves only the jitter and sobol samplers' samples"), cli.errors());
     }
 }

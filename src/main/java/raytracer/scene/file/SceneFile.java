@@ -113,7 +113,7 @@ public final class SceneFile {
         if (tooBig != null)
             throw root.error("image", tooBig);
         final SamplePattern sampler = sampler(section);
-        final long seed = section.bounded("seed", (int) Renderer.DEFAULT_SEED, 0, 1_000_000_000);
+        final long seed = section.bounded("seed", (int) Renderer.DEFAULT_SEED, 0, RenderLimits.MAX_SEED);
         final Color background = section.has("background") ? section.color("background") : Color.BLACK;
         section.done();
         final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
