@@ -22,14 +22,9 @@ public final class OwenSobol {
     private OwenSobol() {
     }
 
-    /** Coordinate dim (0 or 1) of point index, scrambled with seed, in [0, 1). */
-    public static float point(final int index, final int dim, final long seed) {
-        return scrambledReversed(Integer.reverse(sobol(index, dim)), seed(seed));
-    }
-
     /**
      * The first n points of the plain sequence, dimensions 0 and 1 interleaved, each a binary
-     * fraction with its bits reversed: the form {@link #scrambledReversed} takes, which spares a
+     * fraction with its bits reversed: the form {@link #scrambleReversed} takes, which spares a
      * reversal per coordinate.
      */
     public static int[] reversedPoints(final int n) {
@@ -46,12 +41,11 @@ public final class OwenSobol {
         return (int) key ^ (int) (key >>> 32);
     }
 
-    /** The binary fraction whose bits reversed are given, Owen-scrambled with seed, as a float in [0, 1). */
-    public static float scrambledReversed(final int reversedBits, final int seed) {
-        return unit(scrambleReversed(reversedBits, seed));
-    }
-
-    /** The binary fraction whose bits reversed are given, Owen-scrambled with seed (its bits in order). */
+    /**
+     * The binary fraction whose bits reversed are given, Owen-scrambled with seed (its bits in
+     * order): each bit is flipped or not by a hash of the bits above it. The Laine–Karras
+     * permutation does this for the bits below each bit, hence the reversed input.
+     */
     public static int scrambleReversed(final int reversedBits, final int seed) {
         return Integer.reverse(laineKarras(reversedBits, seed));
     }
@@ -72,15 +66,6 @@ public final class OwenSobol {
             if ((index & 1) != 0)
                 x ^= DIMENSION_1[k];
         return x;
-    }
-
-    /**
-     * An Owen scramble of the binary fraction x: each bit is flipped or not by a hash of the bits
-     * above it. The Laine–Karras permutation does this for the bits below each bit, hence the
-     * reversals around it.
-     */
-    static int scramble(final int x, final int seed) {
-        return Integer.reverse(laineKarras(Integer.reverse(x), seed));
     }
 
     /** Flips each bit of x or not by a hash of the bits below it and the seed. */

@@ -24,34 +24,39 @@ class OwenSobolTest {
     }
 
     @Test
-    void point_anySeed_firstPowerOfTwoPointsFormANet() {
+    void scrambleReversed_anySeed_firstPowerOfTwoPointsFormANet() {
         for (long seed = 1; seed <= 50; seed++)
             for (int m = 0; m <= 8; m++)
                 assertTrue(isNet(m, Hash.mix(seed), Hash.mix(~seed)), "seed " + seed + ", 2^" + m + " points");
     }
 
     @Test
-    void point_differentSeeds_giveDifferentPoints() {
-        assertNotEquals(OwenSobol.point(3, 0, 1), OwenSobol.point(3, 0, 2));
+    void scrambleReversed_differentSeeds_giveDifferentPoints() {
+        assertNotEquals(point(3, 0, 1), point(3, 0, 2));
     }
 
     @Test
-    void point_valuesStayBelowOne() {
+    void unit_valuesStayBelowOne() {
         for (int k = 0; k < 4096; k++) {
-            final float x = OwenSobol.point(k, 1, 0xFFFF_FFFF_FFFF_FFFFL);
+            final float x = point(k, 1, 0xFFFF_FFFF_FFFF_FFFFL);
             assertTrue(x >= 0 && x < 1, "point " + k + ": " + x);
         }
     }
 
     @Test
-    void scramble_isABijectionOnTheTopBits() {
+    void scrambleReversed_isABijectionOnTheTopBits() {
         // An Owen scramble maps each of the 2^8 leading-bit prefixes to a distinct one.
         final boolean[] seen = new boolean[256];
         for (int prefix = 0; prefix < 256; prefix++) {
-            final int out = OwenSobol.scramble(prefix << 24, 12345) >>> 24;
+            final int out = OwenSobol.scrambleReversed(Integer.reverse(prefix << 24), 12345) >>> 24;
             assertTrue(!seen[out], "prefix " + prefix + " collides");
             seen[out] = true;
         }
+    }
+
+    /** Coordinate dim of scrambled point index, made as SamplePositions makes a pixel's. */
+    private static float point(final int index, final int dim, final long seed) {
+        return OwenSobol.unit(OwenSobol.scrambleReversed(Integer.reverse(OwenSobol.sobol(index, dim)), OwenSobol.seed(seed)));
     }
 
     private static double fraction(final int bits) {
@@ -83,8 +88,8 @@ class OwenSobolTest {
             final int cols = 1 << a, rows = 1 << (m - a);
             final boolean[] hit = new boolean[n];
             for (int k = 0; k < n; k++) {
-                final int cell = (int) (OwenSobol.point(k, 0, seed0) * cols) * rows
-                        + (int) (OwenSobol.point(k, 1, seed1) * rows);
+                final int cell = (int) (point(k, 0, seed0) * cols) * rows
+                        + (int) (point(k, 1, seed1) * rows);
                 if (hit[cell])
                     return false;
                 hit[cell] = true;
