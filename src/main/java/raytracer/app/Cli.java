@@ -3,6 +3,8 @@ package raytracer.app;
 import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
@@ -20,8 +22,8 @@ import picocli.CommandLine.Model.OptionSpec;
 @Command(name = "raytracer", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
         description = { "The Prog2 course ray tracer.",
                 "Without a subcommand it renders: raytracer [SCENE] [options], the options of 'render --help'." },
-        subcommands = { RenderCommand.class, BenchCommand.class,
-                InfoCommand.class, CheckCommand.class, CommandLine.HelpCommand.class })
+        subcommands = { RenderCommand.class, InfoCommand.class, BenchCommand.class, CheckCommand.class,
+                CommandLine.HelpCommand.class })
 public final class Cli {
 
     /** Words that are the top-level command's own when they come first. */
@@ -49,6 +51,21 @@ public final class Cli {
      */
     public static int runAsProcess(final String[] args) {
         return run(args, System.out, System.err, ShortRunJit.startFor(args));
+    }
+
+    /** The subcommands' names, render first, read from this class's annotation without building the command line. */
+    static List<String> subcommandNames() {
+        return Arrays.stream(Cli.class.getAnnotation(Command.class).subcommands())
+                .map(c -> c.getAnnotation(Command.class).name()).toList();
+    }
+
+    /** Whether the arguments name no subcommand but render, nor ask for help or the version. */
+    static boolean rendersOnly(final String[] args) {
+        final List<String> subcommands = subcommandNames();
+        for (final String a : args)
+            if (OWN_OPTIONS.contains(a) || !a.equals("render") && subcommands.contains(a))
+                return false;
+        return true;
     }
 
     private static int run(final String[] args, final PrintStream out, final PrintStream err, final ShortRunJit jit) {

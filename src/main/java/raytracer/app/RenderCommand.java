@@ -238,7 +238,7 @@ public final class RenderCommand implements Callable<Integer> {
             return;
         if (!Files.exists(file))
             throw new UsageException("cannot read the " + what + " '" + file + "': no such file"
-                    + (file.toString().matches("[a-z]+") ? " (nor a subcommand: render, info, bench, check, help)" : ""));
+                    + (file.toString().matches("[a-z]+") ? " (nor a subcommand: " + String.join(", ", Cli.subcommandNames()) + ")" : ""));
         if (Files.isDirectory(file))
             throw new UsageException("the " + what + " '" + file + "' is a directory, not a file");
         if (!Files.isReadable(file))

@@ -5,7 +5,6 @@ import java.io.IOException;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Set;
 
 import javax.management.JMException;
 import javax.management.ObjectName;
@@ -56,9 +55,9 @@ final class ShortRunJit {
      * null. {@link #settle} decides again before the render.
      */
     static ShortRunJit startFor(final String[] args) {
+        if (!Cli.rendersOnly(args))
+            return null;
         for (int i = 0; i < args.length; i++) {
-            if (NOT_A_RENDER.contains(args[i]))
-                return null;
             final String model = args[i].startsWith("--model=") ? args[i].substring("--model=".length())
                     : args[i].equals("--model") && i + 1 < args.length ? args[i + 1] : null;
             if (model != null && new File(model).length() > SHORT_MODEL_BYTES)
@@ -66,9 +65,6 @@ final class ShortRunJit {
         }
         return new ShortRunJit();
     }
-
-    private static final Set<String> NOT_A_RENDER = Set.of("bench", "check", "info", "help", "-h", "--help", "-V",
-            "--version");
 
     static boolean isShort(final long samples) {
         return samples <= SHORT_SAMPLES;

@@ -17,9 +17,6 @@ import raytracer.scene.CourseScene;
 record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive, SamplePattern sampler,
         float maxError) {
 
-    /** The fewest samples an error-driven pixel takes in the benchmark. */
-    static final int MIN_SAMPLES = Renderer.ERROR_MIN_SAMPLES;
-
     Config(final Accelerator accelerator, final int superSample, final int threads) {
         this(accelerator, superSample, threads, false, SamplePattern.COURSE, -1);
     }
@@ -89,6 +86,6 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
                 .sampler(sampler, Renderer.DEFAULT_SEED);
         if (adaptive)
             return r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
-        return errorDriven() ? r.errorAdaptive(maxError, MIN_SAMPLES) : r;
+        return errorDriven() ? r.errorAdaptive(maxError, Renderer.ERROR_MIN_SAMPLES) : r;
     }
 }

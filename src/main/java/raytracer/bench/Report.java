@@ -2,10 +2,12 @@ package raytracer.bench;
 
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
+import raytracer.core.Renderer;
 import raytracer.core.SamplePattern;
 
 /** The benchmark's tables. */
@@ -35,7 +37,7 @@ final class Report {
         b.append("Sampler: where a pixel's samples go (course: the course's grid; jitter: one random sample per cell; "
                 + "sobol: Owen-scrambled Sobol points). Stop: corners = the corner rule (`--adaptive`); error < L = "
                 + "samples in batches until the pixel's estimated standard error is below L levels (`--max-error L`), "
-                + "at least " + Config.MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
+                + "at least " + Renderer.ERROR_MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
                 + "the spp column. Errors take each 8-bit level v of a render at v + 0.5, the middle of the values it "
                 + "stands for, so a channel's largest possible error is 255.5.\n\n");
         b.append("Each ground truth's own error (RMSE, estimated from its two halves): ");
@@ -111,7 +113,7 @@ final class Report {
         b.append("\n## The course grid's Pareto front against jitter and Sobol in no more time\n\n");
         b.append("| scene | course grid config | its ms | its RMSE | best jitter/sobol config within that time | its ms |"
                 + " its RMSE |\n| --- | --- | ---: | ---: | --- | ---: | ---: |\n");
-        final Map<BenchScene, List<Bench.Result>> byScene = new java.util.LinkedHashMap<>();
+        final Map<BenchScene, List<Bench.Result>> byScene = new LinkedHashMap<>();
         for (final Bench.Result r : engine)
             byScene.computeIfAbsent(r.scene(), s -> new ArrayList<>()).add(r);
         for (final List<Bench.Result> rs : byScene.values()) {
