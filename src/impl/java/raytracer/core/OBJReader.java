@@ -11,6 +11,7 @@ import raytracer.mesh.CourseTriangles;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.ObjSyntaxException;
 import raytracer.mesh.TriangleMesh;
+import raytracer.provenance.Own;
 
 /**
  * Reads the triangles of an OBJ file into an accelerator, each as a {@link raytracer.core.def.StandardObj} with the
@@ -18,7 +19,7 @@ import raytracer.mesh.TriangleMesh;
  * is broken, an {@link ObjSyntaxException} names the file (or "stream") and line, and nothing is
  * added to the accelerator.
  */
-public class OBJReader {
+public class OBJReader implements Own {
 
     public OBJReader() {
     }

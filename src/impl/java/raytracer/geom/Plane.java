@@ -5,6 +5,7 @@ import raytracer.core.Obj;
 import raytracer.kernel.PlaneKernel;
 import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Constants;
+import raytracer.math.FloatError;
 import raytracer.math.ONB;
 import raytracer.math.Point;
 import raytracer.math.Ray;
@@ -13,7 +14,9 @@ import raytracer.math.Vec3;
 
 /**
  * An infinite plane in Hesse normal form: unit normal n and distance d = n·supp from the origin.
- * Hits report n itself, whichever side the ray comes from.
+ * Hits report n itself, whichever side the ray comes from, at distances of at least
+ * {@code Constants.EPS}, and their {@code getPoint()} is the course's, lifted along n
+ * ({@link FloatError#coursePoint}).
  */
 class Plane extends BBoxedPrimitive implements FlatPrimitive {
 
@@ -36,7 +39,7 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
         final Point o = ray.base();
         final Vec3 dir = ray.dir();
         final float t = PlaneKernel.intersect(o.x(), o.y(), o.z(), dir.x(), dir.y(), dir.z(), supp.x(),
-                supp.y(), supp.z(), n.x(), n.y(), n.z(), tmin, tmax);
+                supp.y(), supp.z(), n.x(), n.y(), n.z(), FloatError.hitTmin(tmin), tmax);
         return Float.isNaN(t) ? Hit.No.get() : new PlaneHit(ray, obj, t);
     }
 
@@ -101,8 +104,14 @@ class Plane extends BBoxedPrimitive implements FlatPrimitive {
             return surface;
         }
 
+        /** As the course's skeleton has it: the ray's point lifted along the plane's normal. */
         @Override
         public Point getPoint() {
+            return FloatError.coursePoint(ray, t, n);
+        }
+
+        @Override
+        public Point getSurfacePoint() {
             return TriangleHit.point(surface(), SurfaceKernel.POINT);
         }
 

@@ -5,12 +5,17 @@ import raytracer.core.Obj;
 import raytracer.kernel.SphereKernel;
 import raytracer.kernel.SurfaceKernel;
 import raytracer.math.Constants;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
-/** A sphere; a ray sees only its nearer intersection, so a ray starting inside sees nothing. */
+/**
+ * A sphere; a ray sees only its nearer intersection, so a ray starting inside sees nothing. Hits lie
+ * at distances of at least {@code Constants.EPS}, and their {@code getPoint()} is the course's, lifted
+ * along the outward normal ({@link FloatError#coursePoint}).
+ */
 class Sphere extends BBoxedPrimitive implements FlatPrimitive {
 
     private final Point c;
@@ -27,7 +32,7 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
         final Point o = ray.base();
         final Vec3 d = ray.dir();
         final float t = SphereKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.x(), c.y(), c.z(), r,
-                tmin, tmax);
+                FloatError.hitTmin(tmin), tmax);
         return Float.isNaN(t) ? Hit.No.get() : new SphereHit(ray, obj, t);
     }
 
@@ -76,8 +81,14 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
             return surface;
         }
 
+        /** As the course's skeleton has it: the ray's point lifted along the outward normal. */
         @Override
         public Point getPoint() {
+            return FloatError.coursePoint(ray, t, getNormal());
+        }
+
+        @Override
+        public Point getSurfacePoint() {
             return TriangleHit.point(surface(), SurfaceKernel.POINT);
         }
 

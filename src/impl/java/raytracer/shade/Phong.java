@@ -38,7 +38,7 @@ class Phong implements CompilableShader {
         if (diffuse == 0 && specular == 0)
             return c;
         final Color base = inner.shade(hit, trace);
-        final Point p = hit.getPoint(), shadowFrom = hit.getShadowPoint();
+        final Point p = hit.getSurfacePoint(), shadowFrom = hit.getShadowPoint();
         final Vec3 n = hit.getNormal(), surface = hit.getGeometricNormal();
         final Vec3 error = hit.getPointError();
         final Vec3 r = trace.getRay().dir().reflect(n);

@@ -3,19 +3,18 @@ package raytracer.compile;
 import java.util.IdentityHashMap;
 import java.util.Map;
 
-import raytracer.core.Hit;
 import raytracer.core.Shader;
-import raytracer.core.Trace;
 import raytracer.engine.Materials;
 import raytracer.math.Color;
+import raytracer.provenance.Own;
 import raytracer.shade.CompilableShader;
 
 /**
  * Turns the course's shaders into engine materials: SingleColor, CheckerBoard and Phong, nested in
  * any way, each shader object compiled once. A shader the engine cannot evaluate exactly becomes a
- * foreign material, and so does everything that contains it: a class of its own, a subclass that
- * shades differently than it describes itself, and Phong when the scene has lights the engine does
- * not know.
+ * foreign material, and so does everything that contains it: a class that is not the project's own
+ * ({@link Own}: a user's, or a subclass of the project's), and Phong when the scene has lights the
+ * engine does not know.
  */
 final class MaterialCompiler implements CompilableShader.Parts<Integer> {
 
@@ -37,7 +36,7 @@ final class MaterialCompiler implements CompilableShader.Parts<Integer> {
         final Integer known = compiled.get(shader);
         if (known != null)
             return known;
-        final int m = shader instanceof CompilableShader && describesItself(shader)
+        final int m = shader instanceof CompilableShader && Own.is(shader)
                 ? ((CompilableShader) shader).describe(this)
                 : foreign();
         compiled.put(shader, m);
@@ -49,17 +48,6 @@ final class MaterialCompiler implements CompilableShader.Parts<Integer> {
         if (foreign < 0)
             foreign = materials.foreign();
         return foreign;
-    }
-
-    /** Whether the class that shades is the class that describes the shading. */
-    private static boolean describesItself(final Shader shader) {
-        try {
-            final Class<?> c = shader.getClass();
-            return c.getMethod("shade", Hit.class, Trace.class).getDeclaringClass() == c
-                    .getMethod("describe", CompilableShader.Parts.class).getDeclaringClass();
-        } catch (final NoSuchMethodException e) {
-            throw new AssertionError("a shader without shade or describe: " + shader, e);
-        }
     }
 
     @Override

@@ -1,6 +1,5 @@
 package raytracer.compile;
 
-import java.lang.reflect.Method;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -23,7 +22,6 @@ import raytracer.engine.PartOrder;
 import raytracer.engine.PinholeCamera;
 import raytracer.engine.Shapes;
 import raytracer.engine.ShapesBuilder;
-import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
@@ -31,14 +29,16 @@ import raytracer.math.Point;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
+import raytracer.provenance.Own;
 
 /**
- * Translates a course scene into the engine's description. The course's containers
- * (SimpleAccelerator, BVH) are opened and their objects visited in the order their own search tries
- * them, which numbers the engine's sources so that ties go the same way (see {@link Shapes}). A
- * {@link StandardObj} with a {@link FlatPrimitive} becomes shapes and a material; any other object
- * (other classes, and subclasses that may behave differently) stays foreign and answers through its
- * own {@code hit}. Point lights, the perspective camera and the background become numbers.
+ * Translates a course scene into the engine's description. It translates only objects of the
+ * project's own classes ({@link Own}: not a user's class of the same name, nor a subclass): their
+ * containers (SimpleAccelerator, BVH) are opened and their objects visited in the order their own
+ * search tries them, which numbers the engine's sources so that ties go the same way (see
+ * {@link Shapes}); a {@link StandardObj} with a {@link FlatPrimitive} becomes shapes and a material.
+ * Any other object stays foreign and answers through its own {@code hit} (a user's BVH is searched
+ * by its own code). Point lights, the perspective camera and the background become numbers.
  */
 final class SceneCompiler {
 
@@ -56,17 +56,17 @@ final class SceneCompiler {
     }
 
     /**
-     * The scene compiled, or null for a scene that is not a {@link StandardScene}, or whose class
-     * searches in a way of its own (declares hit or occluded). The scene must not change afterwards.
+     * The scene compiled, or null for a scene that is not one of the project's own {@link StandardScene}s.
+     * The scene must not change afterwards.
      */
     static CompiledScene compile(final Scene scene) {
-        if (!(scene instanceof StandardScene) || !keepsQueries(scene.getClass()))
+        if (!(scene instanceof StandardScene) || !Own.is(scene))
             return null;
         boolean lightsKnown = true;
         final float[] lights = new float[6 * scene.getLightSources().size()];
         int l = 0;
         for (final LightSource light : scene.getLightSources()) {
-            lightsKnown &= light.getClass() == PointLightSource.class;
+            lightsKnown &= Own.is(light) && light.getClass() == PointLightSource.class;
             final Point p = light.getLocation();
             final Color c = light.getColor();
             lights[l++] = p.x();
@@ -80,7 +80,7 @@ final class SceneCompiler {
         c.collect(((StandardScene) scene).getAccelerator());
         final Shapes built = c.shapes.build();
         final Camera camera = scene.getCamera();
-        final PinholeCamera pinhole = camera != null && camera.getClass() == PerspectiveCamera.class
+        final PinholeCamera pinhole = Own.is(camera) && camera.getClass() == PerspectiveCamera.class
                 ? new PinholeCamera(point(((PerspectiveCamera) camera).position()), ((PerspectiveCamera) camera).frame())
                 : null;
         final Color bg = scene.getBackground();
@@ -96,30 +96,31 @@ final class SceneCompiler {
         return new float[] { p.x(), p.y(), p.z() };
     }
 
-    /** Whether no class between c and StandardScene (c included) declares its own hit or occluded. */
-    private static boolean keepsQueries(final Class<?> c) {
-        for (Class<?> k = c; k != StandardScene.class; k = k.getSuperclass())
-            for (final Method m : k.getDeclaredMethods())
-                if (m.getName().equals("hit") || m.getName().equals("occluded"))
-                    return false;
-        return true;
-    }
-
     /** Visits everything reachable from root depth first, each container's objects in list order. */
     private void collect(final Primitive root) {
         final Deque<Primitive> pending = new ArrayDeque<>();
         pending.push(root);
         while (!pending.isEmpty()) {
             final Primitive p = pending.pop();
-            if (p.getClass() == SimpleAccelerator.class)
+            if (!Own.is(p))
+                foreign(p);
+            else if (p.getClass() == SimpleAccelerator.class)
                 pushReversed(((SimpleAccelerator) p).getObjects(), pending);
             else if (p.getClass() == BVH.class)
                 pushReversed(((BVH) p).getObjects(), pending);
-            else if (p.getClass() == StandardObj.class && ((StandardObj) p).getPrimitive() instanceof FlatPrimitive)
+            else if (p.getClass() == StandardObj.class && flatOwn(((StandardObj) p).getPrimitive()))
                 flat((StandardObj) p);
             else
                 foreign(p);
         }
+    }
+
+    /** Whether the primitive is one of the project's flat primitives, also inside any two-sided wrappers. */
+    private static boolean flatOwn(final Primitive p) {
+        Primitive shaped = p;
+        while (shaped instanceof TwoSided && Own.is(shaped))
+            shaped = ((TwoSided) shaped).inner();
+        return shaped instanceof FlatPrimitive && Own.is(shaped);
     }
 
     private static void pushReversed(final List<Obj> objects, final Deque<Primitive> pending) {
@@ -142,9 +143,7 @@ final class SceneCompiler {
 
     private void foreign(final Primitive p) {
         addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign(), false, null);
-        final BBox box = p.bbox();
-        shapes.foreign(new ForeignObj(p), new float[] { box.getMin().x(), box.getMin().y(), box.getMin().z(),
-                box.getMax().x(), box.getMax().y(), box.getMax().z() });
+        shapes.foreign(new ForeignObj(p));
     }
 
     /** A smooth-shaded mesh's corner normals, for the engine; null for anything shaded flat. */

@@ -89,13 +89,23 @@ public interface Hit {
     Obj get();
 
     /**
-     * A bound, per coordinate, on how far {@link #getPoint()} may lie from the exact surface point;
-     * rays leaving the surface start just beyond it ({@link FloatError#offsetOrigin}). The project's
-     * primitives derive it from how they compute the point; for other hits it is assumed to be a few
-     * hundred roundings of the point's coordinates.
+     * The hit's point on the surface itself. The project's hits report {@link #getPoint()} as the
+     * course's do, lifted 10<sup>−4</sup> off the surface along the normal for shadow rays written for
+     * the course ({@link FloatError#coursePoint}); this is the point before that lift, reconstructed
+     * on the surface. For other hits it is {@link #getPoint()}.
+     */
+    default Point getSurfacePoint() {
+        return getPoint();
+    }
+
+    /**
+     * A bound, per coordinate, on how far {@link #getSurfacePoint()} may lie from the exact surface
+     * point; rays leaving the surface start just beyond it ({@link FloatError#offsetOrigin}). The
+     * project's primitives derive it from how they compute the point; for other hits it is assumed
+     * to be a few hundred roundings of the point's coordinates.
      */
     default Vec3 getPointError() {
-        return FloatError.assumedError(getPoint());
+        return FloatError.assumedError(getSurfacePoint());
     }
 
     /**
@@ -108,10 +118,10 @@ public interface Hit {
     }
 
     /**
-     * Where rays toward the lights start: the hit point, or for a smooth-shaded triangle the point
-     * lifted toward the curved surface its normals describe (see {@code SurfaceKernel.shadowPoint}).
+     * Where rays toward the lights start: the surface point, or for a smooth-shaded triangle that
+     * point lifted toward the curved surface its normals describe (see {@code SurfaceKernel.shadowPoint}).
      */
     default Point getShadowPoint() {
-        return getPoint();
+        return getSurfacePoint();
     }
 }

@@ -4,6 +4,7 @@ import raytracer.math.ONB;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.provenance.Own;
 
 /**
  * A pinhole camera at pos looking along gaze, with an image plane of the given width and height at
@@ -16,7 +17,7 @@ import raytracer.math.Vec3;
  * wherever it is placed. A camera looking at the origin, as the course's does, computes exactly the
  * course's rays.
  */
-public class PerspectiveCamera implements Camera {
+public class PerspectiveCamera implements Camera, Own {
 
     private final Point pos;
     /** The camera position and the image plane's top-left corner, relative to the look-at point. */

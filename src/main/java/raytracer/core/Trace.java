@@ -40,11 +40,12 @@ public abstract class Trace {
 
     /**
      * A trace of the next generation leaving the surface of {@code hit} in the unit direction dir;
-     * its origin is moved off the surface just past the hit point's error (see
+     * its origin is the surface point moved off the surface just past its error (see
      * {@link FloatError#offsetOrigin}), so that it cannot hit that surface again where it starts.
      */
     public Trace spawn(final Hit hit, final Vec3 dir) {
-        return spawn(FloatError.offsetOrigin(hit.getPoint(), hit.getPointError(), hit.getGeometricNormal(), dir), dir);
+        return spawn(FloatError.offsetOrigin(hit.getSurfacePoint(), hit.getPointError(), hit.getGeometricNormal(), dir),
+                dir);
     }
 
     public int getGen() {

@@ -11,7 +11,7 @@ public final class PartOrder {
     private final Supplier<int[]> ranks;
     private volatile int[] computed;
 
-    /** @param ranks gives each part's rank (a permutation of the part numbers); the higher wins */
+    /** @param ranks gives each part's rank (a permutation of the part numbers); the lower wins */
     public PartOrder(final Supplier<int[]> ranks) {
         this.ranks = ranks;
     }

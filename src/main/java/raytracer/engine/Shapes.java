@@ -5,18 +5,24 @@ import raytracer.kernel.BoxKernel;
 import raytracer.kernel.PlaneKernel;
 import raytracer.kernel.SphereKernel;
 import raytracer.kernel.TriangleKernel;
+import raytracer.math.FloatError;
 
 /**
- * A scene's shapes in flat arrays: triangles and spheres (and bounded foreign shapes) in the leaf
- * order of one {@link FlatBvh}, planes and unbounded foreign shapes aside, tested first so that
- * their distance bounds the tree search. Immutable once built; searched through a per-thread
+ * A scene's shapes in flat arrays: triangles and spheres in the leaf order of one {@link FlatBvh},
+ * planes and foreign shapes aside, tested first so that their distance bounds the tree search. Immutable once built; searched through a per-thread
  * {@link Query}, which makes a search allocate nothing.
  *
  * <p><b>The tie rule.</b> The nearest hit wins; of hits at exactly the same distance, the one of
- * the later source wins, and within a source the later part (in the source's {@link PartOrder},
+ * the earlier source wins, and within a source the earlier part (in the source's {@link PartOrder},
  * if it has one). That is the rule of the course's searches, which try objects in list order and
- * let a hit at the current best distance replace it, when sources are numbered in that order
- * ({@link ShapesBuilder}).
+ * keep a hit only when it is nearer than the best so far, when sources are numbered in that order
+ * ({@link ShapesBuilder}). It depends only on (distance, source, part), not on the order in which
+ * a search meets the candidates, so any search that meets all of them gives the same answer.
+ *
+ * <p><b>Distances.</b> The engine's own shapes hit only at distances of at least
+ * {@link FloatError#MIN_HIT_DISTANCE}, as the project's shape classes do. A foreign shape is asked
+ * for [tmin, tmax] and its hit is taken as the course's searches take it, whatever its distance,
+ * when below the best so far (or equal to it and earlier in the tie rule).
  */
 public final class Shapes {
 
@@ -33,9 +39,9 @@ public final class Shapes {
     /** Spheres in leaf order (centre, radius). */
     private final float[] spheres;
     private final int[] sphereSource, spherePart;
-    /** Foreign shapes in the order they were added; the tree's leaves and the unbounded list name them. */
+    /** Foreign shapes in the order they were added. */
     private final ForeignShape[] foreign;
-    private final int[] foreignSource, foreignPart, unboundedForeign;
+    private final int[] foreignSource, foreignPart;
     /** Planes (support point, normal). */
     private final float[] planes;
     private final int[] planeSource, planePart;
@@ -49,7 +55,7 @@ public final class Shapes {
     /** Per source, the order its parts win ties in; null: their numbering. */
     private final PartOrder[] partOrders;
 
-    Shapes(final ShapesBuilder b, final FlatBvh bvh, final int[] boundedForeign) {
+    Shapes(final ShapesBuilder b, final FlatBvh bvh) {
         final int nt = b.triangleCount(), ns = b.sphereCount(), n = bvh == null ? 0 : bvh.order.length;
         triangles = new float[9 * nt];
         triangleSource = new int[nt];
@@ -67,27 +73,16 @@ public final class Shapes {
                 triangleSource[t] = b.triangleSource()[k];
                 trianglePart[t] = b.trianglePart()[k];
                 items[i] = item(TRIANGLE, t++);
-            } else if (k < nt + ns) {
+            } else {
                 System.arraycopy(b.spheres(), 4 * (k - nt), spheres, 4 * s, 4);
                 sphereSource[s] = b.sphereSource()[k - nt];
                 spherePart[s] = b.spherePart()[k - nt];
                 items[i] = item(SPHERE, s++);
-            } else {
-                items[i] = item(FOREIGN, boundedForeign[k - nt - ns]);
             }
         }
         foreign = b.foreign();
         foreignSource = b.foreignSource();
         foreignPart = b.foreignPart();
-        final boolean[] bounded = b.foreignBounded();
-        int unbounded = 0;
-        for (final boolean x : bounded)
-            if (!x)
-                unbounded++;
-        unboundedForeign = new int[unbounded];
-        for (int f = 0, u = 0; f < bounded.length; f++)
-            if (!bounded[f])
-                unboundedForeign[u++] = f;
         planes = b.planes();
         planeSource = b.planeSource();
         planePart = b.planePart();
@@ -137,9 +132,9 @@ public final class Shapes {
         return depth;
     }
 
-    /** Whether some shape is unbounded (a plane, or a foreign shape without a finite box). */
+    /** Whether some shape is outside the tree (a plane, or a foreign shape). */
     public boolean unbounded() {
-        return planes.length > 0 || unboundedForeign.length > 0;
+        return planes.length > 0 || foreign.length > 0;
     }
 
     /** The box around the bounded shapes (min x, y, z, max x, y, z); empty (min > max) without any. */
@@ -156,8 +151,7 @@ public final class Shapes {
     public long bytes() {
         return 4L * (triangles.length + triangleSource.length + trianglePart.length + spheres.length
                 + sphereSource.length + spherePart.length + planes.length + planeSource.length + planePart.length
-                + items.length + nodes.length + foreignSource.length + foreignPart.length + unboundedForeign.length
-                + foreign.length);
+                + items.length + nodes.length + foreignSource.length + foreignPart.length + foreign.length);
     }
 
     // What the found shape is; arguments are a query's kind and index.
@@ -193,10 +187,10 @@ public final class Shapes {
             return true;
         final int s = source(kind, index), best = source(q.kind, q.index);
         if (s != best)
-            return s > best;
+            return s < best;
         final PartOrder order = partOrders[s];
-        return order == null ? part(kind, index) > part(q.kind, q.index)
-                : order.rank(part(kind, index)) > order.rank(part(q.kind, q.index));
+        return order == null ? part(kind, index) < part(q.kind, q.index)
+                : order.rank(part(kind, index)) < order.rank(part(q.kind, q.index));
     }
 
     /** Records a candidate as the best so far. */
@@ -225,9 +219,10 @@ public final class Shapes {
         q.kind = NONE;
         q.foreignHit = null;
         final TriangleKernel.PreparedRay r = q.ray;
+        final float own = FloatError.hitTmin(tmin);
         for (int p = 0, i = 0; p < planes.length; p += 6, i++) {
             final float t = PlaneKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), planes[p], planes[p + 1],
-                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], tmin, tmax);
+                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], own, tmax);
             if (t < tmax || t == tmax && outranks(q, PLANE, i)) {
                 take(q, PLANE, i, t);
                 tmax = t;
@@ -235,21 +230,24 @@ public final class Shapes {
                     return;
             }
         }
-        for (final int f : unboundedForeign)
-            if (foreign(q, f, tmin, tmax)) {
+        for (int f = 0; f < foreign.length; f++)
+            if (foreign(q, f, tmin, tmax, any)) {
                 tmax = q.t;
                 if (any)
                     return;
             }
         if (nodeCount > 0)
-            searchTree(q, tmin, tmax, any);
+            searchTree(q, own, tmax, any);
     }
 
-    /** Asks a foreign shape; a hit that is the nearest so far becomes the best candidate. */
-    private boolean foreign(final Query q, final int f, final float tmin, final float tmax) {
+    /**
+     * Asks a foreign shape; a hit below the best distance so far (or at it and outranking the best,
+     * or for an any-hit search at tmax) becomes the best candidate.
+     */
+    private boolean foreign(final Query q, final int f, final float tmin, final float tmax, final boolean any) {
         q.candidate = null;
         final float t = foreign[f].hit(q, tmin, tmax);
-        if (!(t >= tmin && t <= tmax) || t == tmax && !outranks(q, FOREIGN, f))
+        if (!(t < tmax || t == tmax && (any || outranks(q, FOREIGN, f))))
             return false;
         take(q, FOREIGN, f, t);
         q.foreignHit = q.candidate;
@@ -299,38 +297,28 @@ public final class Shapes {
                 for (int i = -1 - c, end = i + Float.floatToRawIntBits(nodes[NODE * node + 7]); i < end; i++) {
                     final int item = items[i];
                     final int index = item & INDEX_MASK;
-                    switch (item >>> KIND_SHIFT) {
-                        case TRIANGLE:
-                            if (TriangleKernel.intersect(r, triangles, 9 * index, tmin, tmax, out)) {
-                                final float t = out[TriangleKernel.T];
-                                if (t < tmax || outranks(q, TRIANGLE, index)) {
-                                    take(q, TRIANGLE, index, t);
-                                    q.u = out[TriangleKernel.U];
-                                    q.v = out[TriangleKernel.V];
-                                    tmax = t;
-                                    if (any)
-                                        return;
-                                }
-                            }
-                            break;
-                        case SPHERE: {
-                            final int k = 4 * index;
-                            final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(),
-                                    spheres[k], spheres[k + 1], spheres[k + 2], spheres[k + 3], tmin, tmax);
-                            if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
-                                take(q, SPHERE, index, t);
+                    if (item >>> KIND_SHIFT == TRIANGLE) {
+                        if (TriangleKernel.intersect(r, triangles, 9 * index, tmin, tmax, out)) {
+                            final float t = out[TriangleKernel.T];
+                            if (t < tmax || outranks(q, TRIANGLE, index)) {
+                                take(q, TRIANGLE, index, t);
+                                q.u = out[TriangleKernel.U];
+                                q.v = out[TriangleKernel.V];
                                 tmax = t;
                                 if (any)
                                     return;
                             }
-                            break;
                         }
-                        default:
-                            if (foreign(q, index, tmin, tmax)) {
-                                tmax = q.t;
-                                if (any)
-                                    return;
-                            }
+                    } else {
+                        final int k = 4 * index;
+                        final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), spheres[k],
+                                spheres[k + 1], spheres[k + 2], spheres[k + 3], tmin, tmax);
+                        if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
+                            take(q, SPHERE, index, t);
+                            tmax = t;
+                            if (any)
+                                return;
+                        }
                     }
                 }
             }

@@ -8,16 +8,14 @@ import raytracer.accel.FlatBvh;
  * Collects shapes for {@link Shapes}. Shapes come in sources (one source per object of the scene
  * the shapes describe); {@link #source()} starts the next one, and its shapes are numbered from 0
  * (their part numbers). Sources must be started in the order the scene's own search visits its
- * objects: on equal distances the later source wins, as there (see {@link Shapes}).
+ * objects: on equal distances the earlier source wins, as there (see {@link Shapes}).
  */
 public final class ShapesBuilder {
 
-    private final Growing triangles = new Growing(9), spheres = new Growing(4), planes = new Growing(6),
-            foreignBoxes = new Growing(6);
+    private final Growing triangles = new Growing(9), spheres = new Growing(4), planes = new Growing(6);
     private final Tags triangleTags = new Tags(), sphereTags = new Tags(), planeTags = new Tags(),
             foreignTags = new Tags();
     private ForeignShape[] foreign = new ForeignShape[4];
-    private boolean[] foreignBounded = new boolean[4];
     private int sources = 0, part;
     private PartOrder[] partOrders = new PartOrder[16];
 
@@ -125,33 +123,21 @@ public final class ShapesBuilder {
     }
 
     /**
-     * A shape searched through its own callback, with the box (min x, y, z, max x, y, z) around it;
-     * a box that is not finite makes it an unbounded shape, tested before the tree like planes.
+     * A shape searched through its own callback. It is asked for every ray, before the tree, as the
+     * course's searches ask every object: whatever it says of its box (a user's BVH may keep a wrong
+     * one), its own hit decides.
      */
-    public void foreign(final ForeignShape shape, final float[] box) {
+    public void foreign(final ForeignShape shape) {
         final int n = foreignTags.add();
-        if (n == foreign.length) {
+        if (n == foreign.length)
             foreign = Arrays.copyOf(foreign, 2 * n);
-            foreignBounded = Arrays.copyOf(foreignBounded, 2 * n);
-        }
         foreign[n] = shape;
-        boolean finite = true;
-        for (final float c : box)
-            finite &= Float.isFinite(c);
-        foreignBounded[n] = finite;
-        final int k = foreignBoxes.add();
-        System.arraycopy(box, 0, foreignBoxes.data, k, 6);
     }
 
-    /** The shapes collected, with bounded ones in one tree. */
+    /** The shapes collected, the bounded ones (triangles and spheres) in one tree. */
     public Shapes build() {
         final int nt = triangles.count, ns = spheres.count;
-        final int foreignCount = foreignTags.count;
-        int nf = 0;
-        for (int f = 0; f < foreignCount; f++)
-            if (foreignBounded[f])
-                nf++;
-        final int n = nt + ns + nf;
+        final int n = nt + ns;
         final float[] boxes = new float[6 * n];
         final float[] t = triangles.data;
         for (int i = 0; i < nt; i++)
@@ -166,14 +152,8 @@ public final class ShapesBuilder {
                 boxes[6 * (nt + i) + a] = s[4 * i + a] - s[4 * i + 3];
                 boxes[6 * (nt + i) + 3 + a] = s[4 * i + a] + s[4 * i + 3];
             }
-        final int[] boundedForeign = new int[nf];
-        for (int f = 0, i = 0; f < foreignCount; f++)
-            if (foreignBounded[f]) {
-                System.arraycopy(foreignBoxes.data, 6 * f, boxes, 6 * (nt + ns + i), 6);
-                boundedForeign[i++] = f;
-            }
         final FlatBvh bvh = n == 0 ? null : FlatBvh.build(boxes, n);
-        return new Shapes(this, bvh, boundedForeign);
+        return new Shapes(this, bvh);
     }
 
     // What Shapes takes over, in the order the builder collected it.
@@ -232,10 +212,6 @@ public final class ShapesBuilder {
 
     int[] foreignPart() {
         return Arrays.copyOf(foreignTags.part, foreignTags.count);
-    }
-
-    boolean[] foreignBounded() {
-        return Arrays.copyOf(foreignBounded, foreignTags.count);
     }
 
     int sources() {

@@ -38,10 +38,13 @@ public class BBox {
         return new BBox(a.min.min(b.min), a.max.max(b.max));
     }
 
-    /** Whether the boxes overlap; boxes that touch, and flat boxes within another, count. */
+    /**
+     * Whether the boxes overlap with some volume, strictly, as the course's test says: boxes that only
+     * touch do not, and neither does a flat box (an axis-aligned triangle's), not even with itself.
+     */
     public final boolean intersects(final BBox b) {
         for (int i = 0; i < 3; i++)
-            if (!(min.get(i) <= b.max.get(i) && b.min.get(i) <= max.get(i)))
+            if (!(min.get(i) < b.max.get(i) && b.min.get(i) < max.get(i)))
                 return false;
         return true;
     }
@@ -69,21 +72,24 @@ public class BBox {
                 tmin, tmax) ? Hit.Yes.get() : Hit.No.get();
     }
 
+    /** The course's hash: the corners' hashes and a constant combined by exclusive or. */
     @Override
     public final int hashCode() {
-        return 31 * min.hashCode() + max.hashCode();
+        return 0xf6a2810d ^ min.hashCode() ^ max.hashCode();
     }
 
+    /** Equal corners, compared as points are (within EPS; so, as in the course, INF is not equal to itself). */
     @Override
     public final boolean equals(final Object obj) {
         if (!(obj instanceof BBox))
             return false;
         final BBox o = (BBox) obj;
-        return min.equals(o.min) && max.equals(o.max);
+        return o.min.equals(min) && o.max.equals(max);
     }
 
+    /** The corners as the course prints them: "[min]-[max]". */
     @Override
     public String toString() {
-        return "BBox[" + min + " .. " + max + "]";
+        return String.format("%s-%s", min, max);
     }
 }

@@ -3,13 +3,15 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.math.Ray;
+import raytracer.provenance.Own;
 
 /**
  * A primitive whose geometry a renderer can copy into flat arrays (see {@code raytracer.engine}):
  * it describes itself to a {@link GeometrySink}, and turns an intersection that the shared kernels
- * found into exactly the hit its own {@link #hit} would have returned.
+ * found into exactly the hit its own {@link #hit} would have returned. A renderer trusts this only of
+ * a class that declares the interface itself ({@link Own}), not of a subclass.
  */
-public interface FlatPrimitive extends Primitive {
+public interface FlatPrimitive extends Primitive, Own {
 
     /** Describes this primitive's geometry to the sink. */
     void flatten(GeometrySink sink);

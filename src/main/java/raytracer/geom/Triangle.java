@@ -2,14 +2,24 @@ package raytracer.geom;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.core.def.LazyHitTest;
 import raytracer.kernel.TriangleKernel;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
+import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
 /**
  * A triangle with vertices a, b, c. Its normal is ((c − a) × (b − a)) normalised, and the texture
  * coordinates of a hit are its barycentric weights (s, t) of b and c.
+ *
+ * <p>Its hits behave as the course's: a ray that enters the box gets a {@link LazyHitTest} that
+ * runs the test when {@code hits()} is first asked (a miss too: its distance is then 0); a hit needs
+ * a distance of at least {@code Constants.EPS}; {@code getPoint()} is the ray's point lifted
+ * 10<sup>−4</sup> along the normal ({@link FloatError#coursePoint}). The test itself is the
+ * project's watertight one, and it compares the distance, not a barycentric weight, with [tmin,
+ * tmax] (see docs/course-compat.md).
  */
 class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
@@ -30,13 +40,7 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-        final Point o = ray.base();
-        final Vec3 d = ray.dir();
-        final float[] out = new float[3];
-        if (!TriangleKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), vertices, 0, tmin, tmax,
-                out))
-            return Hit.No.get();
-        return hitAt(ray, obj, 0, out[TriangleKernel.T], out[TriangleKernel.U], out[TriangleKernel.V]);
+        return new Test(ray, obj, tmin, tmax);
     }
 
     @Override
@@ -47,12 +51,98 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
-        return new TriangleHit(obj, t, u, v, vertices, 0, 3, 6, normal);
+        return new Test(ray, obj, new TriangleHit(ray, obj, t, u, v, vertices, 0, 3, 6, normal));
     }
 
+    /**
+     * The course's lazy triangle hit. Until a hit is found (and for a miss) it answers as the course's
+     * does with distance and weights 0; once found, the project's hit record answers.
+     */
+    private final class Test extends LazyHitTest {
+        private final Ray ray;
+        private final float tmin, tmax;
+        private TriangleHit found;
+        private Point missPoint;
+
+        Test(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+            super(obj);
+            this.ray = ray;
+            this.tmin = tmin;
+            this.tmax = tmax;
+        }
+
+        /** A test already decided: the hit the engine found. */
+        Test(final Ray ray, final Obj obj, final TriangleHit found) {
+            this(ray, obj, 0, 0);
+            this.found = found;
+        }
+
+        @Override
+        protected boolean calculateHit() {
+            if (found != null)
+                return true;
+            final Point o = ray.base();
+            final Vec3 d = ray.dir();
+            final float[] out = new float[3];
+            if (!TriangleKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), vertices, 0,
+                    FloatError.hitTmin(tmin), tmax, out))
+                return false;
+            found = new TriangleHit(ray, get(), out[TriangleKernel.T], out[TriangleKernel.U], out[TriangleKernel.V],
+                    vertices, 0, 3, 6, normal);
+            return true;
+        }
+
+        /** The record to answer from; null before a hit is found, and for a miss. */
+        private TriangleHit record() {
+            return hits() ? found : null;
+        }
+
+        @Override
+        public float getParameter() {
+            return found == null ? 0 : found.getParameter();
+        }
+
+        @Override
+        public Point getPoint() {
+            if (found != null)
+                return found.getPoint();
+            if (missPoint == null)
+                missPoint = FloatError.coursePoint(ray, 0, normal);
+            return missPoint;
+        }
+
+        @Override
+        public Vec3 getNormal() {
+            return normal;
+        }
+
+        @Override
+        public Vec2 getUV() {
+            return found == null ? new Vec2(0, 0) : found.getUV();
+        }
+
+        @Override
+        public Point getSurfacePoint() {
+            final TriangleHit h = record();
+            return h == null ? getPoint() : h.getSurfacePoint();
+        }
+
+        @Override
+        public Vec3 getPointError() {
+            final TriangleHit h = record();
+            return h == null ? FloatError.assumedError(getPoint()) : h.getPointError();
+        }
+
+        @Override
+        public String toString() {
+            return found == null ? "triangle hit (not found)" : "triangle hit at " + found.getParameter();
+        }
+    }
+
+    /** The course's hash: the first vertex's and the two edge vectors' hashes combined by exclusive or. */
     @Override
     public int hashCode() {
-        return 31 * (31 * a.hashCode() + u.hashCode()) + v.hashCode();
+        return a.hashCode() ^ u.hashCode() ^ v.hashCode();
     }
 
     @Override
@@ -60,7 +150,7 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
         if (!(other instanceof Triangle))
             return false;
         final Triangle o = (Triangle) other;
-        return a.equals(o.a) && u.equals(o.u) && v.equals(o.v);
+        return o.a.equals(a) && o.u.equals(u) && o.v.equals(v);
     }
 
     @Override

@@ -3,20 +3,24 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.kernel.SurfaceKernel;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
+import raytracer.math.Ray;
 import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
 /**
  * A hit on the triangle whose vertices start at v[a], v[b], v[c]: distance t, barycentric weights
- * (s, r) of the second and third vertex as texture coordinates, and a point interpolated from the
- * vertices (not taken from the ray). A smooth-shaded triangle also has corner normals, at n[na],
- * n[nb], n[nc]: its {@link #getNormal()} is then their interpolation, and its
- * {@link #getGeometricNormal()} the triangle's own. The arrays are read, not copied, so they must
- * not change.
+ * (s, r) of the second and third vertex as texture coordinates, the course's point (the ray's point
+ * lifted 10<sup>−4</sup> along the triangle's own normal, {@link FloatError#coursePoint}) and the
+ * point on the triangle interpolated from the vertices ({@link #getSurfacePoint()}). A
+ * smooth-shaded triangle also has corner normals, at n[na], n[nb], n[nc]: its {@link #getNormal()}
+ * is then their interpolation, and its {@link #getGeometricNormal()} the triangle's own. The arrays
+ * are read, not copied, so they must not change.
  */
 public final class TriangleHit implements Hit {
 
+    private final Ray ray;
     private final Obj obj;
     private final float t, s, r;
     private final float[] v;
@@ -25,28 +29,31 @@ public final class TriangleHit implements Hit {
     private final float[] n;
     private final int na, nb, nc;
     private Vec3 normal, shadingNormal;
+    private Point coursePoint;
     /** Point and error bound, computed together on first use. */
     private float[] surface;
 
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c, final Vec3 normal) {
-        this(obj, t, s, r, v, a, b, c, normal, null, 0, 0, 0);
+    public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
+            final int a, final int b, final int c, final Vec3 normal) {
+        this(ray, obj, t, s, r, v, a, b, c, normal, null, 0, 0, 0);
     }
 
     /** A hit whose normal is computed from the vertices when asked for. */
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c) {
-        this(obj, t, s, r, v, a, b, c, null, null, 0, 0, 0);
+    public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
+            final int a, final int b, final int c) {
+        this(ray, obj, t, s, r, v, a, b, c, null, null, 0, 0, 0);
     }
 
     /** A smooth-shaded hit, with corner normals at n[na], n[nb], n[nc]. */
-    public TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
-        this(obj, t, s, r, v, a, b, c, null, n, na, nb, nc);
+    public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
+            final int a, final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
+        this(ray, obj, t, s, r, v, a, b, c, null, n, na, nb, nc);
     }
 
-    private TriangleHit(final Obj obj, final float t, final float s, final float r, final float[] v, final int a,
-            final int b, final int c, final Vec3 normal, final float[] n, final int na, final int nb, final int nc) {
+    private TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
+            final int a, final int b, final int c, final Vec3 normal, final float[] n, final int na, final int nb,
+            final int nc) {
+        this.ray = ray;
         this.obj = obj;
         this.t = t;
         this.s = s;
@@ -88,9 +95,17 @@ public final class TriangleHit implements Hit {
         return surface;
     }
 
-    /** The barycentric combination of the vertices, in double, so it lies on the triangle's plane. */
+    /** The course's point: the ray's point at the distance, lifted along the triangle's own normal. */
     @Override
     public Point getPoint() {
+        if (coursePoint == null)
+            coursePoint = FloatError.coursePoint(ray, t, getGeometricNormal());
+        return coursePoint;
+    }
+
+    /** The barycentric combination of the vertices, in double, so it lies on the triangle's plane. */
+    @Override
+    public Point getSurfacePoint() {
         return point(surface(), SurfaceKernel.POINT);
     }
 
@@ -142,7 +157,7 @@ public final class TriangleHit implements Hit {
      */
     public Point shadowPoint(final Vec3 side) {
         if (n == null)
-            return getPoint();
+            return getSurfacePoint();
         final float[] f = surface();
         final float[] out = new float[SurfaceKernel.SIZE];
         SurfaceKernel.shadowPoint(v, a, b, c, n, na, nb, nc, s, r, f[SurfaceKernel.POINT], f[SurfaceKernel.POINT + 1],

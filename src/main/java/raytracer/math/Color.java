@@ -23,13 +23,13 @@ public final class Color extends Vec4<Color, Color> {
     }
 
     /**
-     * A channel as a colour holds it: clamped to [0, 1], NaN made 0 so a broken shader shows black,
-     * not an exception later.
+     * A channel as a colour holds it: clamped to [0, 1]. NaN stays NaN, as in the course, and
+     * {@link #rgb()} turns it into 0 (a NaN sample darkens its pixel's channel to 0).
      */
     public static float clamp(final float c) {
-        if (c >= 1)
+        if (c > 1)
             return 1;
-        return c > 0 ? c : 0;
+        return c < 0 ? 0 : c;
     }
 
     /** Packs the colour as 0xRRGGBB with (int)(c·255) per channel, as the course does. */

@@ -17,15 +17,15 @@ public class Constants {
     }
 
     public static final boolean isZero(final float f) {
-        return Math.abs(f) <= EPS;
+        return -EPS <= f && f <= EPS;
     }
 
     public static final boolean isEqual(final float f, final float s) {
         return isEqual(f, s, EPS);
     }
 
+    /** Whether |f − s| ≤ eps; equal infinities differ by NaN, so (as in the course) they are not equal. */
     public static final boolean isEqual(final float f, final float s, final float eps) {
-        // Equal infinities differ by NaN, yet they are the same value.
-        return f == s || Math.abs(f - s) <= eps;
+        return Math.abs(f - s) <= eps;
     }
 }

@@ -10,13 +10,25 @@ package raytracer.math;
  * γ<sub>n</sub> = n·u / (1 − n·u) on n chained float operations (u = 2<sup>−24</sup>), where a
  * decision depends on it (box tests widen their interval by it), or compute in double where float
  * would cancel (sphere and plane distances, triangle distances);</li>
- * <li>every hit point comes with a per-coordinate bound on its error
- * ({@code Hit.getPointError()}), derived from how the point was reconstructed on the surface;</li>
+ * <li>every hit's point on the surface ({@code Hit.getSurfacePoint()}) comes with a per-coordinate
+ * bound on its error ({@code Hit.getPointError()}), derived from how the point was reconstructed on
+ * the surface;</li>
  * <li>a ray that leaves a surface starts from {@link #offsetOrigin}: the hit point moved along the
  * geometric normal just past that error bound, so it lies on the side the ray leaves to and the
  * ray cannot hit the surface it starts from; no fixed distance is involved at any scale.</li>
  * </ul>
- * {@link Constants#EPS} remains what the course uses it for: tolerant equality in user-facing
+ * Two fixed distances remain, both the course's, both kept for code written for the course:
+ * <ul>
+ * <li>{@link #MIN_HIT_DISTANCE}: the course's triangle accepts a hit only at a distance of at
+ * least {@link Constants#EPS}, and so do all of this project's shapes. Shadow rays written for the
+ * course start on their own surface; this rule is what keeps them from hitting it again.</li>
+ * <li>{@link #COURSE_LIFT}: the course's triangle reports {@code getPoint()} lifted off its surface
+ * by 10<sup>−4</sup> along its normal, the course's Plane and Sphere skeletons hand students the
+ * same, and students' Phong shaders start their shadow rays there; this project's hits do the same
+ * ({@link #coursePoint}). The project's own shading starts its rays from the point on the surface
+ * ({@code Hit.getSurfacePoint()}) with the offset above instead.</li>
+ * </ul>
+ * Otherwise {@link Constants#EPS} is what the course uses it for: tolerant equality in user-facing
  * comparisons.
  */
 public final class FloatError {
@@ -30,7 +42,26 @@ public final class FloatError {
      */
     private static final float ASSUMED_RELATIVE_ERROR = 256 * UNIT_ROUNDOFF;
 
+    /** The smallest distance at which any of the project's shapes reports a hit: the course triangle's rule. */
+    public static final float MIN_HIT_DISTANCE = Constants.EPS;
+
+    /** How far the course's hits lift {@code getPoint()} off the surface, along the hit's normal. */
+    public static final float COURSE_LIFT = 0.0001f;
+
     private FloatError() {
+    }
+
+    /** The lower end of a search for the project's shapes asked for hits in [tmin, …]: never below {@link #MIN_HIT_DISTANCE}. */
+    public static float hitTmin(final float tmin) {
+        return Math.max(tmin, MIN_HIT_DISTANCE);
+    }
+
+    /**
+     * The point a course hit reports at distance t along the ray with unit normal n:
+     * {@code ray.eval(t) + n·10^−4}, rounded as the course's triangle rounds it.
+     */
+    public static Point coursePoint(final Ray ray, final float t, final Vec3 n) {
+        return ray.eval(t).add(n.scale(COURSE_LIFT));
     }
 
     /** Bound on the relative error of n chained float operations. */

@@ -1,8 +1,9 @@
 package raytracer.math;
 
 /**
- * An immutable orthonormal basis (u, v, w). Each factory takes one or two directions; the first is
- * kept (normalised), the second only fixes the orientation of the other two axes.
+ * An immutable basis (u, v, w) of perpendicular axes. Each factory takes one or two directions; the
+ * first is kept (normalised), the second only fixes the orientation of the other two axes, which are
+ * unit vectors too except in fromU, fromV and fromW (see {@link #perpendicular}).
  */
 public class ONB {
 
@@ -32,12 +33,14 @@ public class ONB {
         return w;
     }
 
-    /** A unit vector perpendicular to the unit vector a: a × X, or a × Y when a is nearly along X. */
+    /**
+     * A vector perpendicular to the unit vector a: a × X, or a × Y when a is nearly along X. As in the
+     * course it is not normalised, so fromU, fromV and fromW give unit axes only where a is
+     * perpendicular to X (or to Y): elsewhere the second axis is |a × X| long and the third as long.
+     */
     private static Vec3 perpendicular(final Vec3 a) {
-        Vec3 p = a.cross(Vec3.X);
-        if (p.sdot() < PARALLEL_SDOT)
-            p = a.cross(Vec3.Y);
-        return p.normalized();
+        final Vec3 p = a.cross(Vec3.X);
+        return p.sdot() < PARALLEL_SDOT ? a.cross(Vec3.Y) : p;
     }
 
     public static ONB fromU(final Vec3 u) {
@@ -101,7 +104,7 @@ public class ONB {
 
     @Override
     public final int hashCode() {
-        return 31 * (31 * u.hashCode() + v.hashCode()) + w.hashCode();
+        return u.hashCode() ^ v.hashCode() ^ w.hashCode();
     }
 
     @Override

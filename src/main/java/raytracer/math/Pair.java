@@ -1,7 +1,5 @@
 package raytracer.math;
 
-import java.util.Objects;
-
 /** An immutable pair of values. */
 public class Pair<T, U> {
 
@@ -13,17 +11,19 @@ public class Pair<T, U> {
         this.b = b;
     }
 
+    /** The course's hash, a's and b's combined by exclusive or; like the course's, it needs both non-null. */
     @Override
     public int hashCode() {
-        return 31 * Objects.hashCode(a) + Objects.hashCode(b);
+        return a.hashCode() ^ b.hashCode();
     }
 
+    /** Equal to a pair with equal parts; like the course's, it needs this pair's parts non-null. */
     @Override
     public boolean equals(final Object obj) {
         if (!(obj instanceof Pair))
             return false;
         final Pair<?, ?> o = (Pair<?, ?>) obj;
-        return Objects.equals(a, o.a) && Objects.equals(b, o.b);
+        return a.equals(o.a) && b.equals(o.b);
     }
 
     @Override

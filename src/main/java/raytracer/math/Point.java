@@ -21,6 +21,6 @@ public final class Point extends Vec4<Point, Vec3> {
 
     @Override
     public String toString() {
-        return String.format("(%s, %s, %s)", x, y, z);
+        return String.format("[%f %f %f]", x, y, z);
     }
 }

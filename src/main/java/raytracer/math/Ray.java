@@ -45,7 +45,7 @@ public class Ray {
 
     @Override
     public final int hashCode() {
-        return 31 * base.hashCode() + dir.hashCode();
+        return base.hashCode() ^ dir.hashCode();
     }
 
     @Override

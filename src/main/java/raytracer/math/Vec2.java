@@ -14,6 +14,6 @@ public final class Vec2 extends Vec4<Vec2, Vec2> {
 
     @Override
     public String toString() {
-        return String.format("(%s, %s)", x, y);
+        return String.format("[%f %f]", x, y);
     }
 }

@@ -38,9 +38,9 @@ public final class Vec3 extends Vec4<Vec3, Vec3> {
         return scale(1 / norm());
     }
 
-    /** The cosine of the angle between this and a. */
+    /** The cosine of the angle between this and a: dot(a) / (norm() · a.norm()), in float as the course has it. */
     public final float angle(final Vec3 a) {
-        return dot(a) / (float) Math.sqrt((double) sdot() * a.sdot());
+        return dot(a) / (norm() * a.norm());
     }
 
     /** Mirrors this direction at the plane with unit normal n: this − 2(this·n)n. */
@@ -50,6 +50,6 @@ public final class Vec3 extends Vec4<Vec3, Vec3> {
 
     @Override
     public String toString() {
-        return String.format("(%s, %s, %s)", x, y, z);
+        return String.format("[%f %f %f]", x, y, z);
     }
 }

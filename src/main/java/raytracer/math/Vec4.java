@@ -18,9 +18,18 @@ public abstract class Vec4<T extends Vec4<?, ?>, A extends Vec4<?, ?>> {
         this.w = w;
     }
 
+    /** A copy of v's components (the course's editions from 2020 on have this constructor). */
+    protected Vec4(final T v) {
+        this(v.x, v.y, v.z, v.w);
+    }
+
     protected abstract T create(float x, float y, float z, float w);
 
-    /** Returns component i: 0 = x, 1 = y, 2 = z, 3 = w. */
+    /**
+     * Returns component i: 0 = x, 1 = y, 2 = z, 3 = w.
+     *
+     * @throws IllegalArgumentException for any other index, as the course's does
+     */
     public final float get(final int i) {
         switch (i) {
             case 0:
@@ -32,7 +41,7 @@ public abstract class Vec4<T extends Vec4<?, ?>, A extends Vec4<?, ?>> {
             case 3:
                 return w;
             default:
-                throw new IndexOutOfBoundsException("vector component index " + i + " is not in 0..3");
+                throw new IllegalArgumentException("vector component index " + i + " is not in 0..3");
         }
     }
 
@@ -145,51 +154,63 @@ public abstract class Vec4<T extends Vec4<?, ?>, A extends Vec4<?, ?>> {
                 (w + v.w + v2.w) * third);
     }
 
+    /*
+     * min and max keep this vector's component unless the other one is strictly smaller (larger), as
+     * the course's do: of 0.0 and -0.0 the first stays, and a NaN in the other vector is ignored.
+     */
+
     public final T min(final T v) {
-        return create(Math.min(x, v.x), Math.min(y, v.y), Math.min(z, v.z), Math.min(w, v.w));
+        return create(lower(x, v.x), lower(y, v.y), lower(z, v.z), lower(w, v.w));
     }
 
     public final T min(final T v, final T v2) {
-        return create(Math.min(x, Math.min(v.x, v2.x)), Math.min(y, Math.min(v.y, v2.y)),
-                Math.min(z, Math.min(v.z, v2.z)), Math.min(w, Math.min(v.w, v2.w)));
+        return create(lower(lower(x, v.x), v2.x), lower(lower(y, v.y), v2.y), lower(lower(z, v.z), v2.z),
+                lower(lower(w, v.w), v2.w));
     }
 
     public final T max(final T v) {
-        return create(Math.max(x, v.x), Math.max(y, v.y), Math.max(z, v.z), Math.max(w, v.w));
+        return create(higher(x, v.x), higher(y, v.y), higher(z, v.z), higher(w, v.w));
     }
 
     public final T max(final T v, final T v2) {
-        return create(Math.max(x, Math.max(v.x, v2.x)), Math.max(y, Math.max(v.y, v2.y)),
-                Math.max(z, Math.max(v.z, v2.z)), Math.max(w, Math.max(v.w, v2.w)));
+        return create(higher(higher(x, v.x), v2.x), higher(higher(y, v.y), v2.y), higher(higher(z, v.z), v2.z),
+                higher(higher(w, v.w), v2.w));
+    }
+
+    private static float lower(final float kept, final float other) {
+        return other < kept ? other : kept;
+    }
+
+    private static float higher(final float kept, final float other) {
+        return other > kept ? other : kept;
     }
 
     /**
-     * Hashes the exact float bits, as the course does. Because {@link #equals} tolerates EPS, two
-     * vectors may be equal yet hash differently; only identical vectors are guaranteed the same hash.
+     * The course's hash: the components' float bits combined by exclusive or. Because
+     * {@link #equals} tolerates EPS, two vectors may be equal yet hash differently; only identical
+     * vectors are guaranteed the same hash.
      */
     @Override
     public final int hashCode() {
-        int h = Float.floatToIntBits(x);
-        h = 31 * h + Float.floatToIntBits(y);
-        h = 31 * h + Float.floatToIntBits(z);
-        return 31 * h + Float.floatToIntBits(w);
+        return Float.floatToIntBits(x) ^ Float.floatToIntBits(y) ^ Float.floatToIntBits(z) ^ Float.floatToIntBits(w)
+                ^ 0x75CA01D3;
     }
 
     /**
-     * Equal when of the same class and every component is within {@link Constants#EPS}; a vector with
-     * a NaN component equals exactly the other vectors with a NaN component.
+     * The course's equality: any two vectors (of any of the four classes) whose components are
+     * pairwise within {@link Constants#EPS} of each other; a vector with a NaN component equals
+     * exactly the vectors with a NaN component. Infinite components are never within EPS of each
+     * other ({@link Constants#isEqual}), so {@code Vec3.INF} does not equal itself.
      */
     @Override
     public final boolean equals(final Object obj) {
-        if (this == obj)
-            return true;
-        if (obj == null || obj.getClass() != getClass())
+        if (!(obj instanceof Vec4))
             return false;
         final Vec4<?, ?> o = (Vec4<?, ?>) obj;
         final boolean nan = isNan();
         if (nan || o.isNan())
             return nan == o.isNan();
-        return Constants.isEqual(x, o.x) && Constants.isEqual(y, o.y) && Constants.isEqual(z, o.z)
-                && Constants.isEqual(w, o.w);
+        return Constants.isEqual(o.x, x) && Constants.isEqual(o.y, y) && Constants.isEqual(o.z, z)
+                && Constants.isEqual(o.w, w);
     }
 }

@@ -1,8 +1,8 @@
 package raytracer.mesh;
 
+import raytracer.compile.CompiledPrimitive;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
-import raytracer.compile.CompiledPrimitive;
 import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
@@ -15,7 +15,7 @@ import raytracer.math.Ray;
  * triangle of the same vertices (same test, normal, point and texture coordinates), without an
  * object per triangle; a triangle with corner normals is shaded smooth (its hit's normal is their
  * interpolation). Of triangles hit at the same distance, the one the course's BVH of the mesh tries
- * last wins, as it would there. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
+ * first wins, as it would there. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
  * searches a tree built on first use; a compiled scene copies its triangles instead.
  */
 public final class MeshPrimitive implements FlatPrimitive {
@@ -67,8 +67,8 @@ public final class MeshPrimitive implements FlatPrimitive {
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
         final int a = 3 * mesh.corner(part, 0), b = 3 * mesh.corner(part, 1), c = 3 * mesh.corner(part, 2);
         if (mesh.isSmooth(part))
-            return new TriangleHit(obj, t, u, v, mesh.vertexArray(), a, b, c, mesh.normalArray(),
+            return new TriangleHit(ray, obj, t, u, v, mesh.vertexArray(), a, b, c, mesh.normalArray(),
                     3 * mesh.cornerNormal(part, 0), 3 * mesh.cornerNormal(part, 1), 3 * mesh.cornerNormal(part, 2));
-        return new TriangleHit(obj, t, u, v, mesh.vertexArray(), a, b, c);
+        return new TriangleHit(ray, obj, t, u, v, mesh.vertexArray(), a, b, c);
     }
 }

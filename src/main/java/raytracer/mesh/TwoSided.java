@@ -7,6 +7,7 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
 import raytracer.geom.TriangleHit;
 import raytracer.kernel.SurfaceKernel;
+import raytracer.math.FloatError;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -58,15 +59,21 @@ public final class TwoSided implements FlatPrimitive {
         if (!hit.hits())
             return hit;
         final Vec3 g = hit.getGeometricNormal(), d = ray.dir();
-        return SurfaceKernel.facesAway(g.x(), g.y(), g.z(), d.x(), d.y(), d.z()) ? new Flipped(hit) : hit;
+        return SurfaceKernel.facesAway(g.x(), g.y(), g.z(), d.x(), d.y(), d.z()) ? new Flipped(ray, hit) : hit;
     }
 
-    /** A hit with its normals turned to the other side; everything else is the hit's own. */
+    /**
+     * A hit with its normals turned to the other side, and its course point lifted to that side;
+     * everything else is the hit's own.
+     */
     private static final class Flipped implements Hit {
+        private final Ray ray;
         private final Hit hit;
         private final Vec3 normal, geometricNormal;
+        private Point point;
 
-        Flipped(final Hit hit) {
+        Flipped(final Ray ray, final Hit hit) {
+            this.ray = ray;
             this.hit = hit;
             this.normal = hit.getNormal().neg();
             this.geometricNormal = hit.getGeometricNormal().neg();
@@ -94,7 +101,14 @@ public final class TwoSided implements FlatPrimitive {
 
         @Override
         public Point getPoint() {
-            return hit.getPoint();
+            if (point == null)
+                point = FloatError.coursePoint(ray, hit.getParameter(), geometricNormal);
+            return point;
+        }
+
+        @Override
+        public Point getSurfacePoint() {
+            return hit.getSurfacePoint();
         }
 
         @Override

@@ -2,14 +2,14 @@ package raytracer.shade;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
+import raytracer.provenance.Own;
 
 /**
  * A shader that says what it is made of, so that a renderer can evaluate it from tables instead of
- * calling {@link #shade}. A renderer trusts the description only where the class that describes
- * the shader is also the class that shades it: a subclass that overrides {@code shade} alone is
- * shaded through its own code.
+ * calling {@link #shade}. A renderer trusts the description only of a class that declares this
+ * interface itself ({@link Own}): a subclass, which may shade otherwise, is shaded through its own code.
  */
-public interface CompilableShader extends Shader {
+public interface CompilableShader extends Shader, Own {
 
     /** Tells parts what this shader is; returns what parts returned. */
     <T> T describe(Parts<T> parts);

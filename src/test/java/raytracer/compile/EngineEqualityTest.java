@@ -96,29 +96,29 @@ class EngineEqualityTest {
     }
 
     @Test
-    void render_triangleInThePlaneAddedLast_theTriangleWins() throws Exception {
+    void render_triangleInThePlaneAddedLast_thePlaneWins() throws Exception {
         final Scene scene = lookingDown(FLOOR, IN_FLOOR);
-
-        assertEquals(0xff0000, centre(scene, Renderer.Engine.COURSE));
-        assertEquals(0xff0000, centre(scene, Renderer.Engine.COMPILED));
-    }
-
-    @Test
-    void render_triangleInThePlaneAddedFirst_thePlaneWins() throws Exception {
-        final Scene scene = lookingDown(IN_FLOOR, FLOOR);
 
         assertEquals(0xffffff, centre(scene, Renderer.Engine.COURSE));
         assertEquals(0xffffff, centre(scene, Renderer.Engine.COMPILED));
     }
 
     @Test
-    void render_coincidentSpheres_theLaterWins() throws Exception {
+    void render_triangleInThePlaneAddedFirst_theTriangleWins() throws Exception {
+        final Scene scene = lookingDown(IN_FLOOR, FLOOR);
+
+        assertEquals(0xff0000, centre(scene, Renderer.Engine.COURSE));
+        assertEquals(0xff0000, centre(scene, Renderer.Engine.COMPILED));
+    }
+
+    @Test
+    void render_coincidentSpheres_theEarlierWins() throws Exception {
         final Obj blue = new StandardObj(GeomFactory.createSphere(new Point(0, 1, 0), 1), new SingleColor(Color.BLUE));
         final Obj green = new StandardObj(GeomFactory.createSphere(new Point(0, 1, 0), 1), new SingleColor(Color.GREEN));
 
-        assertEquals(0x0000ff, centre(lookingDown(green, blue), Renderer.Engine.COMPILED));
-        assertEquals(0x00ff00, centre(lookingDown(blue, green), Renderer.Engine.COMPILED));
-        assertEquals(0x00ff00, centre(lookingDown(blue, green), Renderer.Engine.COURSE));
+        assertEquals(0x00ff00, centre(lookingDown(green, blue), Renderer.Engine.COMPILED));
+        assertEquals(0x0000ff, centre(lookingDown(blue, green), Renderer.Engine.COMPILED));
+        assertEquals(0x0000ff, centre(lookingDown(blue, green), Renderer.Engine.COURSE));
     }
 
     /**

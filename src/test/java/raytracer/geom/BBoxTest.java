@@ -2,6 +2,7 @@ package raytracer.geom;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -38,15 +39,34 @@ class BBoxTest {
     }
 
     @Test
-    void intersects_overlappingTouchingAndApart() {
+    void intersects_overlapping_isTrue() {
         assertTrue(UNIT.intersects(BBox.create(new Point(0.5f, 0.5f, 0.5f), new Point(2, 2, 2))));
-        assertTrue(UNIT.intersects(BBox.create(new Point(1, 0, 0), new Point(2, 1, 1))));
         assertFalse(UNIT.intersects(BBox.create(new Point(1.5f, 0, 0), new Point(2, 1, 1))));
     }
 
     @Test
-    void intersects_flatBoxInside_isTrue() {
-        assertTrue(UNIT.intersects(BBox.create(new Point(0.2f, 0.5f, 0.2f), new Point(0.8f, 0.5f, 0.8f))));
+    void intersects_touching_isFalseAsInTheCourse() {
+        assertFalse(UNIT.intersects(BBox.create(new Point(1, 0, 0), new Point(2, 1, 1))));
+    }
+
+    @Test
+    void intersects_flatBoxWithItself_isFalseAsInTheCourse() {
+        final BBox flat = BBox.create(new Point(0.2f, 0.5f, 0.2f), new Point(0.8f, 0.5f, 0.8f));
+
+        assertTrue(UNIT.intersects(flat));
+        assertFalse(flat.intersects(flat));
+    }
+
+    @Test
+    void equals_inf_isFalseAsInTheCourse() {
+        // Infinite corners are never within EPS of each other (Constants.isEqual).
+        assertNotEquals(BBox.INF, BBox.INF);
+    }
+
+    @Test
+    void hashCodeAndToString_areTheCourses() {
+        assertEquals(0xf6a2810d ^ UNIT.getMin().hashCode() ^ UNIT.getMax().hashCode(), UNIT.hashCode());
+        assertEquals(String.format("%s-%s", UNIT.getMin(), UNIT.getMax()), UNIT.toString());
     }
 
     @Test

@@ -2,6 +2,7 @@ package raytracer.geom;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
@@ -55,7 +56,7 @@ class BBoxedPrimitiveTest {
     @Test
     void defaultConstructor_hasInfiniteBox_andSetBBoxReplacesIt() {
         final Counting p = new Counting();
-        assertEquals(BBox.INF, p.bbox());
+        assertSame(BBox.INF, p.bbox());
 
         final BBox box = BBox.create(Point.ORIGIN, new Point(1, 1, 1));
         p.resize(box);

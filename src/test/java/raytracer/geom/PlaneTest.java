@@ -2,14 +2,17 @@ package raytracer.geom;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
+import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.core.def.StandardObj;
 import raytracer.math.Color;
+import raytracer.math.Constants;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
@@ -68,13 +71,31 @@ class PlaneTest {
 
         final Hit h = hit(plane, new Ray(new Point(3, 5, -2), new Vec3(0, -1, 0)), 0, INF);
 
-        assertEquals(new Point(3, 0, -2), h.getPoint());
+        assertEquals(new Point(3, 0, -2), h.getSurfacePoint());
         assertEquals(Util.computePlaneUV(Vec3.Y, new Point(1, 0, 1), new Point(3, 0, -2)), h.getUV());
     }
 
     @Test
+    void getPoint_isLiftedAlongTheNormal_asTheCoursesSkeleton() {
+        final Primitive plane = GeomFactory.createPlane(Vec3.Y, new Point(1, 0, 1));
+        final Ray down = new Ray(new Point(3, 5, -2), new Vec3(0, -1, 0));
+
+        final Hit h = hit(plane, down, 0, INF);
+
+        Bits.assertBitsEqual(down.eval(h.getParameter()).add(Vec3.Y.scale(0.0001f)), h.getPoint(), "point");
+    }
+
+    @Test
+    void hit_nearerThanEps_misses() {
+        final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
+
+        assertFalse(hit(plane, new Ray(new Point(0, Constants.EPS / 2, 0), new Vec3(0, -1, 0)), 0, INF).hits());
+        assertTrue(hit(plane, new Ray(new Point(0, 2 * Constants.EPS, 0), new Vec3(0, -1, 0)), 0, INF).hits());
+    }
+
+    @Test
     void bbox_isInfinite() {
-        assertEquals(BBox.INF, GeomFactory.createPlane(Vec3.Y, Point.ORIGIN).bbox());
+        assertSame(BBox.INF, GeomFactory.createPlane(Vec3.Y, Point.ORIGIN).bbox());
     }
 
     @Test

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
+import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.def.StandardObj;
 import raytracer.math.Color;
@@ -32,7 +33,9 @@ class SphereTest {
         assertTrue(h.hits());
         assertEquals(32, h.getParameter(), 1e-5);
         assertEquals(new Vec3(0, 0, -1), h.getNormal());
-        assertEquals(new Point(0, 0, 32), h.getPoint());
+        assertEquals(new Point(0, 0, 32), h.getSurfacePoint());
+        Bits.assertBitsEqual(Point.ORIGIN.combine(h.getParameter(), Vec3.Z).add(new Vec3(0, 0, -1).scale(0.0001f)),
+                h.getPoint(), "point lifted along the normal, as the course's skeleton has it");
     }
 
     @Test

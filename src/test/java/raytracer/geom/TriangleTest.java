@@ -8,10 +8,13 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
+import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.core.def.LazyHitTest;
 import raytracer.core.def.StandardObj;
 import raytracer.math.Color;
+import raytracer.math.Constants;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec2;
@@ -35,8 +38,54 @@ class TriangleTest {
 
         assertTrue(h.hits());
         assertEquals(2, h.getParameter(), 1e-6);
-        assertEquals(new Point(1, 1, 2), h.getPoint());
         assertSame(obj, h.get());
+    }
+
+    @Test
+    void getPoint_isTheRaysPointLiftedAlongTheNormal_asTheCourses() {
+        final Hit h = tri.hit(alongZ(1, 1), obj, 0, INF);
+
+        assertTrue(h.hits());
+        // The course: ray.eval(r).add(n.scale(0.0001f)), n = (0, 0, -1).
+        Bits.assertBitsEqual(new Ray(new Point(1, 1, 0), Vec3.Z).eval(2).add(new Vec3(0, 0, -1).scale(0.0001f)),
+                h.getPoint(), "point");
+        Bits.assertBitsEqual(new Point(1, 1, 2), h.getSurfacePoint(), "surface point");
+    }
+
+    @Test
+    void hit_nearerThanEps_misses() {
+        final Ray start = new Ray(new Point(1, 1, 2 - Constants.EPS / 2), Vec3.Z);
+        final Ray justBeyond = new Ray(new Point(1, 1, 2 - 2 * Constants.EPS), Vec3.Z);
+
+        assertFalse(tri.hit(start, obj, 0, INF).hits());
+        assertTrue(tri.hit(justBeyond, obj, 0, INF).hits());
+    }
+
+    @Test
+    void hit_missInsideTheBox_isALazyTestWithDistanceZero() {
+        // The course's triangle returns its LazyHitTest whenever the box is entered.
+        final Triangle tilted = new Triangle(new Point(0, 0, 0), new Point(4, 0, 4), new Point(0, 4, 0));
+        final Hit h = tilted.hit(new Ray(new Point(3.5f, 3.5f, -1), Vec3.Z), obj, 0, INF);
+
+        assertTrue(h instanceof LazyHitTest);
+        assertFalse(h.hits());
+        assertEquals(0, h.getParameter());
+        assertSame(obj, h.get());
+    }
+
+    @Test
+    void hit_beforeHitsIsAsked_reportsDistanceZero() {
+        // As the course's lazy test: nothing is computed until hits() is asked.
+        final Hit h = tri.hit(alongZ(1, 1), obj, 0, INF);
+
+        assertEquals(0, h.getParameter());
+        assertTrue(h.hits());
+        assertEquals(2, h.getParameter(), 1e-6);
+    }
+
+    @Test
+    void hit_boxMissed_isHitNo() {
+        assertSame(Hit.No.get(), tri.hit(alongZ(5, 5), obj, 0, INF));
     }
 
     @Test
@@ -50,6 +99,7 @@ class TriangleTest {
     void hit_uv_isBarycentricWeightsOfBAndC() {
         final Hit h = tri.hit(alongZ(1, 2), obj, 0, INF);
 
+        assertTrue(h.hits());
         assertEquals(new Vec2(0.25f, 0.5f), h.getUV());
     }
 
@@ -75,7 +125,8 @@ class TriangleTest {
 
     @Test
     void hit_intervalIsOnDistanceNotBarycentric() {
-        // The course's framework compared a barycentric weight with [tmin, tmax]; t = 2, weight 0.75.
+        // Kept different from the course (docs/course-compat.md): it compared the barycentric weight
+        // t with [tmin, tmax]. Here t = 0.75 lies in [0, 1], the distance 2 does not.
         final Hit h = tri.hit(alongZ(0.5f, 3), obj, 0, 1);
 
         assertFalse(h.hits());
@@ -114,6 +165,14 @@ class TriangleTest {
 
         assertEquals(tri, same);
         assertEquals(tri.hashCode(), same.hashCode());
+    }
+
+    @Test
+    void hashCode_isTheCoursesExclusiveOr() {
+        final Point a = new Point(0, 0, 2);
+        final Vec3 u = new Vec3(4, 0, 0), v = new Vec3(0, 4, 0);
+
+        assertEquals(a.hashCode() ^ u.hashCode() ^ v.hashCode(), tri.hashCode());
     }
 
     @Test

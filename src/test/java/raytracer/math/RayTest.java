@@ -10,7 +10,9 @@ class RayTest {
     void invDir_isComponentWiseInverse() {
         final Ray r = new Ray(Point.ORIGIN, new Vec3(0.5f, -0.25f, 0));
 
-        assertEquals(new Vec3(2, -4, Float.POSITIVE_INFINITY), r.invDir());
+        assertEquals(2, r.invDir().x());
+        assertEquals(-4, r.invDir().y());
+        assertEquals(Float.POSITIVE_INFINITY, r.invDir().z());
     }
 
     @Test

@@ -14,7 +14,7 @@ class Vec4Test {
     void get_indexOutOfRange_throws() {
         final Vec3 v = new Vec3(1, 2, 3);
 
-        assertThrows(IndexOutOfBoundsException.class, () -> v.get(4));
+        assertThrows(IllegalArgumentException.class, () -> v.get(4));
     }
 
     @Test
@@ -127,13 +127,59 @@ class Vec4Test {
     }
 
     @Test
-    void equals_infinities_equalThemselves() {
-        assertEquals(Vec3.INF, new Vec3(Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY));
+    void equals_infinities_areNotEqualAsInTheCourse() {
+        assertNotEquals(Vec3.INF, Vec3.INF);
     }
 
     @Test
-    void hashCode_sameComponents_sameHash() {
-        assertEquals(new Vec3(1.5f, -2, 3).hashCode(), new Vec3(1.5f, -2, 3).hashCode());
-        assertNotEquals(new Vec3(1, 2, 3).hashCode(), new Vec3(3, 2, 1).hashCode());
+    void equals_otherClassWithEqualComponents_isTrueAsInTheCourse() {
+        assertEquals(new Vec3(1, 0.5f, 0), new Color(1, 0.5f, 0));
+        assertEquals(new Vec2(1, 2), new Vec3(1, 2, 0));
+        assertNotEquals(new Vec3(1, 2, 3), new Point(1, 2, 3));
+    }
+
+    @Test
+    void hashCode_isTheCoursesExclusiveOrOfTheBits() {
+        final Vec3 v = new Vec3(1.5f, -2, 3);
+
+        assertEquals(Float.floatToIntBits(1.5f) ^ Float.floatToIntBits(-2) ^ Float.floatToIntBits(3)
+                ^ Float.floatToIntBits(0) ^ 0x75CA01D3, v.hashCode());
+    }
+
+    @Test
+    void minMax_keepThisComponentOnEqualityAndIgnoreNan_asTheCourses() {
+        final Vec3 plusZero = new Vec3(0, 1, 1), minusZero = new Vec3(-0f, Float.NaN, 1);
+
+        assertEquals(Float.floatToRawIntBits(0f), Float.floatToRawIntBits(plusZero.min(minusZero).x()));
+        assertEquals(1, plusZero.min(minusZero).y());
+        assertEquals(1, plusZero.max(minusZero).y());
+        assertTrue(Float.isNaN(minusZero.max(plusZero).y()));
+    }
+
+    @Test
+    void toString_isTheCoursesFormat() {
+        assertEquals(String.format("[%f %f %f]", 1f, 2.5f, -3f), new Vec3(1, 2.5f, -3).toString());
+        assertEquals(String.format("[%f %f %f]", 1f, 2.5f, -3f), new Point(1, 2.5f, -3).toString());
+        assertEquals(String.format("[%f %f]", 1f, 2.5f), new Vec2(1, 2.5f).toString());
+    }
+
+    @Test
+    void copyConstructor_copiesTheComponents() {
+        final class Copy extends Vec4<Copy, Copy> {
+            Copy(final Copy v) {
+                super(v);
+            }
+
+            Copy(final float x, final float y, final float z, final float w) {
+                super(x, y, z, w);
+            }
+
+            @Override
+            protected Copy create(final float x, final float y, final float z, final float w) {
+                return new Copy(x, y, z, w);
+            }
+        }
+
+        assertEquals(new Copy(1, 2, 3, 4), new Copy(new Copy(1, 2, 3, 4)));
     }
 }

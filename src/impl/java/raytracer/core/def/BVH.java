@@ -12,13 +12,16 @@ import raytracer.math.Pair;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.provenance.Own;
 
 /**
- * The course's bounding volume hierarchy. A node splits at the midpoint of the range of its objects'
- * box minimum points, along the axis where that range is largest, while it holds more than
- * {@link #THRESHOLD} objects and the split separates something.
+ * The course's bounding volume hierarchy, of both editions ({@link BVHBase}). A node splits at the
+ * midpoint of the range of its objects' box minimum points, along the axis where that range is
+ * largest, while it holds more than {@link #THRESHOLD} objects and the split separates something. Its
+ * search is the course SimpleAccelerator's, node by node ({@link NearestHit}): of equal distances
+ * the hit of the object it tries first wins.
  */
-public class BVH extends BVHBase {
+public class BVH extends BVHBase implements Own {
 
     private final List<Obj> objects = new ArrayList<>();
     private BBox bbox = BBox.EMPTY;
@@ -34,7 +37,7 @@ public class BVH extends BVHBase {
     @Override
     public void add(final Obj obj) {
         if (obj == null)
-            throw new IllegalArgumentException("cannot add a null object to a BVH");
+            throw new IllegalArgumentException("cannot add a null object to a BVH: it has no box to grow by");
         objects.add(obj);
         bbox = BBox.surround(bbox, obj.bbox());
     }
@@ -96,6 +99,11 @@ public class BVH extends BVHBase {
         return new Pair<>(new Point(minX, minY, minZ), new Point(maxX, maxY, maxZ));
     }
 
+    @Override
+    public Point calculateMaxOfMinPoints() {
+        return calculateMinMax().b;
+    }
+
     /** The index of the largest component; the first of equal ones. */
     @Override
     public int calculateSplitDimension(final Vec3 size) {
@@ -114,7 +122,7 @@ public class BVH extends BVHBase {
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
         if (!bbox.hit(ray, tmin, tmax).hits())
             return Hit.No.get();
-        return NearestHit.among(objects, ray, obj, tmin, tmax);
+        return NearestHit.among(objects, ray, tmin, tmax);
     }
 
     @Override

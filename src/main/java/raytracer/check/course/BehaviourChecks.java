@@ -95,7 +95,9 @@ final class BehaviourChecks {
         final Obj obj = new StandardObj(plane, gray());
         final Hit h = plane.hit(down, obj, 0, INF);
         tally.that(h.hits() && h.get() == obj, "the hit does not report the object it was given");
-        tally.that(h.hits() && h.getPoint().equals(new Point(0.3f, 0, 0.2f)), "hit point " + (h.hits() ? h.getPoint() : null));
+        // On the plane, or lifted along the normal by 10^-4 as the course's Plane skeleton hands it out.
+        tally.that(h.hits() && (h.getPoint().equals(new Point(0.3f, 0, 0.2f))
+                || h.getPoint().equals(new Point(0.3f, 0.0001f, 0.2f))), "hit point " + (h.hits() ? h.getPoint() : null));
         tally.that(h.hits() && h.getNormal().equals(Vec3.Y), "normal from above " + (h.hits() ? h.getNormal() : null));
         final Hit below = hit(plane, new Ray(new Point(0, -5, 0), Vec3.Y), 0, INF);
         tally.that(below.hits() && below.getNormal().equals(Vec3.Y),

@@ -13,16 +13,22 @@ final class NearestHit {
     }
 
     /**
-     * The nearest hit among the objects in [tmin, tmax]. Each found hit shrinks the interval, so
-     * later objects are only tested for something nearer.
+     * The nearest hit among the objects, as the course's SimpleAccelerator searches: each object is
+     * asked with the current tmax and itself as the object to report, and a hit is kept only when its
+     * distance is below the current tmax, which it then becomes. So of equal distances the earlier
+     * object's hit wins, and an object that ignores tmax cannot replace a nearer hit. Distances below
+     * tmin are not rejected here; the objects are asked for [tmin, tmax].
      */
-    static Hit among(final List<Obj> objects, final Ray ray, final Obj obj, final float tmin, float tmax) {
+    static Hit among(final List<Obj> objects, final Ray ray, final float tmin, float tmax) {
         Hit nearest = Hit.No.get();
         for (final Obj o : objects) {
-            final Hit h = o.hit(ray, obj, tmin, tmax);
+            final Hit h = o.hit(ray, o, tmin, tmax);
             if (h.hits()) {
-                nearest = h;
-                tmax = h.getParameter();
+                final float t = h.getParameter();
+                if (t < tmax) {
+                    nearest = h;
+                    tmax = t;
+                }
             }
         }
         return nearest;

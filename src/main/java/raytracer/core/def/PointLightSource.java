@@ -3,17 +3,18 @@ package raytracer.core.def;
 import raytracer.core.LightSource;
 import raytracer.math.Color;
 import raytracer.math.Point;
+import raytracer.provenance.Own;
 
-/** A light of one colour at one point. */
-public class PointLightSource implements LightSource {
+/**
+ * A light of one colour at one point. As in the course, either may be null (using it then fails),
+ * and two lights are equal only when they are the same object.
+ */
+public class PointLightSource implements LightSource, Own {
 
     private final Point location;
     private final Color color;
 
     public PointLightSource(final Point location, final Color color) {
-        if (location == null || color == null)
-            throw new IllegalArgumentException("a point light needs a location and a colour, got "
-                    + location + " and " + color);
         this.location = location;
         this.color = color;
     }
@@ -28,17 +29,16 @@ public class PointLightSource implements LightSource {
         return color;
     }
 
+    /** The course's hash: identity, location and colour combined. */
     @Override
     public int hashCode() {
-        return 31 * location.hashCode() + color.hashCode();
+        return super.hashCode() ^ location.hashCode() ^ color.hashCode();
     }
 
+    /** The course's equality: the same light (whose colour then equals its own). */
     @Override
     public boolean equals(final Object obj) {
-        if (!(obj instanceof PointLightSource))
-            return false;
-        final PointLightSource o = (PointLightSource) obj;
-        return location.equals(o.location) && color.equals(o.color);
+        return obj instanceof PointLightSource && super.equals(obj) && ((PointLightSource) obj).color.equals(color);
     }
 
     @Override

@@ -8,9 +8,14 @@ import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.geom.BBox;
 import raytracer.math.Ray;
+import raytracer.provenance.Own;
 
-/** A plain list of objects, searched linearly for the nearest hit; its box is {@link BBox#INF}. */
-public class SimpleAccelerator extends Accelerator {
+/**
+ * A plain list of objects, searched linearly for the nearest hit ({@link NearestHit}: of equal
+ * distances the earlier object wins); its box is {@link BBox#INF}. As in the course, it takes any
+ * object, null too (a search then fails).
+ */
+public class SimpleAccelerator extends Accelerator implements Own {
 
     private final List<Obj> objects = new ArrayList<>();
 
@@ -24,8 +29,6 @@ public class SimpleAccelerator extends Accelerator {
 
     @Override
     public void add(final Obj obj) {
-        if (obj == null)
-            throw new IllegalArgumentException("cannot add a null object to a SimpleAccelerator");
         objects.add(obj);
     }
 
@@ -36,6 +39,6 @@ public class SimpleAccelerator extends Accelerator {
 
     @Override
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-        return NearestHit.among(objects, ray, obj, tmin, tmax);
+        return NearestHit.among(objects, ray, tmin, tmax);
     }
 }

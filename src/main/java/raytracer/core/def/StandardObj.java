@@ -8,17 +8,18 @@ import raytracer.geom.BBox;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Ray;
+import raytracer.provenance.Own;
 
-/** A primitive with a shader; its hits report this object. Equal when the primitives are equal. */
-public class StandardObj implements Obj {
+/**
+ * A primitive with a shader; its hits report this object. Equal when the primitives are equal. As
+ * in the course, either may be null (a test of hits needs no shader); using what is missing fails.
+ */
+public class StandardObj implements Obj, Own {
 
     private final Primitive primitive;
     private final Shader shader;
 
     public StandardObj(final Primitive primitive, final Shader shader) {
-        if (primitive == null || shader == null)
-            throw new IllegalArgumentException("a StandardObj needs a primitive and a shader, got "
-                    + primitive + " and " + shader);
         this.primitive = primitive;
         this.shader = shader;
     }

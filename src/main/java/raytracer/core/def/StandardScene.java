@@ -9,9 +9,10 @@ import raytracer.core.Scene;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Ray;
+import raytracer.provenance.Own;
 
 /** A scene with a black background; its hits are searched in [0, +∞). */
-public class StandardScene implements Scene {
+public class StandardScene implements Scene, Own {
 
     private final Camera camera;
     private final Collection<LightSource> lights;

@@ -27,6 +27,7 @@ import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.provenance.Own;
 import raytracer.render.RenderLimits;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
@@ -261,7 +262,7 @@ public final class SceneFile {
     }
 
     /** The course's scene with the background the file asks for; traced and compiled like any. */
-    static final class FileScene extends StandardScene {
+    static final class FileScene extends StandardScene implements Own {
         private final Color background;
 
         FileScene(final Camera camera, final List<LightSource> lights, final Primitive accel, final Color background) {

@@ -2,7 +2,7 @@ package raytracer.core.def;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
-import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertNull;
 
 import org.junit.jupiter.api.Test;
 
@@ -20,17 +20,22 @@ class PointLightSourceTest {
     }
 
     @Test
-    void equalsHashCode_sameData_equal() {
+    void equals_isIdentity_asTheCourses() {
         final PointLightSource a = new PointLightSource(new Point(1, 2, 3), Color.CYAN);
-        final PointLightSource b = new PointLightSource(new Point(1, 2, 3), Color.CYAN);
 
-        assertEquals(a, b);
-        assertEquals(a.hashCode(), b.hashCode());
-        assertNotEquals(a, new PointLightSource(new Point(1, 2, 3), Color.RED));
+        assertEquals(a, a);
+        assertNotEquals(a, new PointLightSource(new Point(1, 2, 3), Color.CYAN));
     }
 
     @Test
-    void constructor_null_throws() {
-        assertThrows(IllegalArgumentException.class, () -> new PointLightSource(null, Color.RED));
+    void hashCode_combinesIdentityLocationAndColour() {
+        final PointLightSource a = new PointLightSource(new Point(1, 2, 3), Color.CYAN);
+
+        assertEquals(System.identityHashCode(a) ^ new Point(1, 2, 3).hashCode() ^ Color.CYAN.hashCode(), a.hashCode());
+    }
+
+    @Test
+    void constructor_null_isAcceptedAsInTheCourse() {
+        assertNull(new PointLightSource(null, Color.RED).getLocation());
     }
 }

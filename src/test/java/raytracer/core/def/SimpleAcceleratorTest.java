@@ -47,7 +47,7 @@ class SimpleAcceleratorTest {
 
     @Test
     void bbox_isInfinite() {
-        assertEquals(BBox.INF, new SimpleAccelerator().bbox());
+        assertSame(BBox.INF, new SimpleAccelerator().bbox());
     }
 
     @Test
@@ -56,7 +56,10 @@ class SimpleAcceleratorTest {
     }
 
     @Test
-    void add_null_throws() {
-        assertThrows(IllegalArgumentException.class, () -> new SimpleAccelerator().add(null));
+    void add_null_isAcceptedAsInTheCourse_andTheSearchThenFails() {
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(null);
+
+        assertThrows(NullPointerException.class, () -> accel.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, 10));
     }
 }

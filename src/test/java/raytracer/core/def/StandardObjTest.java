@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
@@ -52,8 +53,15 @@ class StandardObjTest {
     }
 
     @Test
-    void constructor_nulls_throw() {
-        assertThrows(IllegalArgumentException.class, () -> new StandardObj(null, new SingleColor(Color.RED)));
-        assertThrows(IllegalArgumentException.class, () -> new StandardObj(sphere, null));
+    void constructor_nullShader_isAcceptedAsInTheCourse_forTestsOfHits() {
+        final StandardObj o = new StandardObj(sphere, null);
+
+        assertTrue(o.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, Float.POSITIVE_INFINITY).hits());
+        assertThrows(NullPointerException.class, () -> o.shade(Hit.Yes.get(), null));
+    }
+
+    @Test
+    void constructor_nullPrimitive_isAccepted_andItsBoxThenFails() {
+        assertThrows(NullPointerException.class, () -> new StandardObj(null, new SingleColor(Color.RED)).bbox());
     }
 }

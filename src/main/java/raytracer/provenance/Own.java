@@ -1,0 +1,26 @@
+package raytracer.provenance;
+
+/**
+ * Marks a class this project wrote. Where the class path also holds a user's class of the same name
+ * (a student's impl folder, a copy of the course's framework), the JVM loads that one, and it does
+ * not carry the mark. So whatever replaces a class's own code with the project's (the scene
+ * compiler, which translates objects into the engine's numbers; the course scene, which reads its
+ * model with the project's parser) does so only for objects whose class declares this mark itself,
+ * directly or through an interface that extends it. A subclass does not count: it may behave
+ * differently.
+ */
+public interface Own {
+
+    /** Whether o's class is one of this project's own (see above); false for null. */
+    static boolean is(final Object o) {
+        return o != null && is(o.getClass());
+    }
+
+    /** Whether the class declares the mark itself, directly or through an interface that extends it. */
+    static boolean is(final Class<?> c) {
+        for (final Class<?> i : c.getInterfaces())
+            if (Own.class.isAssignableFrom(i))
+                return true;
+        return false;
+    }
+}
