@@ -3,9 +3,10 @@ package raytracer.geom;
 import raytracer.math.Constants;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.provenance.Own;
 
 /** Creates the course's primitives, rejecting arguments that describe no shape. */
-public final class GeomFactory {
+public final class GeomFactory implements Own {
 
     private GeomFactory() {
     }

@@ -2,9 +2,10 @@ package raytracer.shade;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
+import raytracer.provenance.Own;
 
 /** Creates the course's shaders, rejecting parameters that describe no shader. */
-public final class ShaderFactory {
+public final class ShaderFactory implements Own {
 
     private ShaderFactory() {
     }

@@ -62,21 +62,20 @@ final class InfoCommand implements Callable<Integer> {
         for (final MeshStats m : meshes)
             out.println("mesh " + m.describe());
         if (compiled == null) {
-            out.println("not compilable (a scene class of its own): traced through its own hit");
+            out.println("not compiled (it holds the class path's own " + String.join(", ", CompiledScene.uncompiled(scene))
+                    + "): searched and shaded by its own objects, as the course's renderer does");
             return RenderCommand.OK;
         }
         final Shapes g = compiled.shapes();
         out.println("shapes: " + MeshStats.count(g.triangleCount(), "triangle", "triangles") + ", "
                 + MeshStats.count(g.sphereCount(), "sphere", "spheres") + ", "
-                + MeshStats.count(g.planeCount(), "plane", "planes") + ", "
-                + MeshStats.count(g.foreignCount(), "other object", "other objects"));
+                + MeshStats.count(g.planeCount(), "plane", "planes"));
         final float[] b = g.bounds();
         out.println(g.nodeCount() == 0 ? "bounds: no finite shapes"
                 : String.format(Locale.ROOT, "bounds of the finite shapes: (%s, %s, %s) .. (%s, %s, %s)", b[0], b[1], b[2],
                         b[3], b[4], b[5]));
         if (g.unbounded())
-            out.println("unbounded: " + MeshStats.count(g.planeCount(), "plane", "planes")
-                    + (g.foreignCount() > 0 ? ", and other objects without a finite box" : ""));
+            out.println("unbounded: " + MeshStats.count(g.planeCount(), "plane", "planes"));
         out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
         out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
                 : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));

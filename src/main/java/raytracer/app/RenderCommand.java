@@ -131,7 +131,8 @@ public final class RenderCommand implements Callable<Integer> {
         }
         bar.finish();
         if (!quiet)
-            report(job, threadCount, courseEngine, t1 - t0, System.nanoTime() - t1, renderer);
+            report(job, threadCount, engineName(courseEngine, compiled, job.scene), t1 - t0, System.nanoTime() - t1,
+                    renderer);
         if (window && !output.toStdout() && !output.linear())
             PictureWindow.show(output.path(), err);
         return OK;
@@ -173,14 +174,24 @@ public final class RenderCommand implements Callable<Integer> {
         return b.toString();
     }
 
+    /** The engine that rendered, for the report: a scene the engine cannot compile is the course's. */
+    private static String engineName(final boolean courseEngine, final Scene compiled, final Scene scene) {
+        if (courseEngine)
+            return "course engine";
+        if (compiled != null)
+            return "compiled engine";
+        return "course engine (searched and shaded by its own objects, for the class path's own "
+                + String.join(", ", CompiledScene.uncompiled(scene)) + ")";
+    }
+
     /** What was rendered, how long each step took, how many rays it traced. */
-    private void report(final Job job, final int threadCount, final boolean courseEngine, final long compileNanos,
+    private void report(final Job job, final int threadCount, final String engineName, final long compileNanos,
             final long renderNanos, final Renderer renderer) {
         // With the picture on standard output, the report goes to standard error.
         final PrintStream report = output.toStdout() ? err : out;
-        report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s engine%n",
+        report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
-                sampling(job, renderer), threadCount, threadCount == 1 ? "" : "s", courseEngine ? "course" : "compiled");
+                sampling(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
                     MeshStats.count(job.skippedFaces, "face", "faces"), sceneFile == null ? "" : "s",
@@ -267,8 +278,11 @@ public final class RenderCommand implements Callable<Integer> {
             final CourseScene scene = CourseScene.build(model == null ? ModelSource.bundled() : ModelSource.file(model.toString()),
                     w, h, Vec3.ZERO, courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
             final int n = scene.modelTriangles();
+            final String users = scene.userClasses().isEmpty() ? ""
+                    : ", built as the course's Main builds it with the class path's own "
+                            + String.join(", ", scene.userClasses());
             return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
-                    : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")", w, h,
+                    : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")" + users, w, h,
                     superSample != null ? superSample : CourseScene.SUPERSAMPLE,
                     sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
                     seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());

@@ -1,6 +1,7 @@
 package raytracer.compile;
 
 import java.util.Collection;
+import java.util.Set;
 
 import raytracer.core.Camera;
 import raytracer.core.Hit;
@@ -27,7 +28,7 @@ public final class CompiledScene implements Scene {
     private final Scene original;
     private final EngineScene engine;
     private final Shapes shapes;
-    /** Per source: the object its hits report, and the primitive that makes them (null: foreign). */
+    /** Per source: the object its hits report, and the primitive that makes them. */
     private final Obj[] sourceObj;
     private final FlatPrimitive[] sourcePrimitive;
     private final ThreadLocal<Query> queries;
@@ -43,12 +44,20 @@ public final class CompiledScene implements Scene {
     }
 
     /**
-     * The scene compiled, or null when it cannot be: a scene that is not a
-     * {@code StandardScene}, or whose class declares its own hit or occluded. The scene must not
-     * change afterwards; the compiled copy would not see it.
+     * The scene compiled, or null when it holds anything that is not the project's own
+     * ({@link #uncompiled}). The scene must not change afterwards; the compiled copy would not see it.
      */
     public static CompiledScene of(final Scene scene) {
         return SceneCompiler.compile(scene);
+    }
+
+    /**
+     * What keeps the scene from being compiled: the simple names of the classes (a user's BVH, a
+     * scene class of its own) whose objects are not the project's own; empty when it compiles. Such a
+     * scene is searched and shaded by its own objects, as the course's renderer does.
+     */
+    public static Set<String> uncompiled(final Scene scene) {
+        return SceneCompiler.foreignClasses(scene);
     }
 
     /** The engine's description of the scene. */
@@ -79,36 +88,25 @@ public final class CompiledScene implements Scene {
     @Override
     public Hit hit(final Ray ray) {
         final Query q = prepared(ray);
-        try {
-            if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY))
-                return Hit.No.get();
-            return record(ray, q);
-        } finally {
-            q.withRayObject(null);
-        }
+        if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY))
+            return Hit.No.get();
+        return record(ray, q);
     }
 
     /** Stops at the first object closer than distance. */
     @Override
     public boolean occluded(final Ray ray, final float distance) {
-        final Query q = prepared(ray);
-        try {
-            return shapes.any(q, 0, Math.nextDown(distance));
-        } finally {
-            q.withRayObject(null);
-        }
+        return shapes.any(prepared(ray), 0, Math.nextDown(distance));
     }
 
     private Query prepared(final Ray ray) {
         final Point o = ray.base();
         final Vec3 d = ray.dir();
-        return queries.get().set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z()).withRayObject(ray);
+        return queries.get().set(o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
     }
 
     /** The course's hit for what the query found, reporting the source's object. */
     private Hit record(final Ray ray, final Query q) {
-        if (q.kind() == Shapes.FOREIGN)
-            return (Hit) q.foreignHit();
         final int source = shapes.source(q.kind(), q.index());
         return sourcePrimitive[source].hitAt(ray, sourceObj[source], shapes.part(q.kind(), q.index()), q.t(), q.u(),
                 q.v());

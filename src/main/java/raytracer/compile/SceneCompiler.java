@@ -1,10 +1,11 @@
 package raytracer.compile;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Deque;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
+import java.util.function.Consumer;
 
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
@@ -37,8 +38,11 @@ import raytracer.provenance.Own;
  * containers (SimpleAccelerator, BVH) are opened and their objects visited in the order their own
  * search tries them, which numbers the engine's sources so that ties go the same way (see
  * {@link Shapes}); a {@link StandardObj} with a {@link FlatPrimitive} becomes shapes and a material.
- * Any other object stays foreign and answers through its own {@code hit} (a user's BVH is searched
- * by its own code). Point lights, the perspective camera and the background become numbers.
+ * A scene that holds any other object (a user's BVH, a Plane of their own, a null) is not compiled
+ * at all: it is searched by its own objects, as the course's renderer searches it, so that those
+ * objects are asked exactly what the course would ask them, in its order. Point lights, the
+ * perspective camera and the background become numbers; a shader of a user's class stays foreign
+ * and shades through its own code.
  */
 final class SceneCompiler {
 
@@ -56,11 +60,11 @@ final class SceneCompiler {
     }
 
     /**
-     * The scene compiled, or null for a scene that is not one of the project's own {@link StandardScene}s.
-     * The scene must not change afterwards.
+     * The scene compiled, or null for a scene that is not all the project's own (see
+     * {@link #foreignClasses}). The scene must not change afterwards.
      */
     static CompiledScene compile(final Scene scene) {
-        if (!(scene instanceof StandardScene) || !Own.is(scene))
+        if (!foreignClasses(scene).isEmpty())
             return null;
         boolean lightsKnown = true;
         final float[] lights = new float[6 * scene.getLightSources().size()];
@@ -96,23 +100,52 @@ final class SceneCompiler {
         return new float[] { p.x(), p.y(), p.z() };
     }
 
-    /** Visits everything reachable from root depth first, each container's objects in list order. */
-    private void collect(final Primitive root) {
-        final Deque<Primitive> pending = new ArrayDeque<>();
-        pending.push(root);
-        while (!pending.isEmpty()) {
-            final Primitive p = pending.pop();
-            if (!Own.is(p))
-                foreign(p);
-            else if (p.getClass() == SimpleAccelerator.class)
-                pushReversed(((SimpleAccelerator) p).getObjects(), pending);
-            else if (p.getClass() == BVH.class)
-                pushReversed(((BVH) p).getObjects(), pending);
-            else if (p.getClass() == StandardObj.class && flatOwn(((StandardObj) p).getPrimitive()))
-                flat((StandardObj) p);
-            else
-                foreign(p);
+    /**
+     * The classes (simple names, or "null") of whatever in the scene keeps it from being compiled: the
+     * scene's own class unless it is the project's StandardScene, and every object, in search order,
+     * that is not one of the project's containers or a StandardObj with one of its flat primitives.
+     * Empty for a scene that compiles.
+     */
+    static Set<String> foreignClasses(final Scene scene) {
+        final Set<String> foreign = new LinkedHashSet<>();
+        if (!(scene instanceof StandardScene) || !Own.is(scene)) {
+            foreign.add(name(scene));
+            return foreign;
         }
+        walk(((StandardScene) scene).getAccelerator(), o -> {
+        }, p -> foreign.add(name(Own.is(p) && p.getClass() == StandardObj.class ? ((StandardObj) p).getPrimitive() : p)));
+        return foreign;
+    }
+
+    private static String name(final Object o) {
+        return o == null ? "null" : o.getClass().getSimpleName();
+    }
+
+    /**
+     * Visits everything reachable from root depth first, each container's objects in list order: the
+     * shaded flat primitives to flat, anything else to other.
+     */
+    private static void walk(final Primitive root, final Consumer<StandardObj> flat, final Consumer<Primitive> other) {
+        // A list for a stack, as containers may hold nulls (the course's take them).
+        final List<Primitive> pending = new ArrayList<>();
+        pending.add(root);
+        while (!pending.isEmpty()) {
+            final Primitive p = pending.remove(pending.size() - 1);
+            if (Own.is(p) && p.getClass() == SimpleAccelerator.class)
+                pushReversed(((SimpleAccelerator) p).getObjects(), pending);
+            else if (Own.is(p) && p.getClass() == BVH.class)
+                pushReversed(((BVH) p).getObjects(), pending);
+            else if (Own.is(p) && p.getClass() == StandardObj.class && flatOwn(((StandardObj) p).getPrimitive()))
+                flat.accept((StandardObj) p);
+            else
+                other.accept(p);
+        }
+    }
+
+    private void collect(final Primitive root) {
+        walk(root, this::flat, p -> {
+            throw new IllegalStateException("a scene with an object of another class was compiled: " + name(p));
+        });
     }
 
     /** Whether the primitive is one of the project's flat primitives, also inside any two-sided wrappers. */
@@ -123,9 +156,10 @@ final class SceneCompiler {
         return shaped instanceof FlatPrimitive && Own.is(shaped);
     }
 
-    private static void pushReversed(final List<Obj> objects, final Deque<Primitive> pending) {
+    /** Pushes the objects so that the first is popped first. */
+    private static void pushReversed(final List<Obj> objects, final List<Primitive> pending) {
         for (int i = objects.size() - 1; i >= 0; i--)
-            pending.push(objects.get(i));
+            pending.add(objects.get(i));
     }
 
     /** A shaded flat primitive; a two-sided one becomes its inner primitive's shapes, flagged. */
@@ -139,11 +173,6 @@ final class SceneCompiler {
         if (order != null)
             shapes.partOrder(order);
         shaped.flatten(sink);
-    }
-
-    private void foreign(final Primitive p) {
-        addSource(p instanceof Obj ? (Obj) p : null, null, materials.foreign(), false, null);
-        shapes.foreign(new ForeignObj(p));
     }
 
     /** A smooth-shaded mesh's corner normals, for the engine; null for anything shaded flat. */

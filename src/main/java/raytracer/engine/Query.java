@@ -22,13 +22,6 @@ public final class Query {
     int kind = NONE, index;
     float t, u, v;
 
-    /**
-     * For {@link ForeignShape}s only: the caller's own object for the ray, if it has one (else
-     * null), and what the nearest foreign shape reported about its hit.
-     */
-    private Object rayObject;
-    Object foreignHit, candidate;
-
     Query(final int depth) {
         stack = new int[Math.max(1, depth + 1)];
         entries = new float[stack.length];
@@ -45,7 +38,6 @@ public final class Query {
         ny = iy < 0 ? 4 : 1;
         nz = iz < 0 ? 5 : 2;
         kind = NONE;
-        foreignHit = null;
         return this;
     }
 
@@ -73,17 +65,6 @@ public final class Query {
         return ray.dz();
     }
 
-    /** Hands foreign shapes the caller's own object for the ray (null: none); they may use it instead of making one. */
-    public Query withRayObject(final Object ray) {
-        rayObject = ray;
-        return this;
-    }
-
-    /** The caller's own object for the ray, or null. */
-    public Object rayObject() {
-        return rayObject;
-    }
-
     /** The kind of shape the last search found ({@link Shapes#TRIANGLE} …), or {@link #NONE}. */
     public int kind() {
         return kind;
@@ -106,15 +87,5 @@ public final class Query {
 
     public float v() {
         return v;
-    }
-
-    /** What the foreign shape that was found reported (see {@link ForeignShape#hit}). */
-    public Object foreignHit() {
-        return foreignHit;
-    }
-
-    /** Called by a {@link ForeignShape} that hits: what it found, kept if the hit is the nearest. */
-    public void offer(final Object hit) {
-        candidate = hit;
     }
 }

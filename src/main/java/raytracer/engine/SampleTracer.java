@@ -10,7 +10,7 @@ import raytracer.math.FloatError;
  * order: the nearest hit (with the course's tie rule, see {@link Shapes}), the hit's surface from
  * {@link SurfaceKernel}, the course's shaders (colour, checkerboard, Phong with shadow rays from
  * {@link FloatError#offsetOrigin}), and the clamping wherever the course makes a {@code Color}. A ray
- * whose hit needs a foreign shape or material is refused, and its caller shades it by the course's
+ * whose hit needs a foreign material is refused, and its caller shades it by the course's
  * own code.
  */
 public final class SampleTracer {
@@ -85,8 +85,6 @@ public final class SampleTracer {
             b = scene.backgroundB;
             return true;
         }
-        if (q.kind == Shapes.FOREIGN)
-            return false;
         source = shapes.source(q.kind, q.index);
         final int m = scene.sourceMaterial[source];
         if (materials.isForeign(m))

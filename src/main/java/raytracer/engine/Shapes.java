@@ -9,7 +9,7 @@ import raytracer.math.FloatError;
 
 /**
  * A scene's shapes in flat arrays: triangles and spheres in the leaf order of one {@link FlatBvh},
- * planes and foreign shapes aside, tested first so that their distance bounds the tree search. Immutable once built; searched through a per-thread
+ * planes aside, tested first so that their distance bounds the tree search. Immutable once built; searched through a per-thread
  * {@link Query}, which makes a search allocate nothing.
  *
  * <p><b>The tie rule.</b> The nearest hit wins; of hits at exactly the same distance, the one of
@@ -19,15 +19,13 @@ import raytracer.math.FloatError;
  * ({@link ShapesBuilder}). It depends only on (distance, source, part), not on the order in which
  * a search meets the candidates, so any search that meets all of them gives the same answer.
  *
- * <p><b>Distances.</b> The engine's own shapes hit only at distances of at least
- * {@link FloatError#MIN_HIT_DISTANCE}, as the project's shape classes do. A foreign shape is asked
- * for [tmin, tmax] and its hit is taken as the course's searches take it, whatever its distance,
- * when below the best so far (or equal to it and earlier in the tie rule).
+ * <p><b>Distances.</b> Shapes hit only at distances of at least {@link FloatError#MIN_HIT_DISTANCE},
+ * as the project's shape classes do.
  */
 public final class Shapes {
 
     /** Kinds of shapes, as {@link Query#kind()} reports them. */
-    public static final int TRIANGLE = 0, SPHERE = 1, FOREIGN = 2, PLANE = 3;
+    public static final int TRIANGLE = 0, SPHERE = 1, PLANE = 2;
     private static final int KIND_SHIFT = 30, INDEX_MASK = (1 << KIND_SHIFT) - 1;
     /** Floats per tree node (see {@link FlatBvh}). */
     private static final int NODE = FlatBvh.NODE;
@@ -39,9 +37,6 @@ public final class Shapes {
     /** Spheres in leaf order (centre, radius). */
     private final float[] spheres;
     private final int[] sphereSource, spherePart;
-    /** Foreign shapes in the order they were added. */
-    private final ForeignShape[] foreign;
-    private final int[] foreignSource, foreignPart;
     /** Planes (support point, normal). */
     private final float[] planes;
     private final int[] planeSource, planePart;
@@ -80,9 +75,6 @@ public final class Shapes {
                 items[i] = item(SPHERE, s++);
             }
         }
-        foreign = b.foreign();
-        foreignSource = b.foreignSource();
-        foreignPart = b.foreignPart();
         planes = b.planes();
         planeSource = b.planeSource();
         planePart = b.planePart();
@@ -91,8 +83,8 @@ public final class Shapes {
         depth = bvh == null ? 0 : bvh.depth;
         sourceCount = b.sources();
         partOrders = b.partOrders();
-        sourceOf = new int[][] { triangleSource, sphereSource, foreignSource, planeSource };
-        partOf = new int[][] { trianglePart, spherePart, foreignPart, planePart };
+        sourceOf = new int[][] { triangleSource, sphereSource, planeSource };
+        partOf = new int[][] { trianglePart, spherePart, planePart };
     }
 
     private static int item(final int kind, final int index) {
@@ -116,10 +108,6 @@ public final class Shapes {
         return planeSource.length;
     }
 
-    public int foreignCount() {
-        return foreign.length;
-    }
-
     public int sourceCount() {
         return sourceCount;
     }
@@ -132,9 +120,9 @@ public final class Shapes {
         return depth;
     }
 
-    /** Whether some shape is outside the tree (a plane, or a foreign shape). */
+    /** Whether some shape is outside the tree (a plane). */
     public boolean unbounded() {
-        return planes.length > 0 || foreign.length > 0;
+        return planes.length > 0;
     }
 
     /** The box around the bounded shapes (min x, y, z, max x, y, z); empty (min > max) without any. */
@@ -147,11 +135,11 @@ public final class Shapes {
         return b;
     }
 
-    /** Bytes held by the arrays (object headers and the foreign shapes themselves aside). */
+    /** Bytes held by the arrays (object headers aside). */
     public long bytes() {
         return 4L * (triangles.length + triangleSource.length + trianglePart.length + spheres.length
                 + sphereSource.length + spherePart.length + planes.length + planeSource.length + planePart.length
-                + items.length + nodes.length + foreignSource.length + foreignPart.length + foreign.length);
+                + items.length + nodes.length);
     }
 
     // What the found shape is; arguments are a query's kind and index.
@@ -217,12 +205,11 @@ public final class Shapes {
 
     private void search(final Query q, final float tmin, float tmax, final boolean any) {
         q.kind = NONE;
-        q.foreignHit = null;
         final TriangleKernel.PreparedRay r = q.ray;
-        final float own = FloatError.hitTmin(tmin);
+        final float from = FloatError.hitTmin(tmin);
         for (int p = 0, i = 0; p < planes.length; p += 6, i++) {
             final float t = PlaneKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), planes[p], planes[p + 1],
-                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], own, tmax);
+                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], from, tmax);
             if (t < tmax || t == tmax && outranks(q, PLANE, i)) {
                 take(q, PLANE, i, t);
                 tmax = t;
@@ -230,28 +217,8 @@ public final class Shapes {
                     return;
             }
         }
-        for (int f = 0; f < foreign.length; f++)
-            if (foreign(q, f, tmin, tmax, any)) {
-                tmax = q.t;
-                if (any)
-                    return;
-            }
         if (nodeCount > 0)
-            searchTree(q, own, tmax, any);
-    }
-
-    /**
-     * Asks a foreign shape; a hit below the best distance so far (or at it and outranking the best,
-     * or for an any-hit search at tmax) becomes the best candidate.
-     */
-    private boolean foreign(final Query q, final int f, final float tmin, final float tmax, final boolean any) {
-        q.candidate = null;
-        final float t = foreign[f].hit(q, tmin, tmax);
-        if (!(t < tmax || t == tmax && (any || outranks(q, FOREIGN, f))))
-            return false;
-        take(q, FOREIGN, f, t);
-        q.foreignHit = q.candidate;
-        return true;
+            searchTree(q, from, tmax, any);
     }
 
     private float entry(final int node, final Query q, final float tmin, final float tmax) {

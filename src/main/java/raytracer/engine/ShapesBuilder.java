@@ -13,9 +13,7 @@ import raytracer.accel.FlatBvh;
 public final class ShapesBuilder {
 
     private final Growing triangles = new Growing(9), spheres = new Growing(4), planes = new Growing(6);
-    private final Tags triangleTags = new Tags(), sphereTags = new Tags(), planeTags = new Tags(),
-            foreignTags = new Tags();
-    private ForeignShape[] foreign = new ForeignShape[4];
+    private final Tags triangleTags = new Tags(), sphereTags = new Tags(), planeTags = new Tags();
     private int sources = 0, part;
     private PartOrder[] partOrders = new PartOrder[16];
 
@@ -122,18 +120,6 @@ public final class ShapesBuilder {
         p[k + 5] = nz;
     }
 
-    /**
-     * A shape searched through its own callback. It is asked for every ray, before the tree, as the
-     * course's searches ask every object: whatever it says of its box (a user's BVH may keep a wrong
-     * one), its own hit decides.
-     */
-    public void foreign(final ForeignShape shape) {
-        final int n = foreignTags.add();
-        if (n == foreign.length)
-            foreign = Arrays.copyOf(foreign, 2 * n);
-        foreign[n] = shape;
-    }
-
     /** The shapes collected, the bounded ones (triangles and spheres) in one tree. */
     public Shapes build() {
         final int nt = triangles.count, ns = spheres.count;
@@ -200,18 +186,6 @@ public final class ShapesBuilder {
 
     int[] planePart() {
         return Arrays.copyOf(planeTags.part, planeTags.count);
-    }
-
-    ForeignShape[] foreign() {
-        return Arrays.copyOf(foreign, foreignTags.count);
-    }
-
-    int[] foreignSource() {
-        return Arrays.copyOf(foreignTags.source, foreignTags.count);
-    }
-
-    int[] foreignPart() {
-        return Arrays.copyOf(foreignTags.part, foreignTags.count);
     }
 
     int sources() {

@@ -24,12 +24,35 @@ public final class BoxKernel {
      * meets the box {@code box[b .. b+5]} (min x, y, z, max x, y, z) for some t in [tmin, tmax]. The
      * offsets of the near side per axis come precomputed from the direction's signs:
      * nx = ix &lt; 0 ? 3 : 0, ny = iy &lt; 0 ? 4 : 1, nz = iz &lt; 0 ? 5 : 2; a traversal prepares them
-     * once per ray.
+     * once per ray. It stops at the first slab that empties the interval: a course BVH asks every box
+     * of its objects, and most say no at once.
      */
     public static boolean hits(final float[] box, final int b, final int nx, final int ny, final int nz,
             final float ox, final float oy, final float oz, final float ix, final float iy, final float iz,
-            final float tmin, final float tmax) {
-        return entry(box, b, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmin, tmax) != MISS;
+            float tmin, float tmax) {
+        float near = (box[b + nx] - ox) * ix * INWARD;
+        float far = (box[b + 3 - nx] - ox) * ix * OUTWARD;
+        if (near > tmin)
+            tmin = near;
+        if (far < tmax)
+            tmax = far;
+        if (tmin > tmax)
+            return false;
+        near = (box[b + ny] - oy) * iy * INWARD;
+        far = (box[b + 5 - ny] - oy) * iy * OUTWARD;
+        if (near > tmin)
+            tmin = near;
+        if (far < tmax)
+            tmax = far;
+        if (tmin > tmax)
+            return false;
+        near = (box[b + nz] - oz) * iz * INWARD;
+        far = (box[b + 7 - nz] - oz) * iz * OUTWARD;
+        if (near > tmin)
+            tmin = near;
+        if (far < tmax)
+            tmax = far;
+        return tmin <= tmax;
     }
 
     /** What {@link #entry} returns for a box the ray does not meet in the interval. */

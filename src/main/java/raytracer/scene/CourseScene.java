@@ -1,6 +1,8 @@
 package raytracer.scene;
 
 import java.io.FileNotFoundException;
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.util.List;
 
 import raytracer.core.Camera;
@@ -11,6 +13,7 @@ import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.def.Accelerator;
 import raytracer.core.def.BVH;
+import raytracer.core.def.Main;
 import raytracer.core.def.PointLightSource;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
@@ -33,6 +36,10 @@ import raytracer.shade.SingleColor;
  * sphere and a green Phong model (the Stanford bunny in the course) in a BVH, lit by one white
  * point light. Built as the course's Main builds it, except that the model is seen from both sides
  * ({@link TwoSided}), so that a user's model is lit however its faces are wound.
+ *
+ * <p>Where the class path holds course classes that are not the project's (a student's impl folder,
+ * see {@link CourseClasses}), the scene is exactly the course Main's instead ({@code Main.courseScene}):
+ * the model read by the class path's OBJReader into its BVH, so that the picture is that code's.
  */
 public final class CourseScene {
 
@@ -45,13 +52,15 @@ public final class CourseScene {
     private static final Vec3 MODEL_TRANSLATE = new Vec3(-3, 0, 0);
 
     private final Scene scene;
+    private final List<String> userClasses;
     private final MeshStats model;
     private final BBox modelBounds;
     private final long loadNanos, buildNanos;
 
-    private CourseScene(final Scene scene, final MeshStats model, final BBox modelBounds, final long loadNanos,
-            final long buildNanos) {
+    private CourseScene(final Scene scene, final List<String> userClasses, final MeshStats model,
+            final BBox modelBounds, final long loadNanos, final long buildNanos) {
         this.scene = scene;
+        this.userClasses = userClasses;
         this.model = model;
         this.modelBounds = modelBounds;
         this.loadNanos = loadNanos;
@@ -94,6 +103,9 @@ public final class CourseScene {
      */
     public static CourseScene build(final ModelSource model, final int width, final int height, final Vec3 offset,
             final ModelForm form, final Boolean smooth) throws FileNotFoundException {
+        final List<String> users = CourseClasses.notTheProjects();
+        if (!users.isEmpty() && offset.x() == 0 && offset.y() == 0 && offset.z() == 0)
+            return coursesMain(model, width, height, users);
         final Color ambient = Color.WHITE.scale(0.05f);
         final Accelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createTriangle(at(-3, .5f, -1.5f, offset), at(-1, 2.5f, -1.5f, offset),
@@ -144,7 +156,38 @@ public final class CourseScene {
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
-        return new CourseScene(new StandardScene(camera, lights, accel), stats, bounds, t1 - t0, t2 - t1);
+        return new CourseScene(new StandardScene(camera, lights, accel), users, stats, bounds, t1 - t0, t2 - t1);
+    }
+
+    /**
+     * The course Main's scene on the class path's classes. The project's parser reads the model first,
+     * for the report and so that a broken file gets the project's message naming its line.
+     */
+    private static CourseScene coursesMain(final ModelSource model, final int width, final int height,
+            final List<String> users) throws FileNotFoundException {
+        final ObjParser.Result read = model.mesh(MODEL_SCALE, MODEL_TRANSLATE);
+        final MeshStats stats = new MeshStats(model.name(), read.mesh().vertexCount(), read.faces(),
+                read.mesh().triangleCount(), read.degenerateFaces());
+        final float[] b = read.mesh().bounds();
+        final BBox bounds = BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
+        final long t0 = System.nanoTime();
+        final Scene scene;
+        try (ModelSource.OnDisk file = model.onDisk()) {
+            scene = Main.courseScene(file.path(), width, height);
+        } catch (final FileNotFoundException e) {
+            throw e;
+        } catch (final IOException e) {
+            throw new UncheckedIOException("cannot copy the model " + model.name() + " for the class path's OBJReader", e);
+        }
+        return new CourseScene(scene, users, stats, bounds, System.nanoTime() - t0, 0);
+    }
+
+    /**
+     * The course classes of the class path that are not the project's (their simple names), whose
+     * code this scene runs; empty when the scene is the project's own.
+     */
+    public List<String> userClasses() {
+        return userClasses;
     }
 
     /** The mesh shaded smooth (true), flat (false) or as it is (null). */
@@ -180,7 +223,7 @@ public final class CourseScene {
         return modelBounds;
     }
 
-    /** Time spent reading the model. */
+    /** Time spent reading the model (with the class path's own classes: reading and building its BVH). */
     public long loadNanos() {
         return loadNanos;
     }

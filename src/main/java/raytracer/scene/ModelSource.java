@@ -3,10 +3,18 @@ package raytracer.scene;
 import java.io.BufferedInputStream;
 import java.io.FileInputStream;
 import java.io.FileNotFoundException;
+import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.OutputStreamWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
 
 import raytracer.math.Vec3;
 import raytracer.mesh.ObjParser;
+import raytracer.mesh.ObjWriter;
 import raytracer.mesh.TriangleMesh;
 
 /** Where the model in the bunny's place comes from: an OBJ file, the bundled model, or a mesh in memory. */
@@ -21,11 +29,60 @@ public abstract class ModelSource {
     /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
     public abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
 
+    /**
+     * The model as an OBJ file on disk, for a reader that takes a file name (a student's OBJReader):
+     * the file itself, or a temporary copy that {@link OnDisk#close()} deletes.
+     */
+    public abstract OnDisk onDisk() throws IOException;
+
+    /** A model's OBJ file on disk while it is open. */
+    public static final class OnDisk implements AutoCloseable {
+        private final Path path;
+        private final boolean temporary;
+
+        private OnDisk(final Path path, final boolean temporary) {
+            this.path = path;
+            this.temporary = temporary;
+        }
+
+        /** A temporary OBJ file that the given writer fills. */
+        static OnDisk written(final WriteObj writer) throws IOException {
+            final Path file = Files.createTempFile("raytracer-model-", ".obj");
+            try (OutputStream out = Files.newOutputStream(file)) {
+                writer.write(out);
+            } catch (final IOException | RuntimeException e) {
+                Files.deleteIfExists(file);
+                throw e;
+            }
+            return new OnDisk(file, true);
+        }
+
+        public String path() {
+            return path.toString();
+        }
+
+        @Override
+        public void close() throws IOException {
+            if (temporary)
+                Files.deleteIfExists(path);
+        }
+    }
+
+    /** Writes an OBJ file's bytes. */
+    interface WriteObj {
+        void write(OutputStream out) throws IOException;
+    }
+
     public static ModelSource file(final String path) {
         return new Obj(path) {
             @Override
             InputStream open() throws FileNotFoundException {
                 return new BufferedInputStream(new FileInputStream(path), 1 << 16);
+            }
+
+            @Override
+            public OnDisk onDisk() {
+                return new OnDisk(Path.of(path), false);
             }
         };
     }
@@ -57,6 +114,15 @@ public abstract class ModelSource {
                         mesh.triangleCount(), 0);
             }
 
+            @Override
+            public OnDisk onDisk() throws IOException {
+                return OnDisk.written(out -> {
+                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+                    ObjWriter.write(mesh, name, w);
+                    w.flush();
+                });
+            }
+
         };
     }
 
@@ -78,6 +144,15 @@ public abstract class ModelSource {
         @Override
         public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
             return ObjParser.read(this::open, name, true, scale, translate.x(), translate.y(), translate.z());
+        }
+
+        @Override
+        public OnDisk onDisk() throws IOException {
+            return OnDisk.written(out -> {
+                try (InputStream in = open()) {
+                    in.transferTo(out);
+                }
+            });
         }
 
     }

@@ -138,7 +138,7 @@ class RenderCommandTest {
     void run_info_describesTheCourseScene() {
         assertEquals(RenderCommand.OK, cli.run("info"));
         final String info = cli.out();
-        assertTrue(info.contains("8193 triangles, 2 spheres, 1 plane, 0 other objects"), info);
+        assertTrue(info.contains("8193 triangles, 2 spheres, 1 plane"), info);
         assertTrue(info.contains("BVH:") && info.contains("bytes per triangle"), info);
     }
 

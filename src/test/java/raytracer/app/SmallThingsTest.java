@@ -132,7 +132,7 @@ class SmallThingsTest {
 
         final String info = cli.out();
         assertTrue(info.contains("quad.obj: 4 vertices, 2 faces, 2 triangles, 1 face without area skipped"), info);
-        assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane, 0 other objects"), info);
+        assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane"), info);
         assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);
         assertTrue(info.contains("unbounded: 1 plane"), info);
     }

@@ -2,10 +2,12 @@ package raytracer.compile;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
+import java.util.Set;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
@@ -41,8 +43,7 @@ class CompiledSceneHitTest {
         for (int i = 0; i < 600; i++) {
             final Point a = new Point(coordinate(random), coordinate(random), coordinate(random));
             final Obj o = i % 7 == 0 ? new StandardObj(GeomFactory.createSphere(a, (float) random.nextDouble(0.2, 2)), WHITE)
-                    : i % 11 == 0 ? new RandomScenes.UserBall(a, 1)
-                            : new StandardObj(GeomFactory.createTriangle(a,
+                    : new StandardObj(GeomFactory.createTriangle(a,
                                     a.add(new Vec3((float) random.nextDouble(-3, 3), (float) random.nextDouble(-3, 3),
                                             (float) random.nextDouble(-3, 3))),
                                     a.add(new Vec3((float) random.nextDouble(-3, 3), (float) random.nextDouble(-3, 3),
@@ -109,12 +110,30 @@ class CompiledSceneHitTest {
     void of_randomScene_countsWhatItCompiled() {
         final Shapes g = compiled(randomScene(5)).shapes();
 
-        // Of the 600 objects, i % 7 == 0 (86) are spheres, the other i % 11 == 0 (47) foreign.
+        // Of the 600 objects, i % 7 == 0 (86) are spheres.
         assertEquals(1, g.planeCount());
-        assertEquals(600 - 86 - 47, g.triangleCount());
+        assertEquals(600 - 86, g.triangleCount());
         assertEquals(86, g.sphereCount());
-        assertEquals(47, g.foreignCount());
         assertTrue(g.unbounded());
+    }
+
+    @Test
+    void of_sceneWithAUsersObject_isNotCompiledAndNamesItsClass() {
+        final SimpleAccelerator accel = randomScene(6);
+        accel.add(new RandomScenes.UserBall(Point.ORIGIN, 1));
+        final StandardScene scene = new StandardScene(new PerspectiveCamera(Point.ORIGIN, Vec3.Z, Vec3.Y, 1, 1, 1),
+                List.of(), accel);
+
+        assertNull(CompiledScene.of(scene));
+        assertEquals(Set.of("UserBall"), CompiledScene.uncompiled(scene));
+    }
+
+    @Test
+    void of_sceneWithANull_isNotCompiled() {
+        final SimpleAccelerator accel = randomScene(7);
+        accel.add(null);
+
+        assertNull(compiled(accel));
     }
 
     @Test

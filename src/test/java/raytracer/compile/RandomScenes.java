@@ -35,8 +35,9 @@ import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
 /**
- * Seeded random course scenes for comparing the engines: spheres, triangles, planes, meshes and
- * objects of a user's own class, in lists and BVHs in random orders, shaded by nested colours,
+ * Seeded random course scenes for comparing the engines: spheres, triangles, planes and meshes in
+ * lists and BVHs in random orders, in one scene of five also an object of a user's own class (so
+ * that scene is not compiled, and the engine's fallback is compared), shaded by nested colours,
  * checkerboards and Phong materials and by shaders of a user's own, under one to three lights.
  * Triangles and meshes are one- or two-sided, meshes flat or smooth. Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
  * edge in the plane x = 0 that the camera's centre column of samples runs along.
@@ -102,7 +103,7 @@ final class RandomScenes {
         final int n = 3 + r.nextInt(20);
         for (int i = 0; i < n; i++) {
             final Shader shader = pick(shaders, r);
-            switch (r.nextInt(9)) {
+            switch (r.nextInt(8)) {
                 case 0:
                 case 1: {
                     final Point c = point(r, 4);
@@ -133,19 +134,18 @@ final class RandomScenes {
                     objects.add(new StandardObj(GeomFactory.createPlane(point(r, 1).sub(Point.ORIGIN).normalized(),
                             point(r, 6)), shader));
                     break;
-                case 7: {
+                default: {
                     final Point c = point(r, 3);
                     final float size = (float) r.nextDouble(0.5, 2);
                     final TriangleMesh ball = SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
                             .transformed(size, c.x(), c.y(), c.z());
                     final MeshPrimitive mesh = new MeshPrimitive(r.nextBoolean() ? ball.smooth() : ball);
                     objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(mesh) : mesh, shader));
-                    break;
                 }
-                default:
-                    objects.add(new UserBall(point(r, 4), (float) r.nextDouble(0.3, 1.5)));
             }
         }
+        if (r.nextInt(5) == 0)
+            objects.add(new UserBall(point(r, 4), (float) r.nextDouble(0.3, 1.5)));
         for (int i = 0; i < lightCount; i++) {
             // Sometimes inside a sphere: everything it would light is in that sphere's shadow.
             final Point at = !sphereCentres.isEmpty() && r.nextInt(4) == 0 ? pick(sphereCentres, r)

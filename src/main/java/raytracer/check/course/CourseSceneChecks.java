@@ -5,24 +5,15 @@ import java.io.FileNotFoundException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
-
 import javax.imageio.ImageIO;
 
 import raytracer.core.OBJReader;
-import raytracer.core.PerspectiveCamera;
 import raytracer.core.Scene;
-import raytracer.core.Shader;
-import raytracer.core.def.Accelerator;
 import raytracer.core.def.BVH;
-import raytracer.core.def.PointLightSource;
+import raytracer.core.def.Main;
 import raytracer.core.def.SimpleAccelerator;
-import raytracer.core.def.StandardObj;
-import raytracer.core.def.StandardScene;
-import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
-import raytracer.math.Point;
 import raytracer.math.Vec3;
-import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
 /**
@@ -51,23 +42,7 @@ final class CourseSceneChecks {
 
     /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */
     static Scene build(final Path model, final int width, final int height) throws FileNotFoundException {
-        final Color ambient = Color.WHITE.scale(0.05f);
-        final Accelerator accel = new SimpleAccelerator();
-        accel.add(new StandardObj(GeomFactory.createTriangle(new Point(-3, .5f, -1.5f), new Point(-1, 2.5f, -1.5f),
-                new Point(1, .5f, -1.5f)), new SingleColor(Color.YELLOW)));
-        accel.add(new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN),
-                ShaderFactory.createCheckerBoard(new SingleColor(Color.BLACK), new SingleColor(Color.WHITE), 2)));
-        accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 1, 0), 1),
-                ShaderFactory.createPhong(new SingleColor(Color.BLUE), ambient, 0.4f, 1.0f, 15)));
-        accel.add(new StandardObj(GeomFactory.createSphere(new Point(1, 1.3f, 0), 1),
-                ShaderFactory.createPhong(new SingleColor(Color.RED), ambient, 0.4f, 1.0f, 15)));
-        final BVH bvh = new BVH();
-        final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1, 0.5f, 50);
-        OBJReader.read(model.toString(), bvh, green, 25, new Vec3(-3, 0, 0));
-        bvh.buildBVH();
-        accel.add(bvh);
-        return new StandardScene(new PerspectiveCamera(new Point(0, 4, -10), Point.ORIGIN, new Vec3(0, 5, 0), 3, 4,
-                4f * height / width), List.of(new PointLightSource(new Point(-10, 10, -10), Color.WHITE)), accel);
+        return Main.courseScene(model.toString(), width, height);
     }
 
     /** Renders the scene at the size the parent's reference has and leaves it in the work directory. */
