@@ -2,6 +2,7 @@ package raytracer.shade;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
+import raytracer.math.Constants;
 import raytracer.provenance.Own;
 
 /** Creates the course's shaders, rejecting parameters that describe no shader. */
@@ -14,7 +15,8 @@ public final class ShaderFactory implements Own {
      * A checkerboard of squares of side scale in texture space.
      *
      * @throws IllegalArgumentException      if a or b is null, or scale is negative or not finite
-     * @throws UnsupportedOperationException if scale is zero
+     * @throws UnsupportedOperationException if scale is zero with respect to {@code Constants.EPS}, as the
+     *                                       course's Javadoc says
      */
     public static Shader createCheckerBoard(final Shader a, final Shader b, final float scale) {
         if (a == null || b == null)
@@ -23,8 +25,9 @@ public final class ShaderFactory implements Own {
             throw new IllegalArgumentException("the checkerboard scale " + scale + " is not a finite number");
         if (scale < 0)
             throw new IllegalArgumentException("the checkerboard scale " + scale + " is negative");
-        if (scale == 0)
-            throw new UnsupportedOperationException("a checkerboard of scale 0 has no squares");
+        if (Constants.isZero(scale))
+            throw new UnsupportedOperationException("a checkerboard of scale " + scale
+                    + " (zero within Constants.EPS) has no squares");
         return new CheckerBoard(a, b, scale);
     }
 

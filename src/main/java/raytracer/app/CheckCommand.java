@@ -16,6 +16,8 @@ import picocli.CommandLine.Option;
 import raytracer.check.Checker;
 import raytracer.check.Report;
 import raytracer.check.Result;
+import raytracer.check.course.Catalog;
+import raytracer.check.course.Check;
 
 /** {@code check [--impl PATH] ...}: grades an implementation of the course API, or the project itself. */
 @Command(name = "check", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
@@ -23,7 +25,9 @@ import raytracer.check.Result;
                 + "fidelity and speed.",
                 "Each check runs in a separate JVM with a time limit; the speed checks run this project's classes "
                         + "beside the implementation's, the same way.",
-                "Exit code 0 when every check passes (skips aside), 1 when one fails, 2 for bad usage." })
+                "Checks of what the course's text and Javadoc ask decide the exit code: 0 when every one passes "
+                        + "(skips aside), 1 when one fails, 2 for bad usage; the checks beyond the course are shown "
+                        + "and count only with --strict." })
 final class CheckCommand implements Callable<Integer> {
 
     @Option(names = "--impl", paramLabel = "PATH", description = "a directory of compiled classes or a jar with "
@@ -37,6 +41,12 @@ final class CheckCommand implements Callable<Integer> {
     Path reference;
     @Option(names = "--json", paramLabel = "FILE", description = "also write the results as JSON")
     Path json;
+    @Option(names = "--strict", description = "let the checks beyond the course (robustness, speed, and behaviour "
+            + "the course's text does not ask for) count in the exit code too")
+    boolean strict;
+    @Option(names = "--sections", paramLabel = "NAMES", split = ",", description = "only these sections, comma "
+            + "separated: api, behaviour, robustness, fidelity, speed (default: all)")
+    List<String> sections;
     @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "10",
             description = "time limit of each check (default: ${DEFAULT-VALUE})")
     double timeout;
@@ -57,7 +67,7 @@ final class CheckCommand implements Callable<Integer> {
         RenderCommand.readable(reference, "reference picture");
         writable(json);
         final long t0 = System.nanoTime();
-        final List<Result> results = Checker.run(new Checker.Options(impl, model, reference, timeout));
+        final List<Result> results = Checker.run(new Checker.Options(impl, model, reference, timeout), chosen());
         out.println("check of " + (impl == null ? "this project's own classes" : impl) + " (time limit "
                 + seconds(timeout) + " s per check)");
         out.print(Report.table(results));
@@ -66,8 +76,20 @@ final class CheckCommand implements Callable<Integer> {
                 + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
                 + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
         if (json != null)
-            Report.writeJson(json, impl == null ? null : impl.toString(), timeout, results);
-        return Report.exitCode(results);
+            Report.writeJson(json, impl == null ? null : impl.toString(), timeout, strict, results);
+        return Report.exitCode(results, strict);
+    }
+
+    /** The names of the checks of the chosen sections, in the catalog's order. */
+    private List<String> chosen() throws UsageException {
+        final List<String> known = Catalog.SECTIONS;
+        if (sections != null)
+            for (final String s : sections)
+                if (!known.contains(s))
+                    throw new UsageException("--sections: '" + s + "' is not a section; the sections are "
+                            + String.join(", ", known));
+        return Catalog.all().stream().filter(c -> sections == null || sections.contains(c.section()))
+                .map(Check::name).toList();
     }
 
     /** Said before the run, not after it: the JSON file must have a directory to go into. */

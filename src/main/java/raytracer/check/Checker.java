@@ -121,7 +121,7 @@ public final class Checker {
                 v = compare(Catalog.picture(work), picture);
             else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
                 v = beside(v, own == null ? null : own.get(name));
-            results.add(new Result(c.section(), name, v.status(), v.figure()));
+            results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure()));
         }
         return results;
     }

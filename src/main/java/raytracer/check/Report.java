@@ -35,6 +35,10 @@ public final class Report {
         };
     }
 
+    /**
+     * The table: the checks of what the course asks first, then, under their own heading, those
+     * beyond the course, which count only under --strict.
+     */
     public static String table(final List<Result> results) {
         int section = "section".length(), name = "check".length();
         for (final Result r : results) {
@@ -42,15 +46,22 @@ public final class Report {
             name = Math.max(name, r.name().length());
         }
         final String row = "%-" + section + "s  %-" + name + "s  %-8s  %s%n";
-        final StringBuilder b = new StringBuilder(String.format(Locale.ROOT, row, "section", "check", "result", "figure"));
-        String last = null;
-        for (final Result r : results) {
-            final String figure = r.figure().length() <= FIGURE_WIDTH ? r.figure()
-                    : r.figure().substring(0, FIGURE_WIDTH - 1) + "…";
-            // The section is named once, where it starts.
-            b.append(String.format(Locale.ROOT, row, r.section().equals(last) ? "" : r.section(), r.name(),
-                    word(r.status()), figure));
-            last = r.section();
+        final StringBuilder b = new StringBuilder();
+        for (final boolean course : new boolean[] { true, false }) {
+            final List<Result> part = results.stream().filter(r -> r.course() == course).toList();
+            if (part.isEmpty())
+                continue;
+            b.append(course ? "what the course asks\n" : "beyond the course (shown, counted only with --strict)\n");
+            b.append(String.format(Locale.ROOT, row, "section", "check", "result", "figure"));
+            String last = null;
+            for (final Result r : part) {
+                final String figure = r.figure().length() <= FIGURE_WIDTH ? r.figure()
+                        : r.figure().substring(0, FIGURE_WIDTH - 1) + "…";
+                // The section is named once, where it starts.
+                b.append(String.format(Locale.ROOT, row, r.section().equals(last) ? "" : r.section(), r.name(),
+                        word(r.status()), figure));
+                last = r.section();
+            }
         }
         return b.toString();
     }
@@ -64,8 +75,8 @@ public final class Report {
         return counts;
     }
 
-    /** "check: 47 passed, 2 failed, 1 timed out": passed and failed always, the others when there are any. */
-    public static String summary(final List<Result> results) {
+    /** "47 passed, 2 failed, 1 timed out": passed and failed always, the others when there are any. */
+    private static String tally(final List<Result> results) {
         final Map<Status, Integer> n = counts(results);
         final List<String> parts = new ArrayList<>(List.of(n.get(Status.PASS) + " passed", n.get(Status.FAIL) + " failed"));
         if (n.get(Status.TIMEOUT) > 0)
@@ -74,25 +85,46 @@ public final class Report {
             parts.add(n.get(Status.ERROR) + (n.get(Status.ERROR) == 1 ? " error" : " errors"));
         if (n.get(Status.SKIP) > 0)
             parts.add(n.get(Status.SKIP) + " skipped");
-        return "check: " + String.join(", ", parts);
+        return String.join(", ", parts);
     }
 
-    /** 0 when nothing failed, timed out or broke (skips are no failures), 1 otherwise. */
-    public static int exitCode(final List<Result> results) {
-        final Map<Status, Integer> n = counts(results);
+    /** "check: the course 20 passed, 0 failed; beyond it 11 passed, 1 failed". */
+    public static String summary(final List<Result> results) {
+        final List<Result> course = results.stream().filter(Result::course).toList();
+        final List<Result> beyond = results.stream().filter(r -> !r.course()).toList();
+        final List<String> parts = new ArrayList<>();
+        if (!course.isEmpty())
+            parts.add("the course " + tally(course));
+        if (!beyond.isEmpty())
+            parts.add("beyond it " + tally(beyond));
+        return "check: " + String.join("; ", parts);
+    }
+
+    /**
+     * 0 when nothing that counts failed, timed out or broke (skips are no failures), 1 otherwise: the
+     * checks of the course count, those beyond it only when strict.
+     */
+    public static int exitCode(final List<Result> results, final boolean strict) {
+        final Map<Status, Integer> n = counts(results.stream().filter(r -> strict || r.course()).toList());
         return n.get(Status.FAIL) + n.get(Status.ERROR) + n.get(Status.TIMEOUT) == 0 ? 0 : 1;
     }
 
     /** The same as the table, whole, as JSON; the file is replaced only by a complete one. */
     public static void writeJson(final Path file, final String implementation, final double timeoutSeconds,
-            final List<Result> results) throws IOException {
+            final boolean strict, final List<Result> results) throws IOException {
         final Map<String, Object> json = new LinkedHashMap<>();
         json.put("implementation", implementation);
         json.put("timeoutSeconds", timeoutSeconds);
         final Map<String, Object> summary = new LinkedHashMap<>();
-        counts(results).forEach((s, n) -> summary.put(word(s).toLowerCase(Locale.ROOT), n));
+        for (final boolean course : new boolean[] { true, false }) {
+            final Map<String, Object> part = new LinkedHashMap<>();
+            counts(results.stream().filter(r -> r.course() == course).toList())
+                    .forEach((s, n) -> part.put(word(s).toLowerCase(Locale.ROOT), n));
+            summary.put(course ? "course" : "beyond", part);
+        }
         json.put("summary", summary);
-        json.put("exitCode", exitCode(results));
+        json.put("strict", strict);
+        json.put("exitCode", exitCode(results, strict));
         final List<Map<String, String>> checks = new ArrayList<>();
         for (final Result r : results) {
             final Map<String, String> c = new LinkedHashMap<>();
@@ -100,6 +132,8 @@ public final class Report {
             c.put("check", r.name());
             c.put("result", word(r.status()).toLowerCase(Locale.ROOT));
             c.put("figure", r.figure());
+            c.put("basis", r.course() ? "course" : "beyond");
+            c.put(r.course() ? "cites" : "measures", r.basis().text());
             checks.add(c);
         }
         json.put("checks", checks);

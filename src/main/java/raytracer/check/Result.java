@@ -1,7 +1,13 @@
 package raytracer.check;
 
+import raytracer.check.course.Basis;
 import raytracer.check.course.Status;
 
-/** One line of the report. */
-public record Result(String section, String name, Status status, String figure) {
+/** One line of the report, with what its check rests on. */
+public record Result(String section, String name, Basis basis, Status status, String figure) {
+
+    /** Whether the result counts towards the course verdict (or only under --strict). */
+    public boolean course() {
+        return basis.course();
+    }
 }

@@ -3,8 +3,13 @@ package raytracer.mesh;
 import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.Writer;
+import java.math.BigDecimal;
 
-/** Writes a mesh as OBJ text: a header comment, then v and f lines (1-based). */
+/**
+ * Writes a mesh as OBJ text: a header comment, then v and f lines (1-based). Numbers are plain
+ * decimals (never an exponent), each the shortest that reads back as the same float, so that any
+ * reader that reads the course's bunny (a student's, say) reads them.
+ */
 public final class ObjWriter {
 
     private ObjWriter() {
@@ -15,10 +20,11 @@ public final class ObjWriter {
         for (final String line : header.split("\n"))
             w.write("# " + line + "\n");
         for (int v = 0; v < mesh.vertexCount(); v++)
-            w.write("v " + mesh.coordinate(v, 0) + " " + mesh.coordinate(v, 1) + " " + mesh.coordinate(v, 2) + "\n");
+            w.write("v " + plain(mesh.coordinate(v, 0)) + " " + plain(mesh.coordinate(v, 1)) + " "
+                    + plain(mesh.coordinate(v, 2)) + "\n");
         final float[] normals = mesh.normalArray();
         for (int n = 0; n < normals.length; n += 3)
-            w.write("vn " + normals[n] + " " + normals[n + 1] + " " + normals[n + 2] + "\n");
+            w.write("vn " + plain(normals[n]) + " " + plain(normals[n + 1]) + " " + plain(normals[n + 2]) + "\n");
         for (int t = 0; t < mesh.triangleCount(); t++) {
             w.write("f");
             for (int c = 0; c < 3; c++) {
@@ -29,5 +35,10 @@ public final class ObjWriter {
             w.write("\n");
         }
         w.flush();
+    }
+
+    /** Float.toString's digits (the shortest that round-trip) without its exponent; zeros keep their sign. */
+    static String plain(final float f) {
+        return f == 0 ? Float.toString(f) : new BigDecimal(Float.toString(f)).toPlainString();
     }
 }

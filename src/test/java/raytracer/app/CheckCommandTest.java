@@ -34,20 +34,29 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.OK, cli.run("check", "--json", json.toString()), cli.out() + cli.errors());
 
-        assertTrue(cli.out().contains("check: 32 passed, 0 failed ("), cli.out());
+        assertTrue(cli.out().contains("check: the course 18 passed, 0 failed; beyond it 18 passed, 0 failed ("), cli.out());
         final JsonNode report = new ObjectMapper().readTree(json.toFile());
         assertEquals(0, report.get("exitCode").asInt());
-        assertEquals(32, report.get("summary").get("pass").asInt());
-        assertEquals(32, report.get("checks").size());
-        assertEquals("course-scene", report.get("checks").get(28).get("check").asText());
-        assertEquals("pass", report.get("checks").get(28).get("result").asText());
+        assertEquals(18, report.get("summary").get("course").get("pass").asInt());
+        assertEquals(18, report.get("summary").get("beyond").get("pass").asInt());
+        assertEquals(36, report.get("checks").size());
+        JsonNode picture = null;
+        for (final JsonNode c : report.get("checks"))
+            if (c.get("check").asText().equals("course-scene"))
+                picture = c;
+        assertEquals("course-scene", picture.get("check").asText());
+        assertEquals("pass", picture.get("result").asText());
+        assertTrue(picture.get("cites").asText().contains("reference image"), picture.toString());
     }
 
     @Test
-    void check_textbookFloatSphere_failsTheSphereChecksByNameAndExitsOne() throws Exception {
+    void check_textbookFloatSphere_failsTheSphereChecksBeyondTheCourse_andExitsOneOnlyWhenStrict() throws Exception {
         final Path impl = Fixtures.compile(dir, Fixtures.FLOAT_SPHERE);
 
-        assertEquals(RenderCommand.FAILED, cli.run("check", "--impl", impl.toString(), "--timeout", "5"), cli.errors());
+        assertEquals(RenderCommand.OK, cli.run("check", "--impl", impl.toString(), "--timeout", "5",
+                "--sections", "behaviour,robustness"), cli.errors());
+        assertEquals(RenderCommand.FAILED, cli.run("check", "--impl", impl.toString(), "--timeout", "5", "--strict"),
+                cli.errors());
 
         assertTrue(row("sphere-misses").matches("FAIL +[0-9,]+ of [0-9,]+ rays missed at 1e5 radii, .*"), cli.out());
         assertTrue(row("sphere-distance").startsWith("FAIL "), cli.out());

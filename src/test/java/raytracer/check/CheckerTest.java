@@ -64,12 +64,12 @@ class CheckerTest {
     void run_buildBvhNeverReturns_timesOutThoseChecksAndGoesOn(@TempDir final Path dir) throws Exception {
         final Path impl = Fixtures.compile(dir, Fixtures.HANGING_BVH);
 
-        final Map<String, Result> r = run(impl, 2, "bvh-parts", "bvh-build", "bvh-degenerate", "sphere-hits");
+        final Map<String, Result> r = run(impl, 2, "bvh-parts", "bvh-build", "bvh-termination", "sphere-hits");
 
         assertStatus(Status.PASS, r.get("bvh-parts"));
         assertStatus(Status.TIMEOUT, r.get("bvh-build"));
         assertEquals("time-out after 2 s", r.get("bvh-build").figure());
-        assertStatus(Status.TIMEOUT, r.get("bvh-degenerate"));
+        assertStatus(Status.TIMEOUT, r.get("bvh-termination"));
         assertStatus(Status.PASS, r.get("sphere-hits"));
     }
 

@@ -4,11 +4,15 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.net.URISyntaxException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.stream.Stream;
 
 import javax.tools.JavaCompiler;
 import javax.tools.ToolProvider;
@@ -235,7 +239,96 @@ public final class Fixtures {
             }
             """;
 
+    /** A BVH whose search is not written yet: it throws, as the course's skeleton does. */
+    public static final String THROWING_BVH_HIT = """
+            package raytracer.core.def;
+
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.math.Ray;
+
+            public class BVH extends TextbookBVH {
+                @Override
+                public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    throw new UnsupportedOperationException("This method has not yet been implemented.");
+                }
+            }
+            """;
+
+    /** A Plane that reports its hit at any distance, ignoring [tmin, tmax], as many solutions do. */
+    public static final String PLANE_IGNORING_RANGE = """
+            package raytracer.geom;
+
+            import raytracer.core.Hit;
+            import raytracer.core.Obj;
+            import raytracer.math.Point;
+            import raytracer.math.Ray;
+            import raytracer.math.Vec3;
+
+            class Plane extends TextbookPlane {
+                Plane(final Vec3 n, final Point m) {
+                    super(n, m);
+                }
+
+                @Override
+                public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+                    return super.hitTest(ray, obj, Float.NEGATIVE_INFINITY, Float.POSITIVE_INFINITY);
+                }
+            }
+            """;
+
     private Fixtures() {
+    }
+
+    /**
+     * The textbook course solution of src/test/resources/solutions (its 2023–2024 BVH, or with
+     * edition2015 the 2015–2021 one) compiled into dir/classes against the project's classes, with the
+     * classes of the given sources in place of its own of the same name; a replaced class stays
+     * compiled as Textbook&lt;Name&gt;, for the sources to extend.
+     */
+    public static Path solution(final Path dir, final boolean edition2015, final String... sources) throws IOException {
+        final Map<String, String> files = new TreeMap<>();
+        read(files, "/solutions/textbook");
+        if (edition2015)
+            read(files, "/solutions/textbook-2015");
+        for (final String source : sources) {
+            final String pkg = source.substring(source.indexOf("package ") + 8, source.indexOf(';'));
+            final int at = source.indexOf("class ") + 6;
+            final String name = pkg.replace('.', '/') + "/" + source.substring(at, source.indexOf(' ', at)) + ".java";
+            final String replaced = files.get(name);
+            final String simple = name.substring(name.lastIndexOf('/') + 1, name.length() - 5);
+            // The textbook class renamed, so that the replacement may extend it.
+            files.put(name.replace(simple + ".java", "Textbook" + simple + ".java"),
+                    replaced.replaceAll("\\b" + simple + "\\b", "Textbook" + simple));
+            files.put(name, source);
+        }
+        final List<String> args = new ArrayList<>(List.of("-d", dir.resolve("classes").toString(), "-cp",
+                System.getProperty("java.class.path"), "-proc:none", "-nowarn"));
+        for (final Map.Entry<String, String> f : files.entrySet()) {
+            final Path file = dir.resolve("src").resolve(f.getKey());
+            Files.createDirectories(file.getParent());
+            Files.writeString(file, f.getValue());
+            args.add(file.toString());
+        }
+        final JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
+        final ByteArrayOutputStream errors = new ByteArrayOutputStream();
+        assertEquals(0, javac.run(null, errors, errors, args.toArray(new String[0])),
+                errors.toString(StandardCharsets.UTF_8));
+        return dir.resolve("classes");
+    }
+
+    /** The .java files under the class path resource folder, by their path in it. */
+    private static void read(final Map<String, String> files, final String folder) throws IOException {
+        final Path root;
+        try {
+            root = Path.of(Fixtures.class.getResource(folder).toURI());
+        } catch (final URISyntaxException e) {
+            throw new IOException(e);
+        }
+        try (Stream<Path> walk = Files.walk(root)) {
+            for (final Path p : walk.filter(f -> f.toString().endsWith(".java")).toList())
+                files.put(root.relativize(p).toString().replace('\\', '/'), Files.readString(p));
+        }
     }
 
     /** Compiles the sources (each a whole compilation unit) into dir/classes, which it returns. */

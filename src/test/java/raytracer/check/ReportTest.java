@@ -13,50 +13,74 @@ import org.junit.jupiter.api.io.TempDir;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 
+import raytracer.check.course.Basis;
 import raytracer.check.course.Protocol;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
 
 class ReportTest {
 
-    private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", Status.PASS, "9 classes"),
-            new Result("behaviour", "phong", Status.FAIL, "1 of 6 cases failed: \"quoted\" \\ and ü"),
-            new Result("behaviour", "bvh-build", Status.TIMEOUT, "time-out after 10 s"),
-            new Result("speed", "read-200k", Status.SKIP, "no model"));
+    private static final Basis COURSE = Basis.course("the course says so"), BEYOND = Basis.beyond("a measure");
+    private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", COURSE, Status.PASS, "9 classes"),
+            new Result("behaviour", "phong", COURSE, Status.FAIL, "1 of 6 cases failed: \"quoted\" \\ and ü"),
+            new Result("behaviour", "bvh-build", COURSE, Status.TIMEOUT, "time-out after 10 s"),
+            new Result("speed", "read-200k", BEYOND, Status.SKIP, "no model"),
+            new Result("robustness", "sphere-misses", BEYOND, Status.FAIL, "286 of 1,000 rays missed"));
 
     @Test
-    void summary_countsEachKindThatOccurs() {
-        assertEquals("check: 1 passed, 1 failed, 1 timed out, 1 skipped", Report.summary(RESULTS));
+    void summary_countsTheCourseAndBeyondApart() {
+        assertEquals("check: the course 1 passed, 1 failed, 1 timed out; beyond it 0 passed, 1 failed, 1 skipped",
+                Report.summary(RESULTS));
     }
 
     @Test
     void exitCode_skipsAreNoFailures() {
-        assertEquals(0, Report.exitCode(List.of(RESULTS.get(0), RESULTS.get(3))));
-        assertEquals(1, Report.exitCode(RESULTS));
+        assertEquals(0, Report.exitCode(List.of(RESULTS.get(0), RESULTS.get(3)), false));
+        assertEquals(1, Report.exitCode(RESULTS, false));
+    }
+
+    @Test
+    void exitCode_failureBeyondTheCourse_countsOnlyWhenStrict() {
+        final List<Result> beyondFails = List.of(RESULTS.get(0), RESULTS.get(4));
+
+        assertEquals(0, Report.exitCode(beyondFails, false));
+        assertEquals(1, Report.exitCode(beyondFails, true));
     }
 
     @Test
     void table_namesEachSectionOnceAndCutsLongFigures() {
-        final List<Result> long_ = List.of(new Result("robustness", "x", Status.FAIL, "y".repeat(300)));
+        final List<Result> long_ = List.of(new Result("robustness", "x", BEYOND, Status.FAIL, "y".repeat(300)));
 
-        final String table = Report.table(RESULTS);
+        final String table = Report.table(RESULTS.subList(0, 3));
 
         assertEquals(5, table.lines().count(), table);
-        assertTrue(table.lines().skip(3).findFirst().orElseThrow().startsWith("           "), table);
+        assertTrue(table.lines().skip(4).findFirst().orElseThrow().startsWith("           "), table);
         assertTrue(Report.table(long_).lines().allMatch(l -> l.length() < 130));
+    }
+
+    @Test
+    void table_showsTheChecksBeyondTheCourseUnderTheirOwnHeading() {
+        final List<String> lines = Report.table(RESULTS).lines().toList();
+
+        assertEquals("what the course asks", lines.get(0));
+        assertTrue(lines.get(5).startsWith("beyond the course"), String.join("\n", lines));
+        assertTrue(lines.get(7).startsWith("speed"), String.join("\n", lines));
     }
 
     @Test
     void writeJson_escapesFiguresAndHoldsTheSummary(@TempDir final Path dir) throws Exception {
         final Path file = dir.resolve("r.json");
 
-        Report.writeJson(file, null, 2.5, RESULTS);
+        Report.writeJson(file, null, 2.5, false, RESULTS);
 
         final JsonNode json = new ObjectMapper().readTree(file.toFile());
         assertNull(json.get("implementation").textValue());
         assertEquals(1, json.get("exitCode").asInt());
-        assertEquals(1, json.get("summary").get("time-out").asInt());
+        assertEquals(1, json.get("summary").get("course").get("time-out").asInt());
+        assertEquals(1, json.get("summary").get("beyond").get("fail").asInt());
         assertEquals("1 of 6 cases failed: \"quoted\" \\ and ü", json.get("checks").get(1).get("figure").asText());
+        assertEquals("the course says so", json.get("checks").get(1).get("cites").asText());
+        assertEquals("a measure", json.get("checks").get(4).get("measures").asText());
     }
 
     @Test

@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.SplittableRandom;
+
 import org.junit.jupiter.api.Test;
 
 import raytracer.Bits;
@@ -178,5 +180,29 @@ class TriangleTest {
     @Test
     void equals_otherVertexOrder_notEqual() {
         assertNotEquals(tri, new Triangle(new Point(4, 0, 2), new Point(0, 0, 2), new Point(0, 4, 2)));
+    }
+
+    @Test
+    void getPoint_shadowRaysTowardLightsInFront_neverHitTheirOwnTriangle() {
+        // A tilted triangle, and shadow rays started at getPoint() as course solutions start them.
+        final Triangle tilted = new Triangle(new Point(-3.1f, 0.7f, 2.3f), new Point(2.9f, -1.3f, 4.1f),
+                new Point(0.4f, 3.7f, 1.9f));
+        final Obj o = new StandardObj(tilted, new SingleColor(Color.RED));
+        final SplittableRandom random = new SplittableRandom(18);
+        int rays = 0;
+        for (int i = 0; i < 10_000; i++) {
+            final Point from = new Point((float) random.nextDouble(-10, 10), (float) random.nextDouble(-10, 10), -20);
+            final Point target = new Point((float) random.nextDouble(-1, 1), (float) random.nextDouble(0, 2), 3);
+            final Hit h = tilted.hit(new Ray(from, target.sub(from).normalized()), o, 0, INF);
+            if (!h.hits())
+                continue;
+            final Vec3 l = new Vec3((float) random.nextDouble(-1, 1), (float) random.nextDouble(-1, 1),
+                    (float) random.nextDouble(-1, 1)).normalized();
+            if (!(h.getNormal().dot(l) > 0))
+                continue;
+            rays++;
+            assertFalse(tilted.hit(new Ray(h.getPoint(), l), o, 0, INF).hits(), "shadow ray " + i + " hit its own triangle");
+        }
+        assertTrue(rays > 2000, "only " + rays + " shadow rays");
     }
 }

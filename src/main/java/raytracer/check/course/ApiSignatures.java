@@ -46,12 +46,27 @@ public final class ApiSignatures {
          * declared otherwise, and each member missing or with another signature. Empty when it all fits.
          */
         public List<String> problems() {
+            return problems(Edition.BOTH);
+        }
+
+        /**
+         * The problems an edition of the course would see when it compiles code against these classes: a
+         * BVH need only have its edition's method of the two that differ, which its edition's BVHBase may
+         * declare abstract, and a member may declare fewer checked exceptions than listed (the 2020
+         * skeleton's read(InputStream, ...) declared none).
+         */
+        public List<String> problems(final Edition edition) {
             final List<String> problems = new ArrayList<>();
             final Class<?> c = checkClass(this, problems);
             if (c != null)
-                for (final String m : members)
-                    if (!memberExists(c, m.substring(0, m.length() - 1)))
-                        problems.add(className() + ": missing or different: " + m);
+                for (final String m : members) {
+                    final String signature = m.substring(0, m.length() - 1);
+                    if (!edition.requires(className(), signature) || memberExistsThrowingFewer(c, signature)
+                            || edition.mayBeAbstract(className(), signature)
+                                    && memberExistsThrowingFewer(c, signature.replaceFirst("^public ", "public abstract ")))
+                        continue;
+                    problems.add(className() + ": missing or different: " + m);
+                }
             return problems;
         }
     }
@@ -152,6 +167,38 @@ public final class ApiSignatures {
             return false;
         }
         return false;
+    }
+
+    /** A member of the signature, or one that differs only in declaring some of its checked exceptions. */
+    private static boolean memberExistsThrowingFewer(final Class<?> c, final String signature) {
+        if (memberExists(c, signature))
+            return true;
+        final int at = signature.indexOf(" throws ");
+        if (at < 0)
+            return false;
+        final String head = signature.substring(0, at).replaceAll("\\s+", " ");
+        final List<String> listed = Arrays.asList(signature.substring(at + " throws ".length()).split(",\\s*"));
+        try {
+            for (final Executable e : executables(c))
+                for (final boolean generic : new boolean[] { true, false }) {
+                    final String d = describe(e, generic);
+                    final int t = d.indexOf(" throws ");
+                    final String dHead = t < 0 ? d : d.substring(0, t);
+                    final List<String> thrown = t < 0 ? List.of()
+                            : Arrays.asList(d.substring(t + " throws ".length()).split(",\\s*"));
+                    if (dHead.equals(head) && listed.containsAll(thrown))
+                        return true;
+                }
+        } catch (final LinkageError e) {
+            return false;
+        }
+        return false;
+    }
+
+    private static List<Executable> executables(final Class<?> c) {
+        final List<Executable> all = new ArrayList<>(Arrays.asList(c.getDeclaredMethods()));
+        all.addAll(Arrays.asList(c.getDeclaredConstructors()));
+        return all;
     }
 
     private static String describe(final Field f) {

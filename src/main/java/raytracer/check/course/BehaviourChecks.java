@@ -54,44 +54,83 @@ final class BehaviourChecks {
     }
 
     static List<Check> all() {
-        final String s = Catalog.BEHAVIOUR;
-        return List.of(new Check(s, "plane-hits", setup -> planeHits()),
-                new Check(s, "plane-uv", setup -> planeUv()),
-                new Check(s, "sphere-hits", setup -> sphereHits()),
-                new Check(s, "sphere-normal-uv", setup -> sphereNormalUv()),
-                new Check(s, "triangle-hits", setup -> triangleHits()),
-                new Check(s, "equals-hashcode", setup -> equalsHashCode()),
-                new Check(s, "geom-factory-errors", setup -> geomFactoryErrors()),
-                new Check(s, "shader-factory-errors", setup -> shaderFactoryErrors()),
-                new Check(s, "obj-reader", BehaviourChecks::objReader),
-                new Check(s, "bvh-parts", setup -> bvhParts()),
-                new Check(s, "bvh-build", setup -> bvhBuild()),
-                new Check(s, "bvh-degenerate", setup -> bvhDegenerate()),
-                new Check(s, "single-color-checkerboard", setup -> singleColorAndCheckerBoard()),
-                new Check(s, "phong", setup -> phong()));
+        return List.of(course("plane-hits", CourseText.PLANE, setup -> planeHits()),
+                beyond("plane-normal-side", "which way a plane's normal points: not turned towards the ray, and "
+                        + "(b − a) × (c − a) for three points; the course leaves both open (\"an arbitrary point p_e "
+                        + "is chosen\")", setup -> planeNormalSide()),
+                course("plane-uv", CourseText.PLANE_UV, setup -> planeUv()),
+                beyond("hit-ranges", "hits outside [tmin, tmax] left out by Plane and Sphere: the course's text calls "
+                        + "the range where a hit is \"good\", but its own Triangle compares a barycentric weight with it "
+                        + "and its SimpleAccelerator keeps only hits nearer than tmax itself, so no picture depends on it",
+                        setup -> ranges()),
+                course("sphere-hits", CourseText.SPHERE, setup -> sphereHits()),
+                course("sphere-normal-uv", CourseText.SPHERE_NORMAL_UV, setup -> sphereNormalUv()),
+                beyond("triangle-hits", "the framework's Triangle, which the course hands out written: a test of the "
+                        + "framework on the class path, not of a solution", setup -> triangleHits()),
+                course("equals-hashcode", CourseText.EQUALS, setup -> equalsHashCode()),
+                beyond("geom-factory-errors", "arguments that describe no shape (null, not finite, collinear points, a "
+                        + "zero normal, a radius ≤ 0): the course's GeomFactory Javadoc states no exception",
+                        setup -> geomFactoryErrors()),
+                course("shader-factory-errors", CourseText.SHADER_FACTORY, setup -> shaderFactoryErrors()),
+                course("obj-reader", CourseText.OBJ_READER, BehaviourChecks::objReader),
+                beyond("obj-reader-file-name", "read(String) given a null or empty name: the Javadoc asks for "
+                        + "IllegalArgumentException, but the course's skeleton hands that overload out written, as "
+                        + "read(new FileInputStream(filename), ...), so it is not the solution's code",
+                        setup -> objReaderFileName()),
+                course("bvh-parts", CourseText.BVH_PARTS, setup -> bvhParts()),
+                course("bvh-build", CourseText.BVH_BUILD, setup -> bvhBuild()),
+                course("bvh-termination", CourseText.BVH_TERMINATION, setup -> bvhTermination()),
+                beyond("bvh-empty", "a BVH without objects, built and searched: no scene of the course makes one",
+                        setup -> bvhEmpty()),
+                course("single-color-checkerboard", CourseText.SHADERS, setup -> singleColorAndCheckerBoard()),
+                course("phong", CourseText.PHONG, setup -> phong()));
+    }
+
+    private static Check course(final String name, final String citation, final Check.Body body) {
+        return new Check(Catalog.BEHAVIOUR, name, Basis.course(citation), body);
+    }
+
+    private static Check beyond(final String name, final String reason, final Check.Body body) {
+        return new Check(Catalog.BEHAVIOUR, name, Basis.beyond(reason), body);
     }
 
     private static Hit hit(final Primitive p, final Ray ray, final float tmin, final float tmax) {
         return p.hit(ray, new StandardObj(p, gray()), tmin, tmax);
     }
 
-    /** Hits and misses at the edges of [tmin, tmax] for a ray whose hit lies at distance t. */
-    private static void intervalEdges(final Tally tally, final String what, final Primitive p, final Ray ray,
-            final float t) {
+    /** A hit for a ray whose hit lies at distance t, at that distance. */
+    private static void hitAt(final Tally tally, final String what, final Primitive p, final Ray ray, final float t) {
         final Hit h = hit(p, ray, 0, INF);
         tally.that(h.hits(), what + ": no hit at t = " + t);
         if (h.hits())
             tally.near(t, h.getParameter(), 1e-4 * t, what + ": distance");
+    }
+
+    /** Hits and misses at the edges of [tmin, tmax] for a ray whose hit lies at distance t. */
+    private static void intervalEdges(final Tally tally, final String what, final Primitive p, final Ray ray,
+            final float t) {
         tally.that(!hit(p, ray, 0, t * 0.999f).hits(), what + ": hit although tmax = " + t * 0.999f + " < " + t);
         tally.that(!hit(p, ray, t * 1.001f, INF).hits(), what + ": hit although tmin = " + t * 1.001f + " > " + t);
         tally.that(hit(p, ray, t * 0.999f, t * 1.001f).hits(), what + ": no hit in [0.999 t, 1.001 t]");
+    }
+
+    /** The range [tmin, tmax] honoured by planes and spheres, and the sphere's far root not taken past tmin. */
+    private static Verdict ranges() {
+        final Tally tally = new Tally();
+        intervalEdges(tally, "plane from above", GeomFactory.createPlane(Vec3.Y, Point.ORIGIN),
+                new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg()), 5);
+        final Primitive sphere = GeomFactory.createSphere(new Point(0, 0, 10), 2);
+        intervalEdges(tally, "sphere", sphere, new Ray(Point.ORIGIN, Vec3.Z), 8);
+        tally.that(!hit(sphere, new Ray(Point.ORIGIN, Vec3.Z), 9, INF).hits(),
+                "tmin past the near root: the far root must not count (the nearer root only)");
+        return tally.verdict();
     }
 
     private static Verdict planeHits() {
         final Tally tally = new Tally();
         final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
         final Ray down = new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg());
-        intervalEdges(tally, "plane from above", plane, down, 5);
+        hitAt(tally, "plane from above", plane, down, 5);
         final Obj obj = new StandardObj(plane, gray());
         final Hit h = plane.hit(down, obj, 0, INF);
         tally.that(h.hits() && h.get() == obj, "the hit does not report the object it was given");
@@ -99,15 +138,25 @@ final class BehaviourChecks {
         tally.that(h.hits() && (h.getPoint().equals(new Point(0.3f, 0, 0.2f))
                 || h.getPoint().equals(new Point(0.3f, 0.0001f, 0.2f))), "hit point " + (h.hits() ? h.getPoint() : null));
         tally.that(h.hits() && h.getNormal().equals(Vec3.Y), "normal from above " + (h.hits() ? h.getNormal() : null));
-        final Hit below = hit(plane, new Ray(new Point(0, -5, 0), Vec3.Y), 0, INF);
-        tally.that(below.hits() && below.getNormal().equals(Vec3.Y),
-                "from below: the normal must stay the plane's own (0, 1, 0), not be flipped");
         tally.that(!hit(plane, new Ray(new Point(0, 1, 0), Vec3.X), 0, INF).hits(), "a parallel ray hits");
         tally.that(!hit(plane, new Ray(new Point(0, 5, 0), Vec3.Y), 0, INF).hits(), "a plane behind the ray is hit");
-        // (b − a) × (c − a) for a = origin, b = +z, c = +x is +y.
         final Primitive three = GeomFactory.createPlane(Point.ORIGIN, new Point(0, 0, 1), new Point(1, 0, 0));
         final Hit h3 = hit(three, down, 0, INF);
-        tally.that(h3.hits() && h3.getNormal().equals(Vec3.Y), "three-point plane: normal must be (b − a) × (c − a)");
+        tally.that(h3.hits() && Math.abs(h3.getNormal().dot(Vec3.Y)) > 1 - 1e-5,
+                "three-point plane: the normal must be perpendicular to the plane, got " + (h3.hits() ? h3.getNormal() : null));
+        return tally.verdict();
+    }
+
+    private static Verdict planeNormalSide() {
+        final Tally tally = new Tally();
+        final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
+        final Hit below = hit(plane, new Ray(new Point(0, -5, 0), Vec3.Y), 0, INF);
+        tally.that(below.hits() && below.getNormal().equals(Vec3.Y),
+                "from below: the normal stays the plane's own (0, 1, 0), not turned towards the ray");
+        // (b − a) × (c − a) for a = origin, b = +z, c = +x is +y.
+        final Primitive three = GeomFactory.createPlane(Point.ORIGIN, new Point(0, 0, 1), new Point(1, 0, 0));
+        final Hit h3 = hit(three, new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg()), 0, INF);
+        tally.that(h3.hits() && h3.getNormal().equals(Vec3.Y), "three-point plane: the normal is (b − a) × (c − a)");
         return tally.verdict();
     }
 
@@ -133,9 +182,7 @@ final class BehaviourChecks {
     private static Verdict sphereHits() {
         final Tally tally = new Tally();
         final Primitive sphere = GeomFactory.createSphere(new Point(0, 0, 10), 2);
-        intervalEdges(tally, "sphere", sphere, new Ray(Point.ORIGIN, Vec3.Z), 8);
-        tally.that(!hit(sphere, new Ray(Point.ORIGIN, Vec3.Z), 9, INF).hits(),
-                "tmin past the near root: the far root must not count (the nearer root only)");
+        hitAt(tally, "sphere", sphere, new Ray(Point.ORIGIN, Vec3.Z), 8);
         tally.that(!hit(sphere, new Ray(new Point(0, 0, 10), Vec3.Z), 0, INF).hits(), "a ray starting inside hits");
         tally.that(!hit(sphere, new Ray(Point.ORIGIN, Vec3.Z.neg()), 0, INF).hits(), "a sphere behind the ray is hit");
         tally.that(!hit(sphere, new Ray(new Point(2.01f, 0, 0), Vec3.Z), 0, INF).hits(), "a ray passing beside hits");
@@ -156,11 +203,13 @@ final class BehaviourChecks {
             tally.that(h.hits(), "no hit for " + ray.base() + " towards +z");
             if (!h.hits())
                 continue;
-            final Vec3 radial = h.getPoint().sub(c).normalized();
+            final Vec3 fromCentre = h.getPoint().sub(c), radial = fromCentre.normalized();
             tally.that(h.getNormal().equals(radial), "normal " + h.getNormal() + ", outward unit " + radial);
             tally.near(1, h.getNormal().norm(), 1e-5, "the normal's length");
-            final Vec2 expected = Util.computeSphereUV(radial);
-            tally.that(expected.equals(h.getUV()), "UV " + h.getUV() + ", computeSphereUV gives " + expected);
+            // The vector from the centre, as the course text says, or that vector normalised.
+            final Vec2 raw = Util.computeSphereUV(fromCentre), unit = Util.computeSphereUV(radial);
+            tally.that(raw.equals(h.getUV()) || unit.equals(h.getUV()), "UV " + h.getUV() + ", computeSphereUV gives "
+                    + unit + " (of the unit vector from the centre) or " + raw + " (of the vector itself)");
         }
         return tally.verdict();
     }
@@ -169,6 +218,7 @@ final class BehaviourChecks {
         final Tally tally = new Tally();
         final Point a = new Point(0, 0, 2), b = new Point(4, 0, 2), c = new Point(0, 4, 2);
         final Primitive tri = GeomFactory.createTriangle(a, b, c);
+        hitAt(tally, "triangle", tri, new Ray(new Point(1, 1, 0), Vec3.Z), 2);
         intervalEdges(tally, "triangle", tri, new Ray(new Point(1, 1, 0), Vec3.Z), 2);
         final Hit h = hit(tri, new Ray(new Point(1, 2, 0), Vec3.Z), 0, INF);
         tally.that(h.hits() && h.getNormal().equals(new Vec3(0, 0, -1)),
@@ -198,16 +248,12 @@ final class BehaviourChecks {
                 GeomFactory.createPlane(a, b, c));
         equalPair(tally, "two spheres of the same centre and radius", GeomFactory.createSphere(a, 2),
                 GeomFactory.createSphere(a, 2));
-        equalPair(tally, "two triangles of the same vertices", GeomFactory.createTriangle(a, b, c),
-                GeomFactory.createTriangle(a, b, c));
         tally.that(!GeomFactory.createSphere(a, 2).equals(GeomFactory.createSphere(a, 3)),
                 "spheres of radius 2 and 3 are equal");
         tally.that(!GeomFactory.createSphere(a, 2).equals(GeomFactory.createSphere(b, 2)),
                 "spheres of different centres are equal");
         tally.that(!GeomFactory.createPlane(Vec3.Y, a).equals(GeomFactory.createPlane(Vec3.X, a)),
                 "planes of different normals are equal");
-        final Primitive triangle = GeomFactory.createTriangle(a, b, c);
-        tally.that(!triangle.equals(GeomFactory.createTriangle(a, b, b.add(Vec3.Z))), "triangles of different vertices are equal");
         return tally.verdict();
     }
 
@@ -251,8 +297,18 @@ final class BehaviourChecks {
         tally.throwsOf(iae, "createCheckerBoard(a, b, -1)", () -> ShaderFactory.createCheckerBoard(s, s, -1));
         tally.throwsOf(iae, "createCheckerBoard(a, b, NaN)", () -> ShaderFactory.createCheckerBoard(s, s, nan));
         tally.throwsOf(iae, "createCheckerBoard(a, b, +inf)", () -> ShaderFactory.createCheckerBoard(s, s, INF));
-        tally.throwsOf(UnsupportedOperationException.class, "createCheckerBoard(a, b, 0)",
-                () -> ShaderFactory.createCheckerBoard(s, s, 0));
+        final Edition edition = Edition.ofBvh();
+        // 2015–2021's "must be positive" would reject 0 first; 2023–2024 says "non-negative" and so leaves it
+        // to the zero rule, which both editions state. The older wording is read as the newer one settled it,
+        // and either exception passes there.
+        if (edition == Edition.EDITION_2015)
+            tally.throwsOneOf(List.of(UnsupportedOperationException.class, iae), "createCheckerBoard(a, b, 0) (2015–2021)",
+                    () -> ShaderFactory.createCheckerBoard(s, s, 0));
+        else
+            tally.throwsOf(UnsupportedOperationException.class, "createCheckerBoard(a, b, 0) (" + edition.years() + ")",
+                    () -> ShaderFactory.createCheckerBoard(s, s, 0));
+        tally.throwsOf(UnsupportedOperationException.class, "createCheckerBoard(a, b, 1e-6), zero within EPS",
+                () -> ShaderFactory.createCheckerBoard(s, s, 1e-6f));
         tally.throwsOf(iae, "createPhong(null inner, ...)", () -> ShaderFactory.createPhong(null, amb, 1, 1, 1));
         tally.throwsOf(iae, "createPhong(inner, null ambient, ...)", () -> ShaderFactory.createPhong(s, null, 1, 1, 1));
         tally.throwsOf(iae, "createPhong(diffuse -1)", () -> ShaderFactory.createPhong(s, amb, -1, 1, 1));
@@ -261,7 +317,11 @@ final class BehaviourChecks {
         tally.throwsOf(iae, "createPhong(diffuse NaN)", () -> ShaderFactory.createPhong(s, amb, nan, 1, 1));
         tally.throwsOf(iae, "createPhong(specular +inf)", () -> ShaderFactory.createPhong(s, amb, 1, INF, 1));
         tally.throwsOf(iae, "createPhong(shininess NaN)", () -> ShaderFactory.createPhong(s, amb, 1, 1, nan));
-        tally.noThrow("createPhong(all coefficients 0)", () -> ShaderFactory.createPhong(s, amb, 0, 0, 0));
+        // Zero coefficients: "must be positive" (2015–2021) against "non-negative" (2023–2024); only the
+        // newer wording is definite.
+        if (edition != Edition.EDITION_2015)
+            tally.noThrow("createPhong(all coefficients 0), non-negative (" + edition.years() + ")",
+                    () -> ShaderFactory.createPhong(s, amb, 0, 0, 0));
         return tally.verdict();
     }
 
@@ -335,8 +395,6 @@ final class BehaviourChecks {
                 () -> OBJReader.read(missing, new Collected(), gray(), 1, Vec3.ZERO));
         final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
         final String f = file.toString();
-        tally.throwsOf(iae, "read((String) null, ...)", () -> OBJReader.read((String) null, new Collected(), gray(), 1, move));
-        tally.throwsOf(iae, "read(\"\", ...)", () -> OBJReader.read("", new Collected(), gray(), 1, move));
         tally.throwsOf(iae, "read((InputStream) null, ...)",
                 () -> OBJReader.read((InputStream) null, new Collected(), gray(), 1, move));
         tally.throwsOf(iae, "read(file, null accelerator, ...)", () -> OBJReader.read(f, null, gray(), 1, move));
@@ -346,6 +404,16 @@ final class BehaviourChecks {
         tally.throwsOf(iae, "read(file, ..., null translate)", () -> OBJReader.read(f, new Collected(), gray(), 1, null));
         tally.throwsOf(iae, "read(file, ..., infinite translate)",
                 () -> OBJReader.read(f, new Collected(), gray(), 1, new Vec3(INF, 0, 0)));
+        return tally.verdict();
+    }
+
+    /** read(String) with a null or empty name: the course hands that overload out written. */
+    private static Verdict objReaderFileName() {
+        final Tally tally = new Tally();
+        final Vec3 move = new Vec3(1, 2, 3);
+        final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
+        tally.throwsOf(iae, "read((String) null, ...)", () -> OBJReader.read((String) null, new Collected(), gray(), 1, move));
+        tally.throwsOf(iae, "read(\"\", ...)", () -> OBJReader.read("", new Collected(), gray(), 1, move));
         return tally.verdict();
     }
 
@@ -361,10 +429,18 @@ final class BehaviourChecks {
         bvh.add(o1);
         bvh.add(o2);
         bvh.add(o3);
-        final Pair<Point, Point> range = bvh.calculateMinMax();
-        tally.that(range.a.equals(new Point(-4, -2, -6)) && range.b.equals(new Point(2, 5, 3)),
-                "calculateMinMax gives " + range.a + " … " + range.b
-                        + ", expected the range of the boxes' minimum points (-4, -2, -6) … (2, 5, 3)");
+        final Edition edition = Edition.ofBvh();
+        if (edition != Edition.EDITION_2023) {
+            final Pair<Point, Point> range = bvh.calculateMinMax();
+            tally.that(range.a.equals(new Point(-4, -2, -6)) && range.b.equals(new Point(2, 5, 3)),
+                    "calculateMinMax gives " + range.a + " … " + range.b
+                            + ", expected the range of the boxes' minimum points (-4, -2, -6) … (2, 5, 3)");
+        }
+        if (edition != Edition.EDITION_2015) {
+            final Point maxOfMins = bvh.calculateMaxOfMinPoints();
+            tally.that(maxOfMins.equals(new Point(2, 5, 3)), "calculateMaxOfMinPoints gives " + maxOfMins
+                    + ", expected the component-wise maximum of the boxes' minimum points (2, 5, 3)");
+        }
         tally.that(bvh.bbox().equals(BBox.create(new Point(-4, -2, -6), new Point(3, 6, 4))),
                 "the box after add is " + bvh.bbox() + ", expected the objects' boxes surrounded");
         tally.that(bvh.calculateSplitDimension(new Vec3(3, 1, 2)) == 0, "calculateSplitDimension(3, 1, 2) is not 0");
@@ -438,11 +514,16 @@ final class BehaviourChecks {
         return tally.verdict();
     }
 
-    private static Verdict bvhDegenerate() {
+    private static Verdict bvhEmpty() {
         final Tally tally = new Tally();
         final BVH empty = new BVH();
         empty.buildBVH();
         tally.that(!empty.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, INF).hits(), "an empty BVH is hit");
+        return tally.verdict();
+    }
+
+    private static Verdict bvhTermination() {
+        final Tally tally = new Tally();
         final BVH one = new BVH();
         final Obj only = sphereAtMin(0, 0, 5);
         one.add(only);

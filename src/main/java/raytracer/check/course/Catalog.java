@@ -11,6 +11,10 @@ public final class Catalog {
 
     public static final String API = "api", BEHAVIOUR = "behaviour", ROBUSTNESS = "robustness",
             FIDELITY = "fidelity", SPEED = "speed";
+    /** The sections, in the report's order. */
+    public static final List<String> SECTIONS = List.of(API, BEHAVIOUR, ROBUSTNESS, FIDELITY, SPEED);
+    /** What the API checks rest on. */
+    static final String API_CITATION = CourseText.API;
     /** The fidelity check: the course scene rendered, for the parent to compare with a picture. */
     public static final String PICTURE = "course-scene";
     /** The speed checks that read the large OBJ the parent writes. */

@@ -30,14 +30,17 @@ final class CourseSceneChecks {
     }
 
     static List<Check> fidelity() {
-        return List.of(new Check(Catalog.FIDELITY, Catalog.PICTURE, CourseSceneChecks::picture));
+        return List.of(new Check(Catalog.FIDELITY, Catalog.PICTURE, Basis.course(CourseText.PICTURE),
+                CourseSceneChecks::picture));
     }
 
     static List<Check> speed() {
+        final Basis beyond = Basis.beyond("time beside the project's own, measured the same way; the course asks "
+                + "for no speed, and its scenes have 5,000 triangles, not 200,000");
         final String s = Catalog.SPEED;
-        return List.of(new Check(s, Catalog.READ_LARGE, CourseSceneChecks::readLarge),
-                new Check(s, Catalog.BUILD_LARGE, CourseSceneChecks::buildLarge),
-                new Check(s, Catalog.RENDER, CourseSceneChecks::renderWarm));
+        return List.of(new Check(s, Catalog.READ_LARGE, beyond, CourseSceneChecks::readLarge),
+                new Check(s, Catalog.BUILD_LARGE, beyond, CourseSceneChecks::buildLarge),
+                new Check(s, Catalog.RENDER, beyond, CourseSceneChecks::renderWarm));
     }
 
     /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */

@@ -50,16 +50,22 @@ final class RobustnessChecks {
     }
 
     static List<Check> all() {
-        final String s = Catalog.ROBUSTNESS;
-        return List.of(new Check(s, "sphere-misses", setup -> sphereMisses()),
-                new Check(s, "sphere-false-hits", setup -> sphereFalseHits()),
-                new Check(s, "sphere-distance", setup -> sphereDistance()),
-                new Check(s, "plane-grazing", setup -> planeGrazing()),
-                new Check(s, "mesh-leaks", setup -> meshLeaks(false)),
-                new Check(s, "mesh-leaks-bvh", setup -> meshLeaks(true)),
-                new Check(s, "sphere-self-shadow", setup -> sphereSelfShadow()),
-                new Check(s, "plane-self-shadow", setup -> planeSelfShadow()),
-                new Check(s, "shadow-leaks", setup -> shadowLeaks()));
+        return List.of(check("sphere-misses", setup -> sphereMisses()),
+                check("sphere-false-hits", setup -> sphereFalseHits()),
+                check("sphere-distance", setup -> sphereDistance()),
+                check("plane-grazing", setup -> planeGrazing()),
+                check("mesh-leaks", setup -> meshLeaks(false)),
+                check("mesh-leaks-bvh", setup -> meshLeaks(true)),
+                check("sphere-self-shadow", setup -> sphereSelfShadow()),
+                check("plane-self-shadow", setup -> planeSelfShadow()),
+                check("shadow-leaks", setup -> shadowLeaks()));
+    }
+
+    /** Every robustness check is beyond the course: its scenes have no such scales or angles. */
+    private static Check check(final String name, final Check.Body body) {
+        return new Check(Catalog.ROBUSTNESS, name, Basis.beyond("float arithmetic at scales and angles the course's "
+                + "scenes never reach (10 to 10^5 radii away, 10^5 from the origin, grazing rays, shared edges, "
+                + "shadow rays at radii 10^-2 to 10^2); textbook float code fails it"), body);
     }
 
     static String count(final long n) {
@@ -182,7 +188,7 @@ final class RobustnessChecks {
             if (b.missed > 0)
                 bad.add(0, new String[] { count(b.missed) + " of " + count(b.checked), distance(b.k) });
         }
-        return bad.isEmpty() ? Verdict.pass("0 of " + count(checked) + " rays missed " + range())
+        return bad.isEmpty() ? Verdict.counted(checked, true, "0 of " + count(checked) + " rays missed " + range())
                 : Verdict.fail(perDistance(bad, "rays missed"));
     }
 
@@ -216,7 +222,7 @@ final class RobustnessChecks {
             if (hit > 0)
                 bad.add(0, new String[] { count(hit) + " of " + count(checked), distance(k) });
         }
-        return bad.isEmpty() ? Verdict.pass("0 of " + count(total) + " rays beside the sphere hit it " + range())
+        return bad.isEmpty() ? Verdict.counted(total, true, "0 of " + count(total) + " rays beside the sphere hit it " + range())
                 : Verdict.fail(perDistance(bad, "rays beside the sphere hit it"));
     }
 
@@ -257,7 +263,7 @@ final class RobustnessChecks {
         }
         final String figure = count(missed) + " of " + count(total) + " grazing rays missed, relative error at most "
                 + sci(worst) + (worst > MAX_RELATIVE_ERROR ? where + " (limit " + sci(MAX_RELATIVE_ERROR) + ")" : "");
-        return Verdict.of(missed == 0 && worst <= MAX_RELATIVE_ERROR, figure);
+        return Verdict.counted(total, missed == 0 && worst <= MAX_RELATIVE_ERROR, figure);
     }
 
     /** Rays from inside a closed mesh exactly at its vertices and edge midpoints: none may escape. */
@@ -287,7 +293,7 @@ final class RobustnessChecks {
         }
         final String what = count(mesh.triangles()) + " triangles" + (bvh ? " in a BVH" : "");
         return bad.isEmpty()
-                ? Verdict.pass("0 of " + count(total) + " rays escaped (" + what + ", offsets 0, 1e2, 1e4)")
+                ? Verdict.counted(total, true, "0 of " + count(total) + " rays escaped (" + what + ", offsets 0, 1e2, 1e4)")
                 : Verdict.fail(String.join(", ", bad) + " (" + what + ")");
     }
 
@@ -309,7 +315,7 @@ final class RobustnessChecks {
 
     private static Verdict verdict(final Worst w, final String failedWhat, final String passWhat) {
         if (w.failed == 0)
-            return Verdict.pass("0 of " + count(w.total) + " " + passWhat);
+            return Verdict.counted(w.total, true, "0 of " + count(w.total) + " " + passWhat);
         return Verdict.fail(count(w.failed) + " of " + count(w.checked) + " " + failedWhat + " " + w.where);
     }
 

@@ -41,6 +41,18 @@ final class Tally {
         }
     }
 
+    /** Counts a case that passes when the call throws one of the given kinds of exception (or a subclass). */
+    void throwsOneOf(final List<Class<? extends Throwable>> expected, final String what, final Call call) {
+        final String names = String.join(" or ", expected.stream().map(Class::getSimpleName).toList());
+        try {
+            call.run();
+            that(false, what + " threw nothing, expected " + names);
+        } catch (final Exception e) {
+            that(expected.stream().anyMatch(k -> k.isInstance(e)), what + " threw " + e.getClass().getSimpleName()
+                    + ", expected " + names);
+        }
+    }
+
     /** Counts a case that passes when the call throws nothing. */
     void noThrow(final String what, final Call call) {
         try {
@@ -52,8 +64,10 @@ final class Tally {
     }
 
     Verdict verdict() {
+        if (cases == 0)
+            return Verdict.skip("no cases could be made");
         if (failures.isEmpty())
-            return Verdict.pass(cases + " cases");
+            return Verdict.pass(cases + (cases == 1 ? " case" : " cases"));
         return Verdict.fail(failures.size() + " of " + cases + " cases failed: " + String.join("; ", failures));
     }
 }

@@ -22,6 +22,11 @@ public record Verdict(Status status, String figure, double seconds) {
         return passed ? pass(figure) : fail(figure);
     }
 
+    /** A verdict on counted cases; with none counted nothing was tested, which is a skip, not a pass. */
+    public static Verdict counted(final long cases, final boolean passed, final String figure) {
+        return cases == 0 ? skip("nothing to test: " + figure) : of(passed, figure);
+    }
+
     /** A measured time, passed; the parent compares it with the project's. */
     public static Verdict timed(final double seconds, final String figure) {
         return new Verdict(Status.PASS, figure, seconds);

@@ -120,7 +120,7 @@ class SceneFileTest {
                 e.getMessage());
         assertTrue(rejected(HEAD + "objects:\n  - { plane: { normal: [0, 1, 0], point: [0, 0, 0] },"
                 + " material: { checkerboard: { a: black, b: white, scale: 0 } } }\n").getMessage()
-                .contains("a checkerboard of scale 0 has no squares"));
+                .contains("a checkerboard of scale 0.0 (zero within Constants.EPS) has no squares"));
     }
 
     @Test

@@ -1,0 +1,122 @@
+package raytracer.app;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.File;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.check.Fixtures;
+import raytracer.image.ImageDiff;
+import raytracer.image.Png;
+
+/**
+ * A course solution written the way students write theirs (src/test/resources/solutions: LazyHitTest
+ * shapes with the course's lifted getPoint, a Phong that starts its shadow rays at hit.getPoint(), a
+ * Scanner OBJ reader, a BVH of each edition), compiled against the project and put before it on the
+ * class path, as a student runs it: its classes, not the project's, must render the course scene, and
+ * its picture must be the course's.
+ */
+class CourseSolutionsTest {
+
+    private static final int W = 160, H = 120;
+
+    @TempDir
+    static Path dir;
+    private static int[] projects;
+
+    /** The project's own picture of the course scene at W × H. */
+    @BeforeAll
+    static void renderTheProjectsOwn() throws Exception {
+        final CliRun cli = new CliRun();
+        final Path out = dir.resolve("project.png");
+        assertEquals(RenderCommand.OK, cli.run(size("-o", out.toString(), "--quiet")), cli.errors());
+        projects = Png.read(out, new int[2]);
+    }
+
+    private static String[] size(final String... args) {
+        final List<String> all = new ArrayList<>(List.of("--width", Integer.toString(W), "--height", Integer.toString(H)));
+        all.addAll(List.of(args));
+        return all.toArray(new String[0]);
+    }
+
+    /** Main run in a JVM of its own with the classes before the project's, as `java -cp classes:raytracer.jar` does. */
+    private static Run main(final Path classes, final String... args) throws IOException, InterruptedException {
+        final List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", classes + File.pathSeparator + System.getProperty("java.class.path"), "raytracer.core.def.Main"));
+        command.addAll(List.of(args));
+        final Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
+        final String output = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(p.waitFor(120, TimeUnit.SECONDS), "Main did not end");
+        return new Run(p.exitValue(), output);
+    }
+
+    private record Run(int code, String output) {
+    }
+
+    private static ImageDiff rendered(final Path classes, final String name) throws Exception {
+        final Path out = dir.resolve(name + ".png");
+        final Run run = main(classes, size("-o", out.toString()));
+        assertEquals(RenderCommand.OK, run.code(), run.output());
+        assertTrue(run.output().contains("with the class path's own GeomFactory, Plane, Sphere, ShaderFactory, "
+                + "CheckerBoard, Phong, OBJReader, BVH"), run.output());
+        return ImageDiff.of(Png.read(out, new int[2]), projects);
+    }
+
+    @Test
+    void render_textbookSolution_isTheCoursePictureWithoutAcne() throws Exception {
+        final ImageDiff diff = rendered(Fixtures.solution(dir.resolve("textbook"), false), "textbook");
+
+        // Shadow rays from the course's lifted getPoint() and the EPS rule: no acne, the project's picture.
+        assertTrue(diff.rmse() <= 0.5, "RMSE " + diff.rmse());
+        assertTrue(diff.fractionOver(8) <= 0.001, "off by more than 8: " + diff.fractionOver(8));
+    }
+
+    @Test
+    void render_solutionOfThe2015Edition_compilesAndRenders() throws Exception {
+        final ImageDiff diff = rendered(Fixtures.solution(dir.resolve("textbook-2015"), true), "textbook-2015");
+
+        assertTrue(diff.rmse() <= 0.5, "RMSE " + diff.rmse());
+    }
+
+    @Test
+    void render_planeIgnoringTheRange_doesNotPaintTheFloorOverTheTriangle() throws Exception {
+        // The SimpleAccelerator keeps a hit only nearer than the best so far, whatever the plane says.
+        final ImageDiff diff = rendered(Fixtures.solution(dir.resolve("any-range"), false, Fixtures.PLANE_IGNORING_RANGE),
+                "any-range");
+
+        assertTrue(diff.rmse() <= 0.5, "RMSE " + diff.rmse());
+    }
+
+    @Test
+    void render_bvhWhoseHitThrows_failsNamingTheException() throws Exception {
+        final Path classes = Fixtures.solution(dir.resolve("throwing"), false, Fixtures.THROWING_BVH_HIT);
+
+        final Run run = main(classes, size("-o", dir.resolve("throwing.png").toString()));
+
+        assertEquals(RenderCommand.FAILED, run.code(), run.output());
+        assertTrue(run.output().contains("UnsupportedOperationException"), run.output());
+        assertTrue(!dir.resolve("throwing.png").toFile().exists(), "a picture was written");
+    }
+
+    @Test
+    void check_textbookSolution_passesWhatTheCourseAsks() throws Exception {
+        final CliRun cli = new CliRun();
+
+        final int code = cli.run("check", "--impl", Fixtures.solution(dir.resolve("checked"), true).toString(),
+                "--sections", "api,behaviour,fidelity", "--timeout", "20");
+
+        assertEquals(0, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("BVH of the 2015–2021 edition"), cli.out());
+        assertTrue(cli.out().matches("(?s).*check: the course 18 passed, 0 failed; beyond it [0-9]+ passed.*"), cli.out());
+    }
+}
