@@ -83,7 +83,7 @@ class LayeringTest {
         // What check runs against an implementation must not lean on the project's engine, so that
         // the project's own report is earned through the same classes as anyone's.
         final List<String> allowed = List.of("raytracer.check.course", "raytracer.core", "raytracer.core.def",
-                "raytracer.geom", "raytracer.shade", "raytracer.math");
+                "raytracer.geom", "raytracer.shade", "raytracer.math", "raytracer.provenance");
 
         assertEquals(List.of(), violations(List.of("raytracer.check.course"), allowed));
     }

@@ -1,6 +1,7 @@
 package raytracer.app;
 
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -13,11 +14,14 @@ import java.util.zip.ZipFile;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 import raytracer.check.Checker;
 import raytracer.check.Report;
 import raytracer.check.Result;
+import raytracer.check.Submission;
 import raytracer.check.course.Catalog;
 import raytracer.check.course.Check;
+import raytracer.check.course.Status;
 
 /** {@code check [--impl PATH] ...}: grades an implementation of the course API, or the project itself. */
 @Command(name = "check", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
@@ -30,16 +34,26 @@ import raytracer.check.course.Check;
                         + "and count only with --strict." })
 final class CheckCommand implements Callable<Integer> {
 
-    @Option(names = "--impl", paramLabel = "PATH", description = "a directory of compiled classes or a jar with "
-            + "(some of) the course's classes; they take precedence over this project's (default: this project)")
+    @Parameters(index = "0", arity = "0..1", paramLabel = "PROJECT", description = "a course project folder: its impl "
+            + "sources (impl/, src/impl/java or src/) are compiled against this project's framework, and its "
+            + "obj/bunny.obj is the course scene's model")
+    Path project;
+    @Option(names = "--impl", paramLabel = "PATH", description = "compiled classes (a directory or jar) or the sources "
+            + "of (some of) the course's classes; they take precedence over this project's (default: this project)")
     Path impl;
     @Option(names = "--model", paramLabel = "FILE", description = "OBJ model of the course scene for the fidelity "
-            + "check (default: the bundled scenes/pebble.obj); give --reference with it")
+            + "check (default: the project folder's obj/bunny.obj, else the bundled scenes/pebble.obj); its picture "
+            + "is compared with this project's own render of it unless --reference says otherwise")
     Path model;
     @Option(names = "--reference", paramLabel = "PNG", description = "the picture the course scene must match "
-            + "(default: the bundled reference/course-pebble-640x480.png)")
+            + "(default: this project's own render of the model; for the bundled model, "
+            + "reference/course-pebble-640x480.png)")
     Path reference;
-    @Option(names = "--json", paramLabel = "FILE", description = "also write the results as JSON")
+    @Option(names = "--out", paramLabel = "DIR", description = "keep the course scene's pictures there: "
+            + Checker.YOURS + ", " + Checker.EXPECTED + " and " + Checker.DIFFERENCE)
+    Path pictures;
+    @Option(names = "--json", paramLabel = "FILE", description = "also write the results as JSON ('-': standard "
+            + "output, instead of the table)")
     Path json;
     @Option(names = "--strict", description = "let the checks beyond the course (robustness, speed, and behaviour "
             + "the course's text does not ask for) count in the exit code too")
@@ -61,23 +75,52 @@ final class CheckCommand implements Callable<Integer> {
     public Integer call() throws UsageException, IOException, InterruptedException {
         if (!(timeout > 0) || timeout > 86_400)
             throw new UsageException("--timeout " + seconds(timeout) + ": give a number of seconds above 0 (and at most a day)");
-        if (impl != null)
+        if (project != null && impl != null)
+            throw new UsageException("give a project folder or --impl, not both");
+        final Path given = project != null ? project : impl;
+        if (project != null && !Files.isDirectory(project))
+            throw new UsageException("'" + project + "' is not a folder: give a course project folder, or --impl PATH");
+        if (impl != null && !Submission.isSources(impl))
             implementation(impl);
         RenderCommand.readable(model, "model");
         RenderCommand.readable(reference, "reference picture");
-        writable(json);
-        final long t0 = System.nanoTime();
-        final List<Result> results = Checker.run(new Checker.Options(impl, model, reference, timeout), chosen());
-        out.println("check of " + (impl == null ? "this project's own classes" : impl) + " (time limit "
-                + seconds(timeout) + " s per check)");
-        out.print(Report.table(results));
-        out.println(Report.summary(results) + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
-        out.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
-                + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
-                + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
-        if (json != null)
-            Report.writeJson(json, impl == null ? null : impl.toString(), timeout, strict, results);
-        return Report.exitCode(results, strict);
+        final boolean jsonOut = json != null && json.toString().equals("-");
+        if (!jsonOut)
+            writable(json);
+        final List<String> chosen = chosen();
+        try (Submission submission = given == null ? null
+                : project != null || Submission.isSources(given) ? Submission.sources(given) : Submission.compiled(given)) {
+            final Path modelUsed = model != null ? model : submission == null ? null : submission.model();
+            // With the table on standard output the JSON goes to a file; '-' puts the JSON there alone.
+            final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
+            table.println("check of " + (given == null ? "this project's own classes" : given) + " (time limit "
+                    + seconds(timeout) + " s per check)");
+            if (submission != null && !submission.frameworkCopies().isEmpty())
+                table.println("its copies of " + submission.frameworkCopies().size() + " framework classes are left "
+                        + "out, this project's are used: " + String.join(", ", submission.frameworkCopies()));
+            if (modelUsed != null && model == null)
+                table.println("model: " + modelUsed);
+            final long t0 = System.nanoTime();
+            final List<Result> results = Checker.run(new Checker.Options(submission == null ? null : submission.classes(),
+                    modelUsed, reference, timeout, pictures), chosen);
+            table.print(Report.table(results));
+            table.println(Report.summary(results) + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
+            table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
+                    + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
+                    + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
+            // The pictures are kept where the picture was compared, passed or not.
+            if (pictures != null && results.stream().anyMatch(r -> r.name().equals(Catalog.PICTURE)
+                    && (r.status() == Status.PASS || r.status() == Status.FAIL)))
+                table.println("pictures of the course scene in " + pictures + ": " + Checker.YOURS + ", "
+                        + Checker.EXPECTED + ", " + Checker.DIFFERENCE);
+            if (jsonOut)
+                Report.writeJson(out, given == null ? null : given.toString(), timeout, strict, results);
+            else if (json != null)
+                Report.writeJson(json, given == null ? null : given.toString(), timeout, strict, results);
+            return Report.exitCode(results, strict);
+        } catch (final Submission.CompileException e) {
+            throw new UsageException("cannot compile " + given + ":\n" + e.getMessage());
+        }
     }
 
     /** The names of the checks of the chosen sections, in the catalog's order. */

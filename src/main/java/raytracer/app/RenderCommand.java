@@ -10,7 +10,9 @@ import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.SamplePattern;
@@ -81,6 +83,12 @@ public final class RenderCommand implements Callable<Integer> {
     boolean progress;
     @Option(names = "--quiet", description = "print nothing but errors and warnings (no progress bar, no report)")
     boolean quiet;
+    @Option(names = "--impl", paramLabel = "PATH", description = "your classes: compiled (a directory or jar) or "
+            + "sources (an impl folder, or a course project whose obj/bunny.obj is then the model), run before this "
+            + "project's in a JVM of their own")
+    Path impl;
+    @Spec
+    CommandSpec spec;
     @Option(names = "--window", description = "also show the picture in a window, when a display exists")
     boolean window;
 
@@ -101,7 +109,9 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     @Override
-    public Integer call() throws UsageException {
+    public Integer call() throws UsageException, IOException, InterruptedException {
+        if (impl != null)
+            return ImplRun.render(impl, spec.commandLine().getParseResult().originalArgs(), model != null, out, err);
         final boolean courseEngine = check();
         final Job job = load(courseEngine);
         if (jit != null)

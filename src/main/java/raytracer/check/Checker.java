@@ -1,9 +1,11 @@
 package raytracer.check;
 
+import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.Comparator;
@@ -17,8 +19,13 @@ import raytracer.check.course.Catalog;
 import raytracer.check.course.Check;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
+import raytracer.core.Renderer;
+import raytracer.core.Scene;
+import raytracer.core.def.Main;
 import raytracer.image.ImageDiff;
 import raytracer.image.Png;
+import raytracer.render.TileRenderer;
+import raytracer.scene.CourseScene;
 
 /**
  * Grades an implementation of the course API: runs the checks of {@link Catalog} in a child JVM
@@ -37,10 +44,15 @@ public final class Checker {
 
     /**
      * What to check: the implementation (a class directory or jar; null for the project itself), the
-     * model and picture of the fidelity check (null for the bundled ones) and each check's time limit.
+     * model and picture of the fidelity check (null for the bundled ones; a model without a picture is
+     * compared with the project's own render of it), each check's time limit, and a directory to keep
+     * the pictures in (null: none).
      */
-    public record Options(Path impl, Path model, Path reference, double timeoutSeconds) {
+    public record Options(Path impl, Path model, Path reference, double timeoutSeconds, Path pictures) {
     }
+
+    /** The pictures that --out keeps: the implementation's, the expected one, and where they differ. */
+    public static final String YOURS = "yours.png", EXPECTED = "expected.png", DIFFERENCE = "difference.png";
 
     private Checker() {
     }
@@ -74,12 +86,17 @@ public final class Checker {
         final Path reference = options.reference() != null ? options.reference()
                 : options.model() == null ? Bundled.find(Bundled.PICTURE, work) : null;
         final Map<String, String> skipped = new HashMap<>();
-        final List<String> args = new ArrayList<>(List.of("--work", work.toString()));
+        final List<String> args = new ArrayList<>(List.of("--work", work.toAbsolutePath().toString()));
         if (model != null)
-            args.addAll(List.of("--model", model.toString()));
+            args.addAll(List.of("--model", model.toAbsolutePath().toString()));
         int[] picture = null;
         final int[] size = new int[2];
-        if (reference != null) {
+        if (reference == null && options.model() != null && chosen.stream().anyMatch(c -> c.name().equals(Catalog.PICTURE))) {
+            size[0] = CourseScene.WIDTH;
+            size[1] = CourseScene.HEIGHT;
+            picture = ownPicture(options.model(), size[0], size[1]);
+            args.addAll(List.of("--size", size[0] + "x" + size[1]));
+        } else if (reference != null) {
             try {
                 picture = Png.read(reference, size);
             } catch (final IOException e) {
@@ -91,39 +108,65 @@ public final class Checker {
         if (model == null) {
             skipped.put(Catalog.PICTURE, "no model: " + Bundled.MODEL + " is neither in the jar nor here");
             skipped.put(Catalog.RENDER, skipped.get(Catalog.PICTURE));
-        } else if (reference == null) {
-            skipped.put(Catalog.PICTURE, options.model() != null
-                    ? "no picture to compare --model with (give --reference)"
-                    : "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
+        } else if (picture == null) {
+            skipped.put(Catalog.PICTURE, "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
         }
         if (chosen.stream().anyMatch(c -> c.name().equals(Catalog.READ_LARGE) || c.name().equals(Catalog.BUILD_LARGE))) {
             final Path large = work.resolve("large-200k.obj");
             LargeObj.write(large);
-            args.addAll(List.of("--large-obj", large.toString()));
+            args.addAll(List.of("--large-obj", large.toAbsolutePath().toString()));
         }
 
         final List<String> first = new ArrayList<>(), speed = new ArrayList<>();
         for (final Check c : chosen)
             if (!skipped.containsKey(c.name()))
                 (c.section().equals(Catalog.SPEED) ? speed : first).add(c.name());
-        final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args);
+        final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args, work.resolve("impl-cwd"));
         final Map<String, Verdict> got = new HashMap<>(impl.run(first));
         // A fresh JVM for the times, as the project's own get: neither is warmed by the other checks.
         got.putAll(impl.run(speed));
         final Map<String, Verdict> own = options.impl() == null ? null
-                : new ChildJvm(null, options.timeoutSeconds(), args).run(speed);
+                : new ChildJvm(null, options.timeoutSeconds(), args, work.resolve("project-cwd")).run(speed);
 
         final List<Result> results = new ArrayList<>();
         for (final Check c : chosen) {
             final String name = c.name();
             Verdict v = skipped.containsKey(name) ? Verdict.skip(skipped.get(name)) : got.get(name);
-            if (name.equals(Catalog.PICTURE) && v.status() == Status.PASS)
+            if (name.equals(Catalog.PICTURE) && v.status() == Status.PASS) {
                 v = compare(Catalog.picture(work), picture);
+                if (options.pictures() != null)
+                    keep(Catalog.picture(work), picture, size, options.pictures());
+            }
             else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
                 v = beside(v, own == null ? null : own.get(name));
             results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure()));
         }
         return results;
+    }
+
+    /**
+     * The project's own picture of the course scene with the model: the same scene, made here by the
+     * project's classes, rendered by its engine (which gives the course path's pixels).
+     */
+    private static int[] ownPicture(final Path model, final int width, final int height) throws IOException {
+        final Scene scene;
+        try {
+            scene = Main.courseScene(model.toString(), width, height);
+        } catch (final FileNotFoundException e) {
+            throw new IllegalArgumentException("cannot read the model '" + model + "': " + e.getMessage(), e);
+        }
+        return TileRenderer.render(new Renderer(scene, width, height, CourseScene.SUPERSAMPLE), width, height,
+                Runtime.getRuntime().availableProcessors());
+    }
+
+    /** Writes the implementation's picture, the expected one and a map of their differences into dir. */
+    private static void keep(final Path rendered, final int[] expected, final int[] size, final Path dir)
+            throws IOException {
+        Files.createDirectories(dir);
+        Files.copy(rendered, dir.resolve(YOURS), StandardCopyOption.REPLACE_EXISTING);
+        Png.writeAtomically(expected, size[0], size[1], dir.resolve(EXPECTED));
+        Png.writeAtomically(DifferenceMap.of(Png.read(rendered, new int[2]), expected), size[0], size[1],
+                dir.resolve(DIFFERENCE));
     }
 
     /** The rendered picture against the reference. */

@@ -6,9 +6,11 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -19,6 +21,7 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
+import java.util.stream.Collectors;
 
 import raytracer.check.course.CheckProcess;
 import raytracer.check.course.Protocol;
@@ -43,17 +46,23 @@ final class ChildJvm {
     private final String classPath;
     private final long timeoutNanos;
     private final List<String> setup;
+    private final Path directory;
 
     /**
-     * @param impl the implementation's directory or jar, ahead of this program's class path; null
-     *             for this program's own classes
-     * @param setup the arguments {@link CheckProcess} takes before the check names
+     * @param impl      the implementation's directory or jar, ahead of this program's class path; null
+     *                  for this program's own classes
+     * @param setup     the arguments {@link CheckProcess} takes before the check names
+     * @param directory the child's working directory, made empty for it: submitted code that writes
+     *                  files relative to it writes them there, and the check's directory is deleted after
      */
-    ChildJvm(final Path impl, final double timeoutSeconds, final List<String> setup) {
-        final String own = System.getProperty("java.class.path");
+    ChildJvm(final Path impl, final double timeoutSeconds, final List<String> setup, final Path directory)
+            throws IOException {
+        final String own = Arrays.stream(System.getProperty("java.class.path").split(File.pathSeparator))
+                .map(p -> Path.of(p).toAbsolutePath().toString()).collect(Collectors.joining(File.pathSeparator));
         this.classPath = impl == null ? own : impl.toAbsolutePath() + File.pathSeparator + own;
         this.timeoutNanos = (long) (timeoutSeconds * 1e9);
         this.setup = List.copyOf(setup);
+        this.directory = Files.createDirectories(directory);
     }
 
     /** The verdicts of the named checks, in their order, each one a result even if its JVM died. */
@@ -73,7 +82,7 @@ final class ChildJvm {
         command.addAll(setup);
         command.addAll(remaining);
         // The child's standard input stays open while this JVM lives: its end tells the child to stop.
-        final Process child = new ProcessBuilder(command).start();
+        final Process child = new ProcessBuilder(command).directory(directory.toFile()).start();
         final BlockingQueue<Optional<String>> lines = new LinkedBlockingQueue<>();
         final Deque<String> errors = new ArrayDeque<>();
         daemon(() -> readLines(child.getInputStream(), lines::add), "check-protocol");

@@ -1,6 +1,7 @@
 package raytracer.check;
 
 import java.io.IOException;
+import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumMap;
@@ -112,6 +113,23 @@ public final class Report {
     /** The same as the table, whole, as JSON; the file is replaced only by a complete one. */
     public static void writeJson(final Path file, final String implementation, final double timeoutSeconds,
             final boolean strict, final List<Result> results) throws IOException {
+        final byte[] bytes = json(implementation, timeoutSeconds, strict, results);
+        AtomicFile.write(file, out -> {
+            out.write(bytes);
+            out.write('\n');
+        });
+    }
+
+    /** The JSON, to a stream (standard output). */
+    public static void writeJson(final PrintStream out, final String implementation, final double timeoutSeconds,
+            final boolean strict, final List<Result> results) throws IOException {
+        out.write(json(implementation, timeoutSeconds, strict, results));
+        out.println();
+        out.flush();
+    }
+
+    private static byte[] json(final String implementation, final double timeoutSeconds, final boolean strict,
+            final List<Result> results) throws IOException {
         final Map<String, Object> json = new LinkedHashMap<>();
         json.put("implementation", implementation);
         json.put("timeoutSeconds", timeoutSeconds);
@@ -137,10 +155,6 @@ public final class Report {
             checks.add(c);
         }
         json.put("checks", checks);
-        final byte[] bytes = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsBytes(json);
-        AtomicFile.write(file, out -> {
-            out.write(bytes);
-            out.write('\n');
-        });
+        return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsBytes(json);
     }
 }

@@ -6,6 +6,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicReference;
 
 import raytracer.core.Renderer;
+import raytracer.provenance.Blame;
 
 /**
  * Renders a whole image with a {@link Renderer} on several threads. The image is cut into the
@@ -99,6 +100,6 @@ public final class TileRenderer {
         }
         final Throwable cause = failure.get();
         if (cause != null)
-            throw new RenderException("rendering failed: " + cause, cause);
+            throw new RenderException("rendering failed: " + Blame.describe(cause), cause);
     }
 }

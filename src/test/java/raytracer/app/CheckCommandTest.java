@@ -84,13 +84,15 @@ class CheckCommandTest {
     }
 
     @Test
-    void check_implDirectoryOfSources_isAUsageError() throws Exception {
+    void check_implDirectoryOfSources_isCompiled_andAnErrorNamesFileAndLine() throws Exception {
         Files.createDirectories(dir.resolve("src/raytracer/geom"));
-        Files.writeString(dir.resolve("src/raytracer/geom/Sphere.java"), "class Sphere {}");
+        Files.writeString(dir.resolve("src/raytracer/geom/Sphere.java"),
+                "package raytracer.geom;\n\nclass Sphere extends BBoxedPrimitive {\n}\n");
 
         assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", dir.resolve("src").toString()));
 
-        assertTrue(cli.errors().contains("without compiled classes"), cli.errors());
+        assertTrue(cli.errors().matches("(?s).*cannot compile .*src/raytracer/geom/Sphere.java:3: .*hitTest.*"),
+                cli.errors());
     }
 
     @Test

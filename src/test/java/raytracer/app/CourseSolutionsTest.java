@@ -6,11 +6,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.File;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -118,5 +121,81 @@ class CourseSolutionsTest {
         assertEquals(0, code, cli.out() + cli.errors());
         assertTrue(cli.out().contains("BVH of the 2015–2021 edition"), cli.out());
         assertTrue(cli.out().matches("(?s).*check: the course 18 passed, 0 failed; beyond it [0-9]+ passed.*"), cli.out());
+    }
+
+    /** A course project as later editions and Eclipse keep it: everything under src/, a framework copy, obj/bunny.obj. */
+    private static Path project(final String name, final String... sources) throws IOException {
+        final Path project = dir.resolve(name);
+        Fixtures.solutionSources(project.resolve("src"), false, sources);
+        Files.createDirectories(project.resolve("src/raytracer/math"));
+        Files.writeString(project.resolve("src/raytracer/math/Constants.java"), """
+                package raytracer.math;
+
+                public class Constants {
+                    public static final float EPS = 0.00001f;
+                }
+                """);
+        Files.createDirectories(project.resolve("obj"));
+        Files.copy(Path.of("scenes", "pebble.obj"), project.resolve("obj/bunny.obj"));
+        return project;
+    }
+
+    @Test
+    void check_projectFolder_compilesItsSourcesUsesItsModelAndKeepsThePictures() throws Exception {
+        final Path project = project("project");
+        final Path pictures = dir.resolve("pictures");
+        final CliRun cli = new CliRun();
+
+        final int code = cli.run("check", project.toString(), "--sections", "api,fidelity", "--out", pictures.toString());
+
+        assertEquals(0, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("its copies of 1 framework classes are left out, this project's are used: Constants"),
+                cli.out());
+        assertTrue(cli.out().contains("model: " + project.resolve("obj/bunny.obj")), cli.out());
+        assertTrue(cli.out().contains("course-scene        pass"), cli.out());
+        for (final String picture : List.of("yours.png", "expected.png", "difference.png"))
+            assertTrue(Files.isRegularFile(pictures.resolve(picture)), picture);
+    }
+
+    @Test
+    void check_sourcesThatDoNotCompile_nameFileAndLine() throws Exception {
+        final Path project = project("broken", """
+                package raytracer.geom;
+
+                class Plane {
+                    int broken = "text";
+                }
+                """);
+        final CliRun cli = new CliRun();
+
+        final int code = cli.run("check", project.toString());
+
+        assertEquals(RenderCommand.USAGE, code, cli.out() + cli.errors());
+        assertTrue(cli.errors().matches("(?s).*cannot compile .*broken.*src/raytracer/geom/Plane.java:4: .*"), cli.errors());
+    }
+
+    @Test
+    void render_implGivenAsSources_rendersWithThemAndTheProjectsModel() throws Exception {
+        final Path project = project("rendered");
+        final Path out = dir.resolve("rendered.png");
+        final CliRun cli = new CliRun();
+
+        final int code = cli.run(size("--impl", project.toString(), "-o", out.toString()));
+
+        assertEquals(RenderCommand.OK, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("course scene with " + project.resolve("obj/bunny.obj")), cli.out());
+        assertTrue(cli.out().contains("class path's own GeomFactory"), cli.out());
+        assertTrue(ImageDiff.of(Png.read(out, new int[2]), projects).rmse() <= 0.5);
+    }
+
+    @Test
+    void check_jsonToStandardOutput_printsTheJsonAlone() throws Exception {
+        final CliRun cli = new CliRun();
+
+        assertEquals(0, cli.run("check", "--sections", "api", "--json", "-"), cli.errors());
+
+        final JsonNode json = new ObjectMapper().readTree(cli.out());
+        assertEquals(5, json.get("checks").size());
+        assertEquals("course", json.get("checks").get(0).get("basis").asText());
     }
 }

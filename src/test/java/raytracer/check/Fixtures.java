@@ -287,6 +287,20 @@ public final class Fixtures {
      * compiled as Textbook&lt;Name&gt;, for the sources to extend.
      */
     public static Path solution(final Path dir, final boolean edition2015, final String... sources) throws IOException {
+        final List<Path> written = solutionSources(dir.resolve("src"), edition2015, sources);
+        final List<String> args = new ArrayList<>(List.of("-d", dir.resolve("classes").toString(), "-cp",
+                System.getProperty("java.class.path"), "-proc:none", "-nowarn"));
+        written.forEach(f -> args.add(f.toString()));
+        final JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
+        final ByteArrayOutputStream errors = new ByteArrayOutputStream();
+        assertEquals(0, javac.run(null, errors, errors, args.toArray(new String[0])),
+                errors.toString(StandardCharsets.UTF_8));
+        return dir.resolve("classes");
+    }
+
+    /** The sources of {@link #solution}, written under root (root/raytracer/...), not compiled; returns the files. */
+    public static List<Path> solutionSources(final Path root, final boolean edition2015, final String... sources)
+            throws IOException {
         final Map<String, String> files = new TreeMap<>();
         read(files, "/solutions/textbook");
         if (edition2015)
@@ -302,19 +316,14 @@ public final class Fixtures {
                     replaced.replaceAll("\\b" + simple + "\\b", "Textbook" + simple));
             files.put(name, source);
         }
-        final List<String> args = new ArrayList<>(List.of("-d", dir.resolve("classes").toString(), "-cp",
-                System.getProperty("java.class.path"), "-proc:none", "-nowarn"));
+        final List<Path> written = new ArrayList<>();
         for (final Map.Entry<String, String> f : files.entrySet()) {
-            final Path file = dir.resolve("src").resolve(f.getKey());
+            final Path file = root.resolve(f.getKey());
             Files.createDirectories(file.getParent());
             Files.writeString(file, f.getValue());
-            args.add(file.toString());
+            written.add(file);
         }
-        final JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
-        final ByteArrayOutputStream errors = new ByteArrayOutputStream();
-        assertEquals(0, javac.run(null, errors, errors, args.toArray(new String[0])),
-                errors.toString(StandardCharsets.UTF_8));
-        return dir.resolve("classes");
+        return written;
     }
 
     /** The .java files under the class path resource folder, by their path in it. */

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import raytracer.provenance.Blame;
 
 /**
  * The check JVM: runs the named checks one after the other against the classes on its class path
@@ -80,17 +81,7 @@ public final class CheckProcess {
         try {
             return check.body().run(setup);
         } catch (final Throwable t) {
-            return new Verdict(Status.ERROR, "exception: " + describe(t), Double.NaN);
+            return new Verdict(Status.ERROR, "exception: " + Blame.describe(t), Double.NaN);
         }
-    }
-
-    /** The throwable and where it was thrown: the class and line a reader looks at first. */
-    static String describe(final Throwable t) {
-        final StringBuilder b = new StringBuilder(t.toString());
-        final StackTraceElement[] trace = t.getStackTrace();
-        if (trace.length > 0)
-            b.append(" at ").append(trace[0].getClassName()).append('.').append(trace[0].getMethodName())
-                    .append(trace[0].getLineNumber() > 0 ? ":" + trace[0].getLineNumber() : "");
-        return b.toString();
     }
 }
