@@ -5,8 +5,10 @@ import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
 import java.util.zip.ZipException;
@@ -15,8 +17,10 @@ import java.util.zip.ZipFile;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import raytracer.check.BatchReport;
 import raytracer.check.Checker;
 import raytracer.check.Report;
+import raytracer.check.Points;
 import raytracer.check.Result;
 import raytracer.check.Submission;
 import raytracer.check.course.Catalog;
@@ -53,8 +57,20 @@ final class CheckCommand implements Callable<Integer> {
             + Checker.YOURS + ", " + Checker.EXPECTED + " and " + Checker.DIFFERENCE)
     Path pictures;
     @Option(names = "--json", paramLabel = "FILE", description = "also write the results as JSON ('-': standard "
-            + "output, instead of the table)")
+            + "output, instead of the table); its layout is docs/check-json.md")
     Path json;
+    @Option(names = "--csv", paramLabel = "FILE", description = "also write a row per submission as CSV: the course's "
+            + "and the other checks' passes, the points, the exit code, and each check's result")
+    Path csv;
+    @Option(names = "--submissions", paramLabel = "DIR", description = "check every subfolder (sources or classes) or "
+            + "jar in DIR, one after the other: a line each, then a table of all")
+    Path submissions;
+    @Option(names = "--total-timeout", paramLabel = "SECONDS", description = "time for all checks of one "
+            + "implementation together; checks not run by then are out of time (default: none)")
+    Double totalTimeout;
+    @Option(names = "--points", paramLabel = "FILE", description = "points per check: lines 'check-name = points'; "
+            + "a passed check earns its points")
+    Path points;
     @Option(names = "--strict", description = "let the checks beyond the course (robustness, speed, and behaviour "
             + "the course's text does not ask for) count in the exit code too")
     boolean strict;
@@ -75,36 +91,42 @@ final class CheckCommand implements Callable<Integer> {
     public Integer call() throws UsageException, IOException, InterruptedException {
         if (!(timeout > 0) || timeout > 86_400)
             throw new UsageException("--timeout " + seconds(timeout) + ": give a number of seconds above 0 (and at most a day)");
-        if (project != null && impl != null)
-            throw new UsageException("give a project folder or --impl, not both");
-        final Path given = project != null ? project : impl;
+        if (totalTimeout != null && !(totalTimeout > 0))
+            throw new UsageException("--total-timeout " + seconds(totalTimeout) + ": give a number of seconds above 0");
+        if ((project != null ? 1 : 0) + (impl != null ? 1 : 0) + (submissions != null ? 1 : 0) > 1)
+            throw new UsageException("give one of a project folder, --impl and --submissions");
         if (project != null && !Files.isDirectory(project))
             throw new UsageException("'" + project + "' is not a folder: give a course project folder, or --impl PATH");
         if (impl != null && !Submission.isSources(impl))
             implementation(impl);
+        if (submissions != null && !Files.isDirectory(submissions))
+            throw new UsageException("--submissions " + submissions + ": not a folder (give a folder with a subfolder "
+                    + "or jar per submission)");
         RenderCommand.readable(model, "model");
         RenderCommand.readable(reference, "reference picture");
         final boolean jsonOut = json != null && json.toString().equals("-");
         if (!jsonOut)
-            writable(json);
+            writable(json, "--json");
+        writable(csv, "--csv");
+        final Map<String, Double> weights = points == null ? null : Points.read(points);
         final List<String> chosen = chosen();
+        // '-' puts the JSON on standard output alone.
+        final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
+        if (submissions != null)
+            return batch(chosen, weights, table, jsonOut);
+        final Path given = project != null ? project : impl;
         try (Submission submission = given == null ? null
                 : project != null || Submission.isSources(given) ? Submission.sources(given) : Submission.compiled(given)) {
-            final Path modelUsed = model != null ? model : submission == null ? null : submission.model();
-            // With the table on standard output the JSON goes to a file; '-' puts the JSON there alone.
-            final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
             table.println("check of " + (given == null ? "this project's own classes" : given) + " (time limit "
-                    + seconds(timeout) + " s per check)");
-            if (submission != null && !submission.frameworkCopies().isEmpty())
-                table.println("its copies of " + submission.frameworkCopies().size() + " framework classes are left "
-                        + "out, this project's are used: " + String.join(", ", submission.frameworkCopies()));
-            if (modelUsed != null && model == null)
-                table.println("model: " + modelUsed);
+                    + seconds(timeout) + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout)
+                            + " s for all") + ")");
             final long t0 = System.nanoTime();
-            final List<Result> results = Checker.run(new Checker.Options(submission == null ? null : submission.classes(),
-                    modelUsed, reference, timeout, pictures), chosen);
+            final List<Result> results = run(submission, chosen, pictures, table);
             table.print(Report.table(results));
-            table.println(Report.summary(results) + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
+            table.println(Report.summary(results) + (weights == null ? ""
+                    : String.format(Locale.ROOT, "; %s of %s points", Report.number(Report.earned(weights, results)),
+                            Report.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
+                    + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
             table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
                     + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
                     + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
@@ -113,14 +135,84 @@ final class CheckCommand implements Callable<Integer> {
                     && (r.status() == Status.PASS || r.status() == Status.FAIL)))
                 table.println("pictures of the course scene in " + pictures + ": " + Checker.YOURS + ", "
                         + Checker.EXPECTED + ", " + Checker.DIFFERENCE);
+            final Map<String, Object> report = Report.header();
+            report.putAll(Report.json(new Report.Run(given == null ? null : given.toString(), timeout, strict, weights),
+                    results));
             if (jsonOut)
-                Report.writeJson(out, given == null ? null : given.toString(), timeout, strict, results);
+                Report.writeJson(out, report);
             else if (json != null)
-                Report.writeJson(json, given == null ? null : given.toString(), timeout, strict, results);
+                Report.writeJson(json, report);
+            if (csv != null)
+                BatchReport.writeCsv(csv, List.of(new BatchReport.Row(given == null ? "this project" : given.toString(),
+                        results, null)), weights);
             return Report.exitCode(results, strict);
         } catch (final Submission.CompileException e) {
             throw new UsageException("cannot compile " + given + ":\n" + e.getMessage());
         }
+    }
+
+    /** The checks of one submission (null: the project itself), with what the table says of it first. */
+    private List<Result> run(final Submission submission, final List<String> chosen, final Path keepPictures,
+            final PrintStream table) throws IOException, InterruptedException {
+        final Path modelUsed = model != null ? model : submission == null ? null : submission.model();
+        if (submission != null && !submission.frameworkCopies().isEmpty())
+            table.println("its copies of " + submission.frameworkCopies().size() + " framework classes are left "
+                    + "out, this project's are used: " + String.join(", ", submission.frameworkCopies()));
+        if (submission != null && !submission.replacedFramework().isEmpty())
+            table.println("its own framework classes replace this project's: "
+                    + String.join(", ", submission.replacedFramework()));
+        if (modelUsed != null && model == null)
+            table.println("model: " + modelUsed);
+        return Checker.run(new Checker.Options(submission == null ? null : submission.classes(), modelUsed, reference,
+                timeout, totalTimeout == null ? Double.POSITIVE_INFINITY : totalTimeout, keepPictures), chosen);
+    }
+
+    /** Every subfolder or jar of the submissions folder, checked in name order: a line each, then a table. */
+    private int batch(final List<String> chosen, final Map<String, Double> weights, final PrintStream table,
+            final boolean jsonOut) throws UsageException, IOException, InterruptedException {
+        final List<Path> entries;
+        try (Stream<Path> list = Files.list(submissions)) {
+            entries = list.filter(p -> Files.isDirectory(p) || p.toString().endsWith(".jar")).sorted().toList();
+        }
+        if (entries.isEmpty())
+            throw new UsageException("--submissions " + submissions + ": no subfolder or jar in it");
+        table.println("check of " + entries.size() + " submissions in " + submissions + " (time limit " + seconds(timeout)
+                + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout) + " s per submission") + ")");
+        final List<BatchReport.Row> rows = new ArrayList<>();
+        int worst = 0;
+        for (int i = 0; i < entries.size(); i++) {
+            final Path entry = entries.get(i);
+            final String name = entry.getFileName().toString();
+            final long t0 = System.nanoTime();
+            BatchReport.Row row;
+            try (Submission submission = Submission.isSources(entry) ? Submission.sources(entry)
+                    : Submission.compiled(entry)) {
+                final List<Result> results = run(submission, chosen,
+                        pictures == null ? null : pictures.resolve(name), new PrintStream(OutputStream.nullOutputStream()));
+                row = new BatchReport.Row(name, results, null);
+                worst = Math.max(worst, Report.exitCode(results, strict));
+                table.printf(Locale.ROOT, "[%d/%d] %s: %s (%.1f s)%n", i + 1, entries.size(), name,
+                        Report.summary(results).substring("check: ".length()), (System.nanoTime() - t0) / 1e9);
+            } catch (final Submission.CompileException e) {
+                row = new BatchReport.Row(name, List.of(), e.getMessage());
+                worst = Math.max(worst, RenderCommand.FAILED);
+                table.printf(Locale.ROOT, "[%d/%d] %s: does not compile: %s%n", i + 1, entries.size(), name,
+                        e.getMessage().lines().findFirst().orElse(""));
+            }
+            rows.add(row);
+        }
+        table.print(BatchReport.table(rows, weights));
+        if (json != null) {
+            final Map<String, Object> all = Report.header();
+            all.put("submissions", BatchReport.json(rows, new Report.Run(null, timeout, strict, weights)));
+            if (jsonOut)
+                Report.writeJson(out, all);
+            else
+                Report.writeJson(json, all);
+        }
+        if (csv != null)
+            BatchReport.writeCsv(csv, rows, weights);
+        return worst;
     }
 
     /** The names of the checks of the chosen sections, in the catalog's order. */
@@ -135,15 +227,15 @@ final class CheckCommand implements Callable<Integer> {
                 .map(Check::name).toList();
     }
 
-    /** Said before the run, not after it: the JSON file must have a directory to go into. */
-    private static void writable(final Path file) throws UsageException {
+    /** Said before the run, not after it: the file must have a directory to go into. */
+    private static void writable(final Path file, final String option) throws UsageException {
         if (file == null)
             return;
         final Path dir = file.toAbsolutePath().getParent();
         if (Files.isDirectory(file))
-            throw new UsageException("--json " + file + ": is a directory, not a file");
+            throw new UsageException(option + " " + file + ": is a directory, not a file");
         if (dir == null || !Files.isDirectory(dir))
-            throw new UsageException("--json " + file + ": the directory " + dir + " does not exist");
+            throw new UsageException(option + " " + file + ": the directory " + dir + " does not exist");
     }
 
     /** 10 for 10.0, 2.5 for 2.5. */

@@ -13,6 +13,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.IVersionProvider;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Model.OptionSpec;
+import raytracer.provenance.Release;
 
 /**
  * The command line: {@code render} (the default when no subcommand is named), {@code bench},
@@ -33,8 +34,7 @@ public final class Cli {
     static final class Version implements IVersionProvider {
         @Override
         public String[] getVersion() {
-            final String v = Cli.class.getPackage().getImplementationVersion();
-            return new String[] { "raytracer " + (v == null ? "(development build)" : v) };
+            return new String[] { Release.version() };
         }
     }
 

@@ -45,10 +45,11 @@ public final class Checker {
     /**
      * What to check: the implementation (a class directory or jar; null for the project itself), the
      * model and picture of the fidelity check (null for the bundled ones; a model without a picture is
-     * compared with the project's own render of it), each check's time limit, and a directory to keep
-     * the pictures in (null: none).
+     * compared with the project's own render of it), each check's time limit, a limit for all checks
+     * together (infinite: none), and a directory to keep the pictures in (null: none).
      */
-    public record Options(Path impl, Path model, Path reference, double timeoutSeconds, Path pictures) {
+    public record Options(Path impl, Path model, Path reference, double timeoutSeconds, double totalSeconds,
+            Path pictures) {
     }
 
     /** The pictures that --out keeps: the implementation's, the expected one, and where they differ. */
@@ -121,12 +122,15 @@ public final class Checker {
         for (final Check c : chosen)
             if (!skipped.containsKey(c.name()))
                 (c.section().equals(Catalog.SPEED) ? speed : first).add(c.name());
-        final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args, work.resolve("impl-cwd"));
+        final long deadline = Double.isInfinite(options.totalSeconds()) ? Long.MAX_VALUE
+                : System.nanoTime() + (long) (options.totalSeconds() * 1e9);
+        final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args, work.resolve("impl-cwd"),
+                deadline);
         final Map<String, Verdict> got = new HashMap<>(impl.run(first));
         // A fresh JVM for the times, as the project's own get: neither is warmed by the other checks.
         got.putAll(impl.run(speed));
         final Map<String, Verdict> own = options.impl() == null ? null
-                : new ChildJvm(null, options.timeoutSeconds(), args, work.resolve("project-cwd")).run(speed);
+                : new ChildJvm(null, options.timeoutSeconds(), args, work.resolve("project-cwd"), Long.MAX_VALUE).run(speed);
 
         final List<Result> results = new ArrayList<>();
         for (final Check c : chosen) {
@@ -139,7 +143,7 @@ public final class Checker {
             }
             else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
                 v = beside(v, own == null ? null : own.get(name));
-            results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure()));
+            results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure(), impl.seconds(name)));
         }
         return results;
     }

@@ -47,6 +47,10 @@ final class ChildJvm {
     private final long timeoutNanos;
     private final List<String> setup;
     private final Path directory;
+    /** System.nanoTime() after which no check may run on, or Long.MAX_VALUE. */
+    private final long deadline;
+    /** Each check's time from its start to its verdict, as this JVM saw it. */
+    private final Map<String, Double> seconds = new LinkedHashMap<>();
 
     /**
      * @param impl      the implementation's directory or jar, ahead of this program's class path; null
@@ -54,23 +58,36 @@ final class ChildJvm {
      * @param setup     the arguments {@link CheckProcess} takes before the check names
      * @param directory the child's working directory, made empty for it: submitted code that writes
      *                  files relative to it writes them there, and the check's directory is deleted after
+     * @param deadline  System.nanoTime() at which every check still to run is out of time (Long.MAX_VALUE: never)
      */
-    ChildJvm(final Path impl, final double timeoutSeconds, final List<String> setup, final Path directory)
-            throws IOException {
+    ChildJvm(final Path impl, final double timeoutSeconds, final List<String> setup, final Path directory,
+            final long deadline) throws IOException {
         final String own = Arrays.stream(System.getProperty("java.class.path").split(File.pathSeparator))
                 .map(p -> Path.of(p).toAbsolutePath().toString()).collect(Collectors.joining(File.pathSeparator));
         this.classPath = impl == null ? own : impl.toAbsolutePath() + File.pathSeparator + own;
         this.timeoutNanos = (long) (timeoutSeconds * 1e9);
         this.setup = List.copyOf(setup);
         this.directory = Files.createDirectories(directory);
+        this.deadline = deadline;
+    }
+
+    /** How long the check took, start to verdict; NaN for one that did not end with a verdict. */
+    double seconds(final String name) {
+        return seconds.getOrDefault(name, Double.NaN);
     }
 
     /** The verdicts of the named checks, in their order, each one a result even if its JVM died. */
     Map<String, Verdict> run(final List<String> names) throws IOException, InterruptedException {
         final Map<String, Verdict> results = new LinkedHashMap<>();
         final Deque<String> remaining = new ArrayDeque<>(names);
-        while (!remaining.isEmpty())
+        while (!remaining.isEmpty()) {
+            if (System.nanoTime() >= deadline) {
+                for (final String name : remaining)
+                    results.put(name, new Verdict(Status.TIMEOUT, "not run: the time for all checks ran out", Double.NaN));
+                break;
+            }
             runUntilDone(remaining, results);
+        }
         return results;
     }
 
@@ -97,17 +114,21 @@ final class ChildJvm {
         try {
             String current = null;
             boolean started = false;
-            long deadline = System.nanoTime() + STARTUP_NANOS + timeoutNanos;
+            long startedAt = 0;
+            long limit = System.nanoTime() + STARTUP_NANOS + timeoutNanos;
             while (true) {
-                final Optional<String> line = lines.poll(deadline - System.nanoTime(), TimeUnit.NANOSECONDS);
+                final long until = Math.min(limit, deadline);
+                final Optional<String> line = lines.poll(until - System.nanoTime(), TimeUnit.NANOSECONDS);
                 if (line == null) {
                     // Out of time: in a check, before the next one or, all done, in the JVM's exit (the
                     // implementation's shutdown hooks); only the first two cost a check.
                     final String name = current != null ? current : remaining.pollFirst();
                     remaining.remove(name);
                     if (name != null)
-                        results.put(name, new Verdict(Status.TIMEOUT, started ? "time-out after " + seconds()
-                                : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos),
+                        results.put(name, new Verdict(Status.TIMEOUT, until == deadline && deadline < limit
+                                ? "time-out: the time for all checks ran out"
+                                : started ? "time-out after " + seconds()
+                                        : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos),
                                 Double.NaN));
                     return;
                 }
@@ -121,12 +142,14 @@ final class ChildJvm {
                 started = true;
                 if (event.isStart()) {
                     current = event.name();
+                    startedAt = System.nanoTime();
                 } else {
                     results.put(event.name(), event.verdict());
+                    seconds.put(event.name(), (System.nanoTime() - startedAt) / 1e9);
                     remaining.remove(event.name());
                     current = null;
                 }
-                deadline = System.nanoTime() + timeoutNanos;
+                limit = System.nanoTime() + timeoutNanos;
             }
         } finally {
             child.destroyForcibly();

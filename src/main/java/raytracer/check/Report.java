@@ -15,6 +15,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 
 import raytracer.check.course.Status;
 import raytracer.image.AtomicFile;
+import raytracer.provenance.Release;
 
 /** The results as a table a person reads, a one-line summary, an exit code and JSON for scripts. */
 public final class Report {
@@ -110,10 +111,16 @@ public final class Report {
         return n.get(Status.FAIL) + n.get(Status.ERROR) + n.get(Status.TIMEOUT) == 0 ? 0 : 1;
     }
 
+    /** The version of the JSON's layout, described in docs/check-json.md. */
+    public static final String SCHEMA = "raytracer-check/2";
+
+    /** What the JSON of one run holds besides its results. */
+    public record Run(String implementation, double timeoutSeconds, boolean strict, Map<String, Double> points) {
+    }
+
     /** The same as the table, whole, as JSON; the file is replaced only by a complete one. */
-    public static void writeJson(final Path file, final String implementation, final double timeoutSeconds,
-            final boolean strict, final List<Result> results) throws IOException {
-        final byte[] bytes = json(implementation, timeoutSeconds, strict, results);
+    public static void writeJson(final Path file, final Object json) throws IOException {
+        final byte[] bytes = bytes(json);
         AtomicFile.write(file, out -> {
             out.write(bytes);
             out.write('\n');
@@ -121,40 +128,76 @@ public final class Report {
     }
 
     /** The JSON, to a stream (standard output). */
-    public static void writeJson(final PrintStream out, final String implementation, final double timeoutSeconds,
-            final boolean strict, final List<Result> results) throws IOException {
-        out.write(json(implementation, timeoutSeconds, strict, results));
+    public static void writeJson(final PrintStream out, final Object json) throws IOException {
+        out.write(bytes(json));
         out.println();
         out.flush();
     }
 
-    private static byte[] json(final String implementation, final double timeoutSeconds, final boolean strict,
-            final List<Result> results) throws IOException {
+    private static byte[] bytes(final Object json) throws IOException {
+        return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsBytes(json);
+    }
+
+    /** The top of every JSON: its schema and the tool that wrote it. */
+    public static Map<String, Object> header() {
         final Map<String, Object> json = new LinkedHashMap<>();
-        json.put("implementation", implementation);
-        json.put("timeoutSeconds", timeoutSeconds);
+        json.put("schema", SCHEMA);
+        json.put("tool", Release.version());
+        return json;
+    }
+
+    /** One run's report as JSON: the results whole, with numbers as numbers. */
+    public static Map<String, Object> json(final Run run, final List<Result> results) {
+        final Map<String, Object> json = new LinkedHashMap<>();
+        json.put("implementation", run.implementation());
+        json.put("timeoutSeconds", run.timeoutSeconds());
+        json.put("strict", run.strict());
         final Map<String, Object> summary = new LinkedHashMap<>();
         for (final boolean course : new boolean[] { true, false }) {
             final Map<String, Object> part = new LinkedHashMap<>();
-            counts(results.stream().filter(r -> r.course() == course).toList())
-                    .forEach((s, n) -> part.put(word(s).toLowerCase(Locale.ROOT), n));
+            counts(results.stream().filter(r -> r.course() == course).toList()).forEach((s, n) -> part.put(word(s), n));
             summary.put(course ? "course" : "beyond", part);
         }
         json.put("summary", summary);
-        json.put("strict", strict);
-        json.put("exitCode", exitCode(results, strict));
-        final List<Map<String, String>> checks = new ArrayList<>();
+        if (run.points() != null) {
+            final Map<String, Object> points = new LinkedHashMap<>();
+            points.put("earned", earned(run.points(), results));
+            points.put("possible", results.stream().mapToDouble(r -> run.points().getOrDefault(r.name(), 0.0)).sum());
+            json.put("points", points);
+        }
+        json.put("exitCode", exitCode(results, run.strict()));
+        final List<Map<String, Object>> checks = new ArrayList<>();
         for (final Result r : results) {
-            final Map<String, String> c = new LinkedHashMap<>();
+            final Map<String, Object> c = new LinkedHashMap<>();
             c.put("section", r.section());
             c.put("check", r.name());
-            c.put("result", word(r.status()).toLowerCase(Locale.ROOT));
+            c.put("result", word(r.status()));
             c.put("figure", r.figure());
+            c.put("seconds", Double.isNaN(r.seconds()) ? null : r.seconds());
             c.put("basis", r.course() ? "course" : "beyond");
             c.put(r.course() ? "cites" : "measures", r.basis().text());
+            if (run.points() != null)
+                c.put("points", r.status() == Status.PASS ? run.points().getOrDefault(r.name(), 0.0) : 0.0);
             checks.add(c);
         }
         json.put("checks", checks);
-        return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsBytes(json);
+        return json;
+    }
+
+    /** The points of the checks that passed. */
+    public static double earned(final Map<String, Double> points, final List<Result> results) {
+        return results.stream().filter(r -> r.status() == Status.PASS).mapToDouble(r -> points.getOrDefault(r.name(), 0.0))
+                .sum();
+    }
+
+    /** 3 for 3.0, 2.5 for 2.5: points as a person writes them. */
+    public static String number(final double x) {
+        return x == Math.rint(x) ? Long.toString((long) x) : Double.toString(x);
+    }
+
+    /** "18/18": of the course's (or the other) checks, how many passed of how many. */
+    public static String passed(final List<Result> results, final boolean course) {
+        final List<Result> part = results.stream().filter(r -> r.course() == course).toList();
+        return part.stream().filter(r -> r.status() == Status.PASS).count() + "/" + part.size();
     }
 }

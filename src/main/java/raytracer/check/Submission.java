@@ -12,6 +12,7 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
+import java.util.zip.ZipFile;
 
 import javax.tools.Diagnostic;
 import javax.tools.DiagnosticCollector;
@@ -39,18 +40,41 @@ public final class Submission implements AutoCloseable {
     private final Path classes;
     private final Path compiledInto;
     private final Path model;
-    private final List<String> frameworkCopies;
+    private final List<String> frameworkCopies, replacedFramework;
 
-    private Submission(final Path classes, final Path compiledInto, final Path model, final List<String> frameworkCopies) {
+    private Submission(final Path classes, final Path compiledInto, final Path model, final List<String> frameworkCopies,
+            final List<String> replacedFramework) {
         this.classes = classes;
         this.compiledInto = compiledInto;
         this.model = model;
         this.frameworkCopies = frameworkCopies;
+        this.replacedFramework = replacedFramework;
     }
 
     /** A submission whose classes the user compiled. */
-    public static Submission compiled(final Path classes) {
-        return new Submission(classes, null, null, List.of());
+    public static Submission compiled(final Path classes) throws IOException {
+        return new Submission(classes, null, null, List.of(), frameworkIn(classes));
+    }
+
+    /** The simple names of the framework's classes a directory or jar of classes holds. */
+    private static List<String> frameworkIn(final Path classes) throws IOException {
+        final Set<String> framework = frameworkClasses();
+        final List<String> found = new ArrayList<>();
+        final List<String> entries = new ArrayList<>();
+        if (Files.isDirectory(classes)) {
+            try (Stream<Path> files = Files.walk(classes)) {
+                files.forEach(f -> entries.add(classes.relativize(f).toString().replace('\\', '/')));
+            }
+        } else {
+            try (ZipFile jar = new ZipFile(classes.toFile())) {
+                jar.stream().forEach(e -> entries.add(e.getName()));
+            }
+        }
+        for (final String e : entries)
+            if (e.endsWith(".class") && framework.contains(e.substring(0, e.length() - 6).replace('/', '.')))
+                found.add(e.substring(e.lastIndexOf('/') + 1, e.length() - 6));
+        found.sort(null);
+        return found;
     }
 
     /** Whether the path holds Java sources of the course's packages rather than classes. */
@@ -97,7 +121,7 @@ public final class Submission implements AutoCloseable {
             throw e;
         }
         final Path bunny = folder.resolve("obj").resolve("bunny.obj").normalize();
-        return new Submission(into, into, Files.isRegularFile(bunny) ? bunny : null, copies);
+        return new Submission(into, into, Files.isRegularFile(bunny) ? bunny : null, copies, List.of());
     }
 
     /** The folder whose raytracer/ tree holds the impl sources: impl/, src/impl/java, src/, or the folder itself. */
@@ -152,6 +176,14 @@ public final class Submission implements AutoCloseable {
     /** The project's own model of the course scene (its obj/bunny.obj), or null. */
     public Path model() {
         return model;
+    }
+
+    /**
+     * The simple names of the framework's classes among compiled classes: they replace the project's, so
+     * the checks grade them too (their Triangle, say).
+     */
+    public List<String> replacedFramework() {
+        return replacedFramework;
     }
 
     /** The simple names of the framework's classes the sources held copies of, which were left out. */

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -127,5 +128,59 @@ class CheckCommandTest {
 
         assertTrue(cli.errors().startsWith("raytracer: --json " + target + ": the directory "), cli.errors());
         assertEquals("", cli.out());
+    }
+
+    @Test
+    void check_submissionsFolder_checksEachAndWritesATableCsvAndJson() throws Exception {
+        final Path all = dir.resolve("submissions");
+        Fixtures.solutionSources(all.resolve("alice/impl"), false);
+        Fixtures.solutionSources(all.resolve("bob/impl"), false, """
+                package raytracer.geom;
+
+                class Plane {
+                    int broken = "text";
+                }
+                """);
+        final Path points = dir.resolve("points.txt");
+        Files.writeString(points, "# a point per API package\nraytracer.core = 1\nraytracer.math = 2.5\n");
+        final Path csv = dir.resolve("grades.csv"), json = dir.resolve("grades.json");
+
+        final int code = cli.run("check", "--submissions", all.toString(), "--sections", "api", "--points",
+                points.toString(), "--csv", csv.toString(), "--json", json.toString());
+
+        assertEquals(RenderCommand.FAILED, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("[1/2] alice: the course 5 passed, 0 failed"), cli.out());
+        assertTrue(cli.out().contains("[2/2] bob: does not compile: "), cli.out());
+        assertTrue(cli.out().matches("(?s).*\nalice +5/5 +0/0 +3.5 +0\n.*"), cli.out());
+        final List<String> rows = Files.readAllLines(csv);
+        assertEquals("submission,course_passed,course_checks,beyond_passed,beyond_checks,points,exit_code,compile_error,"
+                + "raytracer.core,raytracer.core.def,raytracer.geom,raytracer.math,raytracer.shade", rows.get(0));
+        assertEquals("alice,5,5,0,0,3.5,0,,pass,pass,pass,pass,pass", rows.get(1));
+        assertTrue(rows.get(2).startsWith("bob,0,0,0,0,0,,"), rows.get(2));
+        final JsonNode report = new ObjectMapper().readTree(json.toFile());
+        assertEquals("alice", report.get("submissions").get(0).get("submission").asText());
+        assertEquals(3.5, report.get("submissions").get(0).get("points").get("earned").asDouble());
+        assertTrue(report.get("submissions").get(1).get("compileError").asText().contains("Plane.java:4"));
+    }
+
+    @Test
+    void check_pointsFileWithAnUnknownCheck_isAUsageErrorNamingItsLine() throws Exception {
+        final Path points = dir.resolve("points.txt");
+        Files.writeString(points, "phong = 2\nnot-a-check = 1\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--points", points.toString()));
+
+        assertTrue(cli.errors().contains(points + ":2: 'not-a-check' is not a check"), cli.errors());
+    }
+
+    @Test
+    void check_totalTimeout_endsTheChecksStillToRun() throws Exception {
+        final Path impl = Fixtures.compile(dir, Fixtures.HANGING_BVH);
+
+        final int code = cli.run("check", "--impl", impl.toString(), "--sections", "behaviour", "--timeout", "30",
+                "--total-timeout", "3");
+
+        assertEquals(RenderCommand.FAILED, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("the time for all checks ran out"), cli.out());
     }
 }

@@ -20,7 +20,7 @@ class CheckerTest {
     private static Map<String, Result> run(final Path impl, final double timeout, final String... names)
             throws Exception {
         final Map<String, Result> byName = new LinkedHashMap<>();
-        for (final Result r : Checker.run(new Checker.Options(impl, null, null, timeout, null), List.of(names)))
+        for (final Result r : Checker.run(new Checker.Options(impl, null, null, timeout, Double.POSITIVE_INFINITY, null), List.of(names)))
             byName.put(r.name(), r);
         assertEquals(Set.of(names), byName.keySet(), "every check has its result");
         return byName;

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -21,11 +22,11 @@ import raytracer.check.course.Verdict;
 class ReportTest {
 
     private static final Basis COURSE = Basis.course("the course says so"), BEYOND = Basis.beyond("a measure");
-    private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", COURSE, Status.PASS, "9 classes"),
-            new Result("behaviour", "phong", COURSE, Status.FAIL, "1 of 6 cases failed: \"quoted\" \\ and ü"),
-            new Result("behaviour", "bvh-build", COURSE, Status.TIMEOUT, "time-out after 10 s"),
-            new Result("speed", "read-200k", BEYOND, Status.SKIP, "no model"),
-            new Result("robustness", "sphere-misses", BEYOND, Status.FAIL, "286 of 1,000 rays missed"));
+    private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", COURSE, Status.PASS, "9 classes", 0.5),
+            new Result("behaviour", "phong", COURSE, Status.FAIL, "1 of 6 cases failed: \"quoted\" \\ and ü", 0.5),
+            new Result("behaviour", "bvh-build", COURSE, Status.TIMEOUT, "time-out after 10 s", 0.5),
+            new Result("speed", "read-200k", BEYOND, Status.SKIP, "no model", 0.5),
+            new Result("robustness", "sphere-misses", BEYOND, Status.FAIL, "286 of 1,000 rays missed", 0.5));
 
     @Test
     void summary_countsTheCourseAndBeyondApart() {
@@ -49,7 +50,7 @@ class ReportTest {
 
     @Test
     void table_namesEachSectionOnceAndCutsLongFigures() {
-        final List<Result> long_ = List.of(new Result("robustness", "x", BEYOND, Status.FAIL, "y".repeat(300)));
+        final List<Result> long_ = List.of(new Result("robustness", "x", BEYOND, Status.FAIL, "y".repeat(300), 0.5));
 
         final String table = Report.table(RESULTS.subList(0, 3));
 
@@ -71,13 +72,21 @@ class ReportTest {
     void writeJson_escapesFiguresAndHoldsTheSummary(@TempDir final Path dir) throws Exception {
         final Path file = dir.resolve("r.json");
 
-        Report.writeJson(file, null, 2.5, false, RESULTS);
+        final Map<String, Object> report = Report.header();
+        report.putAll(Report.json(new Report.Run(null, 2.5, false, Map.of("phong", 2.0, "raytracer.math", 1.5)), RESULTS));
+        Report.writeJson(file, report);
 
         final JsonNode json = new ObjectMapper().readTree(file.toFile());
+        assertEquals(Report.SCHEMA, json.get("schema").asText());
+        assertTrue(json.get("tool").asText().startsWith("raytracer "));
         assertNull(json.get("implementation").textValue());
         assertEquals(1, json.get("exitCode").asInt());
-        assertEquals(1, json.get("summary").get("course").get("time-out").asInt());
-        assertEquals(1, json.get("summary").get("beyond").get("fail").asInt());
+        assertEquals(1, json.get("summary").get("course").get("TIME-OUT").asInt());
+        assertEquals(1, json.get("summary").get("beyond").get("FAIL").asInt());
+        assertEquals(1.5, json.get("points").get("earned").asDouble());
+        assertEquals(3.5, json.get("points").get("possible").asDouble());
+        assertEquals(0.5, json.get("checks").get(0).get("seconds").asDouble());
+        assertEquals("FAIL", json.get("checks").get(1).get("result").asText());
         assertEquals("1 of 6 cases failed: \"quoted\" \\ and ü", json.get("checks").get(1).get("figure").asText());
         assertEquals("the course says so", json.get("checks").get(1).get("cites").asText());
         assertEquals("a measure", json.get("checks").get(4).get("measures").asText());
