@@ -219,6 +219,8 @@ final class CheckCommand implements Callable<Integer> {
     private List<String> chosen() throws UsageException {
         final List<String> known = Catalog.SECTIONS;
         if (sections != null)
+            sections = sections.stream().map(s -> s.strip().toLowerCase(Locale.ROOT)).toList();
+        if (sections != null)
             for (final String s : sections)
                 if (!known.contains(s))
                     throw new UsageException("--sections: '" + s + "' is not a section; the sections are "

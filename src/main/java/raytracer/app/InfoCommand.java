@@ -10,12 +10,16 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
-import raytracer.core.Scene;
+
 import raytracer.compile.CompiledScene;
+import raytracer.core.Scene;
 import raytracer.engine.Shapes;
 import raytracer.math.Vec3;
+import raytracer.mesh.ObjParser;
+import raytracer.mesh.TriangleMesh;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
+import raytracer.scene.ModelSource;
 import raytracer.scene.file.SceneFile;
 
 /** {@code info [SCENE]}: what a scene holds and what its compiled form costs. */
@@ -38,6 +42,8 @@ final class InfoCommand implements Callable<Integer> {
     public Integer call() throws UsageException {
         RenderCommand.readable(sceneFile, "scene");
         RenderCommand.readable(model, "model");
+        if (sceneFile != null && sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
+            return describeModel(sceneFile);
         final Scene scene;
         final List<MeshStats> meshes;
         if (sceneFile != null) {
@@ -79,6 +85,28 @@ final class InfoCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
         out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
                 : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));
+        return RenderCommand.OK;
+    }
+
+    /** An OBJ model: what it holds, how large it is, and where the course scene would put it. */
+    private int describeModel(final Path file) throws UsageException {
+        final ObjParser.Result read;
+        try {
+            read = ModelSource.file(file.toString()).mesh(1, Vec3.ZERO);
+        } catch (final FileNotFoundException e) {
+            throw new UsageException("cannot read the model: " + e.getMessage());
+        }
+        final TriangleMesh mesh = read.mesh();
+        final MeshStats stats = MeshStats.of(file.toString(), read);
+        out.println("model " + stats.describe());
+        if (!stats.ignored().isEmpty())
+            out.println("ignored: " + stats.ignored());
+        out.println("normals: " + (mesh.hasNormals() ? "from the file (vn), shaded smooth" : "none, shaded flat"));
+        final float[] b = mesh.bounds();
+        out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s), size %s × %s × %s%n", b[0], b[1], b[2], b[3], b[4],
+                b[5], b[3] - b[0], b[4] - b[1], b[5] - b[2]);
+        out.println("as --model it is scaled by 25 and moved by (-3, 0, 0), as the course's bunny is; render it with "
+                + "--model " + file);
         return RenderCommand.OK;
     }
 }

@@ -39,6 +39,9 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--model", paramLabel = "FILE",
             description = "OBJ model in the bunny's place (in a scene file: the mesh marked model: true)")
     Path model;
+    @Option(names = "--fit", description = "scale and move the model so that its box has the bunny's centre and "
+            + "largest side (without: scale 25 and (-3, 0, 0), as the course places the bunny)")
+    boolean fit;
     @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write, .png or .pfm, or - for standard output (default: render.png)")
     Path outputFile = Path.of("render.png");
     @Option(names = "--format", paramLabel = "F",
@@ -105,7 +108,7 @@ public final class RenderCommand implements Callable<Integer> {
     /** What is rendered, ready, with how it was made. */
     private record Job(Scene scene, String what, int width, int height, int superSample, SamplePattern sampler,
             long seed, long loadNanos,
-            long buildNanos, int skippedFaces) {
+            long buildNanos, int skippedFaces, int meshesSkipping) {
     }
 
     @Override
@@ -203,9 +206,9 @@ public final class RenderCommand implements Callable<Integer> {
                 output.describe(), job.what, job.width, job.height, job.superSample,
                 sampling(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
         if (job.skippedFaces > 0)
-            report.printf(Locale.ROOT, "skipped %s of the model%s that %s no area%n",
-                    MeshStats.count(job.skippedFaces, "face", "faces"), sceneFile == null ? "" : "s",
-                    job.skippedFaces == 1 ? "has" : "have");
+            report.printf(Locale.ROOT, "skipped %s that %s no area, in %s%n",
+                    MeshStats.count(job.skippedFaces, "face", "faces"), job.skippedFaces == 1 ? "has" : "have",
+                    sceneFile == null ? "the model" : MeshStats.count(job.meshesSkipping, "mesh", "meshes"));
         final long rays = renderer.primaryRays() + renderer.shadowRays();
         report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
@@ -236,7 +239,8 @@ public final class RenderCommand implements Callable<Integer> {
                     + " (an error needs two samples), got " + minSamples);
         if (adaptive && maxError != null)
             throw new UsageException("options '--adaptive' and '--max-error' exclude each other");
-        if (!engine.equals("compiled") && !engine.equals("course"))
+        final String chosenEngine = engine.toLowerCase(Locale.ROOT);
+        if (!chosenEngine.equals("compiled") && !chosenEngine.equals("course"))
             throw new UsageException("option '--engine' takes 'compiled' or 'course', got '" + engine + "'");
         output = new ImageOutput(outputFile, format, out);
         final long w = width == null ? CourseScene.WIDTH : width, h = height == null ? CourseScene.HEIGHT : height,
@@ -246,7 +250,10 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UsageException(tooBig);
         readable(sceneFile, "scene");
         readable(model, "model");
-        return engine.equals("course");
+        if (fit && sceneFile != null)
+            throw new UsageException("option '--fit' frames --model in the course scene; in a scene file give the mesh "
+                    + "'fit: SIZE'");
+        return chosenEngine.equals("course");
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {
@@ -258,12 +265,17 @@ public final class RenderCommand implements Callable<Integer> {
         if (file == null)
             return;
         if (!Files.exists(file))
-            throw new UsageException("cannot read the " + what + " '" + file + "': no such file"
+            throw new UsageException("cannot read the " + what + " '" + file.normalize() + "': no such file"
                     + (file.toString().matches("[a-z]+") ? " (nor a subcommand: " + String.join(", ", Cli.subcommandNames()) + ")" : ""));
         if (Files.isDirectory(file))
-            throw new UsageException("the " + what + " '" + file + "' is a directory, not a file");
+            throw new UsageException("the " + what + " '" + file.normalize() + "' is a directory, not a file");
         if (!Files.isReadable(file))
-            throw new UsageException("cannot read the " + what + " '" + file + "': permission denied");
+            throw new UsageException("cannot read the " + what + " '" + file.normalize() + "': permission denied");
+    }
+
+    private void warnIgnored(final MeshStats mesh) {
+        if (mesh.ignoredWarning() != null)
+            err.println("raytracer: warning: " + mesh.ignoredWarning());
     }
 
     private Job load(final boolean courseEngine) throws UsageException {
@@ -277,16 +289,25 @@ public final class RenderCommand implements Callable<Integer> {
             if (model != null && !s.modelReplaced())
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
+            s.meshes().forEach(this::warnIgnored);
+            // The file's error-driven sampling, unless the command line chose how many samples to take.
+            if (maxError == null && !adaptive && s.maxError() != null) {
+                maxError = s.maxError();
+                minSamples = s.minSamples();
+            }
             return new Job(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
                     + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")",
                     s.width(), s.height(), s.superSample(), sampler != null ? SamplePattern.byId(sampler) : s.sampler(),
                     seed != null ? seed : s.seed(), System.nanoTime() - t0, 0,
-                    s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum());
+                    s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum(),
+                    (int) s.meshes().stream().filter(m -> m.skippedFaces() > 0).count());
         }
         final int w = width != null ? width : CourseScene.WIDTH, h = height != null ? height : CourseScene.HEIGHT;
         try {
-            final CourseScene scene = CourseScene.build(model == null ? ModelSource.bundled() : ModelSource.file(model.toString()),
-                    w, h, Vec3.ZERO, courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
+            final ModelSource source = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
+            final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
+                    courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
+            warnIgnored(scene.modelStats());
             final int n = scene.modelTriangles();
             final String users = scene.userClasses().isEmpty() ? ""
                     : ", built as the course's Main builds it with the class path's own "
@@ -295,7 +316,8 @@ public final class RenderCommand implements Callable<Integer> {
                     : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")" + users, w, h,
                     superSample != null ? superSample : CourseScene.SUPERSAMPLE,
                     sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
-                    seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces());
+                    seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces(),
+                    scene.skippedFaces() > 0 ? 1 : 0);
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());
         }

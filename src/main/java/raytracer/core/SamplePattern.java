@@ -26,10 +26,10 @@ public enum SamplePattern {
         return name().toLowerCase(Locale.ROOT);
     }
 
-    /** The pattern of that name, or an IllegalArgumentException that lists the names. */
+    /** The pattern of that name, in any case, or an IllegalArgumentException that lists the names. */
     public static SamplePattern byId(final String id) {
         for (final SamplePattern p : values())
-            if (p.id().equals(id))
+            if (p.id().equalsIgnoreCase(id))
                 return p;
         throw new IllegalArgumentException("unknown sampler '" + id + "' (course, jitter or sobol)");
     }

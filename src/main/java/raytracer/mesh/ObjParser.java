@@ -6,6 +6,12 @@ import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
+import java.util.Collections;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.stream.Collectors;
 
 /**
  * Reads the geometry of a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and
@@ -27,9 +33,26 @@ import java.util.Arrays;
  */
 public final class ObjParser {
 
-    /** What was read: the mesh, how many faces the file has, and how many were skipped for having no area. */
-    public record Result(TriangleMesh mesh, int faces, int degenerateFaces) {
+    /**
+     * What was read: the mesh, how many faces the file has, how many were skipped for having no area,
+     * and how many statements of each kind that carry something the renderer leaves out (materials,
+     * texture coordinates, lines, points, unknown ones; not the mere grouping of o and g) were ignored.
+     */
+    public record Result(TriangleMesh mesh, int faces, int degenerateFaces, Map<String, Integer> ignored) {
+
+        public Result(final TriangleMesh mesh, final int faces, final int degenerateFaces) {
+            this(mesh, faces, degenerateFaces, Map.of());
+        }
+
+        /** "1 mtllib, 12 usemtl, 3,000 vt", or "" when nothing was ignored. */
+        public String describeIgnored() {
+            return ignored.entrySet().stream().map(e -> String.format(Locale.ROOT, "%,d %s", e.getValue(), e.getKey()))
+                    .collect(Collectors.joining(", "));
+        }
     }
+
+    /** Statements that only group faces: nothing is lost when they are ignored. */
+    private static final Set<String> GROUPING = Set.of("o", "g");
 
     private static final int MAX_TEXT = 80;
     private static final double[] POWERS = new double[23];
@@ -51,6 +74,8 @@ public final class ObjParser {
     private int[] polygon = new int[8], polygonNormals = new int[8];
     private float[] normals = new float[0];
     private int normalValues, textureCoordinates;
+    /** The ignored statements by keyword, in the order of the keywords' names. */
+    private final Map<String, Integer> ignored = new TreeMap<>();
     private int[] cornerNormals = new int[3 * 2048];
     private boolean anyCornerNormal;
     private int degenerate, faces;
@@ -132,7 +157,7 @@ public final class ObjParser {
                 ? new TriangleMesh(vertices, triangles, Arrays.copyOf(p.normals, p.normalValues),
                         Arrays.copyOf(p.cornerNormals, p.triangleValues))
                 : new TriangleMesh(vertices, triangles);
-        return new Result(mesh, p.faces, p.degenerate);
+        return new Result(mesh, p.faces, p.degenerate, Collections.unmodifiableMap(p.ignored));
     }
 
     /** A CR not followed by LF ends a line (old Mac files): it becomes LF, in place. */
@@ -172,11 +197,23 @@ public final class ObjParser {
                 pos += 2;
                 numbers(1, 3, "a texture coordinate needs 1 to 3 numbers");
                 textureCoordinates++;
+                ignored.merge("vt", 1, Integer::sum);
             } else {
+                final String keyword = keyword();
+                if (!GROUPING.contains(keyword))
+                    ignored.merge(keyword, 1, Integer::sum);
                 skipStatement();
             }
             nextLine();
         }
+    }
+
+    /** The statement's first word, at most a few letters of it, without moving on. */
+    private String keyword() {
+        int end = pos;
+        while (end < in.length && end - pos < 16 && in[end] > ' ')
+            end++;
+        return new String(in, pos, end - pos, StandardCharsets.ISO_8859_1);
     }
 
     private void vertex() {

@@ -127,6 +127,42 @@ public final class TriangleMesh {
         return new TriangleMesh(moved, triangles, turned, cornerNormals, true);
     }
 
+    /**
+     * This mesh with every vertex v moved to m·v + (tx, ty, tz), m a 3 × 3 matrix row by row (a
+     * rotation, a scale per axis, or both); the normals are turned by m's inverse transpose and
+     * normalised, as directions perpendicular to the surface turn.
+     *
+     * @throws IllegalArgumentException if m is singular (it would flatten the mesh)
+     */
+    public TriangleMesh transformed(final double[] m, final float tx, final float ty, final float tz) {
+        final double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
+                + m[2] * (m[3] * m[7] - m[4] * m[6]);
+        if (!(Math.abs(det) > 0) || !Double.isFinite(det))
+            throw new IllegalArgumentException("the transformation flattens the mesh (its determinant is " + det + ")");
+        final float[] moved = new float[vertices.length];
+        for (int i = 0; i < moved.length; i += 3) {
+            final double x = vertices[i], y = vertices[i + 1], z = vertices[i + 2];
+            moved[i] = (float) (m[0] * x + m[1] * y + m[2] * z) + tx;
+            moved[i + 1] = (float) (m[3] * x + m[4] * y + m[5] * z) + ty;
+            moved[i + 2] = (float) (m[6] * x + m[7] * y + m[8] * z) + tz;
+        }
+        // The inverse transpose is the cofactor matrix over the determinant.
+        final double[] c = { m[4] * m[8] - m[5] * m[7], m[5] * m[6] - m[3] * m[8], m[3] * m[7] - m[4] * m[6],
+                m[2] * m[7] - m[1] * m[8], m[0] * m[8] - m[2] * m[6], m[1] * m[6] - m[0] * m[7],
+                m[1] * m[5] - m[2] * m[4], m[2] * m[3] - m[0] * m[5], m[0] * m[4] - m[1] * m[3] };
+        final float[] turned = new float[normals.length];
+        for (int i = 0; i < turned.length; i += 3) {
+            final double x = normals[i], y = normals[i + 1], z = normals[i + 2];
+            final double nx = (c[0] * x + c[1] * y + c[2] * z) / det, ny = (c[3] * x + c[4] * y + c[5] * z) / det,
+                    nz = (c[6] * x + c[7] * y + c[8] * z) / det;
+            final double length = Math.sqrt(nx * nx + ny * ny + nz * nz);
+            turned[i] = (float) (nx / length);
+            turned[i + 1] = (float) (ny / length);
+            turned[i + 2] = (float) (nz / length);
+        }
+        return new TriangleMesh(moved, triangles, turned, cornerNormals, true);
+    }
+
     private static float[] negated(final float[] values) {
         final float[] n = new float[values.length];
         for (int i = 0; i < n.length; i++)
@@ -174,6 +210,64 @@ public final class TriangleMesh {
             if (computed[3 * corners[i]] == 0 && computed[3 * corners[i] + 1] == 0 && computed[3 * corners[i] + 2] == 0)
                 corners[i] = -1;
         return new TriangleMesh(vertices, triangles, computed, corners, true);
+    }
+
+    /**
+     * This mesh shaded smooth within a crease angle: its own normals where it has them; otherwise, at
+     * each corner, the angle-weighted mix of the face normals around its vertex that lie within
+     * creaseDegrees of its own triangle's, so that edges sharper than that stay sharp (CAD models) and
+     * gentler ones are rounded. 180 rounds every edge, as {@link #smooth()} does.
+     */
+    public TriangleMesh smooth(final double creaseDegrees) {
+        if (hasNormals())
+            return this;
+        final int n = triangleCount();
+        final double[] faces = new double[3 * n];
+        final double[] weights = new double[3 * n];
+        for (int t = 0; t < n; t++) {
+            final int a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+            final double[] f = cross(sub(c, a), sub(b, a));
+            final double length = Math.sqrt(dot(f, f));
+            for (int k = 0; k < 3; k++)
+                faces[3 * t + k] = length > 0 ? f[k] / length : 0;
+            weights[3 * t] = angle(sub(b, a), sub(c, a));
+            weights[3 * t + 1] = angle(sub(c, b), sub(a, b));
+            weights[3 * t + 2] = angle(sub(a, c), sub(b, c));
+        }
+        // The triangles around each vertex, as corner numbers 3t + c.
+        final int[] start = new int[vertexCount() + 1];
+        for (final int v : triangles)
+            start[v + 1]++;
+        for (int v = 0; v < vertexCount(); v++)
+            start[v + 1] += start[v];
+        final int[] around = new int[triangles.length];
+        final int[] filled = Arrays.copyOf(start, vertexCount());
+        for (int i = 0; i < triangles.length; i++)
+            around[filled[triangles[i]]++] = i;
+        final double cosLimit = Math.cos(Math.toRadians(Math.min(180, creaseDegrees)));
+        final float[] normals = new float[3 * triangles.length];
+        final int[] corners = new int[triangles.length];
+        for (int i = 0; i < triangles.length; i++) {
+            final int t = i / 3, v = triangles[i];
+            double x = 0, y = 0, z = 0;
+            for (int j = start[v]; j < start[v + 1]; j++) {
+                final int u = around[j] / 3;
+                final double cos = faces[3 * t] * faces[3 * u] + faces[3 * t + 1] * faces[3 * u + 1]
+                        + faces[3 * t + 2] * faces[3 * u + 2];
+                if (cos >= cosLimit - 1e-12) {
+                    x += weights[around[j]] * faces[3 * u];
+                    y += weights[around[j]] * faces[3 * u + 1];
+                    z += weights[around[j]] * faces[3 * u + 2];
+                }
+            }
+            final double length = Math.sqrt(x * x + y * y + z * z);
+            // A corner whose faces cancel out (a fold) has no normal; its triangle stays flat.
+            corners[i] = length > 0 ? i : -1;
+            normals[3 * i] = length > 0 ? (float) (x / length) : 0;
+            normals[3 * i + 1] = length > 0 ? (float) (y / length) : 0;
+            normals[3 * i + 2] = length > 0 ? (float) (z / length) : 0;
+        }
+        return new TriangleMesh(vertices, triangles, normals, corners, true);
     }
 
     private double[] sub(final int p, final int q) {

@@ -151,7 +151,7 @@ public final class CourseScene {
             }
         }
         final MeshStats stats = new MeshStats(model.name(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
-                read.degenerateFaces());
+                read.degenerateFaces(), read.describeIgnored());
 
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
@@ -166,8 +166,7 @@ public final class CourseScene {
     private static CourseScene coursesMain(final ModelSource model, final int width, final int height,
             final List<String> users) throws FileNotFoundException {
         final ObjParser.Result read = model.mesh(MODEL_SCALE, MODEL_TRANSLATE);
-        final MeshStats stats = new MeshStats(model.name(), read.mesh().vertexCount(), read.faces(),
-                read.mesh().triangleCount(), read.degenerateFaces());
+        final MeshStats stats = MeshStats.of(model.name(), read);
         final float[] b = read.mesh().bounds();
         final BBox bounds = BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
         final long t0 = System.nanoTime();

@@ -2,8 +2,29 @@ package raytracer.scene;
 
 import java.util.Locale;
 
-/** What a mesh of a scene is made of: as its file has it (vertices, faces) and as it is rendered. */
-public record MeshStats(String name, int vertices, int faces, int triangles, int skippedFaces) {
+import raytracer.mesh.ObjParser;
+
+/**
+ * What a mesh of a scene is made of: as its file has it (vertices, faces) and as it is rendered, and
+ * which of its file's statements were ignored ({@code ObjParser.Result.describeIgnored}, "" for none).
+ */
+public record MeshStats(String name, int vertices, int faces, int triangles, int skippedFaces, String ignored) {
+
+    public MeshStats(final String name, final int vertices, final int faces, final int triangles, final int skippedFaces) {
+        this(name, vertices, faces, triangles, skippedFaces, "");
+    }
+
+    /** The mesh read from a file: its counts and what it ignored. */
+    public static MeshStats of(final String name, final ObjParser.Result read) {
+        return new MeshStats(name, read.mesh().vertexCount(), read.faces(), read.mesh().triangleCount(),
+                read.degenerateFaces(), read.describeIgnored());
+    }
+
+    /** "ignored 2 usemtl, 120 vt in model.obj: materials, texture coordinates ... are not rendered", or null. */
+    public String ignoredWarning() {
+        return ignored.isEmpty() ? null : name + ": ignored " + ignored + " (materials, texture coordinates, lines and "
+                + "points are not rendered)";
+    }
 
     public String describe() {
         return String.format(Locale.ROOT, "%s: %s, %s, %s%s", name, count(vertices, "vertex", "vertices"),

@@ -73,8 +73,9 @@ public abstract class ModelSource {
         void write(OutputStream out) throws IOException;
     }
 
+    /** The OBJ file at path, named in messages without the ../ of its way there. */
     public static ModelSource file(final String path) {
-        return new Obj(path) {
+        return new Obj(Path.of(path).normalize().toString()) {
             @Override
             InputStream open() throws FileNotFoundException {
                 return new BufferedInputStream(new FileInputStream(path), 1 << 16);
@@ -123,6 +124,50 @@ public abstract class ModelSource {
                 });
             }
 
+        };
+    }
+
+    /**
+     * The course's bunny's box, in its file's units: its centre and its largest side (the bounds of the
+     * course's bunny.obj, (-0.0944, 0.0333, -0.0587) .. (0.0608, 0.1870, 0.0617)).
+     */
+    private static final Vec3 BUNNY_CENTRE = new Vec3(-0.01680081f, 0.110152955f, 0.001482265f);
+    private static final float BUNNY_SIDE = 0.15515922f;
+
+    /**
+     * The model framed as the bunny: scaled uniformly and moved so that its box has the bunny's centre
+     * and largest side wherever the bunny's placement (scale, translate) would put the bunny.
+     */
+    public static ModelSource fittedToBunny(final ModelSource model) {
+        return new ModelSource() {
+            @Override
+            public String name() {
+                return model.name() + " (fitted)";
+            }
+
+            @Override
+            public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
+                final ObjParser.Result read = model.mesh(1, Vec3.ZERO);
+                final float[] b = read.mesh().bounds();
+                final float side = Math.max(b[3] - b[0], Math.max(b[4] - b[1], b[5] - b[2]));
+                // A model of no extent (one point) keeps its size.
+                final float s = side > 0 ? scale * BUNNY_SIDE / side : scale;
+                final Vec3 centre = BUNNY_CENTRE.scale(scale).add(translate);
+                return new ObjParser.Result(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
+                        centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2), read.faces(),
+                        read.degenerateFaces(), read.ignored());
+            }
+
+            /** The fitted mesh in the bunny's file units, so that a reader's 25 and (−3, 0, 0) place it. */
+            @Override
+            public OnDisk onDisk() throws IOException {
+                final TriangleMesh placed = mesh(1, Vec3.ZERO).mesh();
+                return OnDisk.written(out -> {
+                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+                    ObjWriter.write(placed, name(), w);
+                    w.flush();
+                });
+            }
         };
     }
 

@@ -101,7 +101,7 @@ class WildFilesTest {
         assertEquals(RenderCommand.OK, cli.run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
                 "course", "-o", dir.resolve("flat.png").toString()));
 
-        assertTrue(cli.out().contains("skipped 1 face of the model that has no area"),
+        assertTrue(cli.out().contains("skipped 1 face that has no area, in the model"),
                 cli.out());
     }
 

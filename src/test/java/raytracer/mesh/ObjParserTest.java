@@ -203,4 +203,15 @@ class ObjParserTest {
         assertTrue(e.getMessage().contains("texture coordinate index 2 does not name one of the 1 texture coordinates"),
                 e.getMessage());
     }
+
+    @Test
+    void read_statementsLeftOut_areCountedByKeyword_butNotTheGrouping() throws Exception {
+        final String obj = "mtllib a.mtl\no thing\ng part\nusemtl red\nusemtl blue\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                + "vt 0 0\nl 1 2\nf 1 2 3\n";
+
+        final ObjParser.Result r = ObjParser.read(
+                new java.io.ByteArrayInputStream(obj.getBytes(java.nio.charset.StandardCharsets.US_ASCII)), "t", 1, 0, 0, 0);
+
+        assertEquals("1 l, 1 mtllib, 2 usemtl, 1 vt", r.describeIgnored());
+    }
 }

@@ -42,9 +42,12 @@ import raytracer.scene.MeshStats;
 public final class SceneFile {
 
     /** A loaded scene and how it wants to be rendered. */
+    /**
+     * A loaded scene and how it wants to be rendered; maxError is the error-driven threshold in levels
+     * (null: all samples), minSamples the fewest an error-driven pixel takes (null: the default).
+     */
     public record Loaded(Scene scene, int width, int height, int superSample, SamplePattern sampler, long seed,
-            int objects, int triangles,
-            boolean modelReplaced, List<MeshStats> meshes) {
+            Float maxError, Integer minSamples, int objects, int triangles, boolean modelReplaced, List<MeshStats> meshes) {
     }
 
     private final String name;
@@ -102,7 +105,7 @@ public final class SceneFile {
                 "accelerator");
         // Without an image section (or a key of it), the course's image: 640 × 480 at supersample 2.
         final Section section = root.has("image") ? root.section("image", "width", "height", "supersample", "sampler", "seed",
-                "background")
+                "max-error", "min-samples", "background")
                 : Section.empty(name, "image");
         final int fileWidth = section.bounded("width", CourseScene.WIDTH, 1, RenderLimits.MAX_SIDE);
         final int fileHeight = section.bounded("height", CourseScene.HEIGHT, 1, RenderLimits.MAX_SIDE);
@@ -115,6 +118,13 @@ public final class SceneFile {
             throw root.error("image", tooBig);
         final SamplePattern sampler = sampler(section);
         final long seed = section.bounded("seed", (int) Renderer.DEFAULT_SEED, 0, RenderLimits.MAX_SEED);
+        final Float maxError = section.has("max-error") ? section.number("max-error") : null;
+        if (maxError != null && !(maxError >= 0 && maxError <= 255))
+            throw section.error("max-error", "should be between 0 and 255 levels, found " + maxError);
+        final int mostSamples = RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE;
+        final Integer minSamples = section.has("min-samples") ? section.bounded("min-samples", 0, 2, mostSamples) : null;
+        if (minSamples != null && maxError == null)
+            throw section.error("min-samples", "only counts with max-error");
         final Color background = section.has("background") ? section.color("background") : Color.BLACK;
         section.done();
         final Camera camera = camera(root.section("camera", "position", "lookAt", "up", "distance", "width", "height",
@@ -138,8 +148,7 @@ public final class SceneFile {
             ((BVH) accel).buildBVH();
         root.done();
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, sampler, seed,
-                objects,
-                meshes.triangles(), meshes.modelReplaced(), meshes.stats());
+                maxError, minSamples, objects, meshes.triangles(), meshes.modelReplaced(), meshes.stats());
     }
 
     private static SamplePattern sampler(final Section image) {
@@ -256,8 +265,8 @@ public final class SceneFile {
                         o.point(ps.get(2), "triangle"));
             }
             default:
-                return meshes.mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "translate",
-                        "model", "two-sided", "smooth"));
+                return meshes.mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "rotate",
+                        "fit", "translate", "model", "two-sided", "smooth"));
         }
     }
 

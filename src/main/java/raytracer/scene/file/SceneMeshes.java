@@ -48,11 +48,24 @@ final class SceneMeshes {
     }
 
     Primitive mesh(final Section m) {
-        final float scale = m.number("scale", 1);
+        // scale: a number, or one per axis; rotate: degrees about x, then y, then z; fit: the largest side.
+        final float[] scale = m.has("scale") && m.get("scale").kind == YamlNode.Kind.LIST ? m.triple(m.get("scale"), "scale")
+                : new float[] { m.number("scale", 1), Float.NaN, Float.NaN };
+        final Vec3 rotate = m.has("rotate") ? m.vector("rotate") : Vec3.ZERO;
+        final float fit = m.has("fit") ? m.number("fit") : Float.NaN;
+        if (m.has("fit") && !(fit > 0))
+            throw m.error("fit", "should be the size of the mesh's largest side, above 0, found " + fit);
+        final boolean placed = !Float.isNaN(scale[1]) || !rotate.equals(Vec3.ZERO) || m.has("fit");
         final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
         final boolean model = m.flag("model", false);
         final boolean twoSided = m.flag("two-sided", true);
-        final Boolean fileSmooth = m.has("smooth") ? m.flag("smooth", false) : null;
+        // smooth: true, false, or a crease angle in degrees.
+        final boolean creased = m.has("smooth") && m.get("smooth").number;
+        final float crease = creased ? m.number("smooth") : 180;
+        if (creased && !(crease > 0 && crease <= 180))
+            throw m.error("smooth", "should be true, false or a crease angle above 0 and at most 180 degrees, found "
+                    + crease);
+        final Boolean fileSmooth = creased ? Boolean.TRUE : m.has("smooth") ? m.flag("smooth", false) : null;
         // --smooth and --no-smooth speak for every mesh, whatever the file says.
         final Boolean smooth = smoothOverride != null ? smoothOverride : fileSmooth;
         final TriangleMesh mesh;
@@ -62,22 +75,23 @@ final class SceneMeshes {
             modelReplaced = true;
         if (m.has("file") || (model && modelOverride != null)) {
             final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
+            // Messages name the file without the ../ of its way there; it is read as it was given.
+            final String shown = file.normalize().toString();
             // The override replaces whatever the scene names as its model.
             m.skip("file", "generate", "levels", "rings", "segments");
             if (Files.isDirectory(file))
-                throw m.error("file", "the model file " + file + " is a directory, not a file");
+                throw m.error("file", "the model file " + shown + " is a directory, not a file");
             final ObjParser.Result read;
             try {
-                read = ModelSource.file(file.toString()).mesh(scale, translate);
+                read = ModelSource.file(file.toString()).mesh(placed ? 1 : scale[0], placed ? Vec3.ZERO : translate);
             } catch (final FileNotFoundException e) {
-                throw m.error("file", "the model file " + file + (Files.exists(file) ? " cannot be read: " + e.getMessage()
+                throw m.error("file", "the model file " + shown + (Files.exists(file) ? " cannot be read: " + e.getMessage()
                         : " does not exist"));
             } catch (final UncheckedIOException e) {
-                throw m.error("file", "the model file " + file + " " + e.getCause().getMessage());
+                throw m.error("file", "the model file " + shown + " " + e.getCause().getMessage());
             }
-            mesh = read.mesh();
-            stats.add(new MeshStats(file.toString(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
-                    read.degenerateFaces()));
+            mesh = placed ? place(read.mesh(), scale, rotate, fit, translate, m) : read.mesh();
+            stats.add(MeshStats.of(shown, read));
         } else {
             final String generator = m.string("generate");
             final TriangleMesh generated;
@@ -98,14 +112,53 @@ final class SceneMeshes {
                 default:
                     throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");
             }
-            mesh = generated.transformed(scale, translate.x(), translate.y(), translate.z());
+            mesh = placed ? place(generated, scale, rotate, fit, translate, m)
+                    : generated.transformed(scale[0], translate.x(), translate.y(), translate.z());
             stats.add(new MeshStats("generated " + generator, mesh.vertexCount(), mesh.triangleCount(),
                     mesh.triangleCount(), 0));
         }
         m.done();
         triangles += mesh.triangleCount();
-        final MeshPrimitive primitive = new MeshPrimitive(CourseScene.shaded(mesh, smooth));
+        final TriangleMesh shaded = creased && !Boolean.FALSE.equals(smoothOverride) ? mesh.smooth(crease)
+                : CourseScene.shaded(mesh, smooth);
+        final MeshPrimitive primitive = new MeshPrimitive(shaded);
         return twoSided ? new TwoSided(primitive) : primitive;
+    }
+
+    /**
+     * The mesh scaled (per axis), rotated (about x, then y, then z) and moved; with fit, then scaled
+     * uniformly to that largest side and moved so that the bottom centre of its box is at translate.
+     */
+    private static TriangleMesh place(final TriangleMesh mesh, final float[] scale, final Vec3 rotate, final float fit,
+            final Vec3 translate, final Section m) {
+        final double sx = scale[0], sy = Float.isNaN(scale[1]) ? scale[0] : scale[1],
+                sz = Float.isNaN(scale[2]) ? scale[0] : scale[2];
+        final double[] r = rotation(rotate);
+        final double[] matrix = { r[0] * sx, r[1] * sy, r[2] * sz, r[3] * sx, r[4] * sy, r[5] * sz, r[6] * sx, r[7] * sy,
+                r[8] * sz };
+        final TriangleMesh turned;
+        try {
+            turned = mesh.transformed(matrix, Float.isNaN(fit) ? translate.x() : 0, Float.isNaN(fit) ? translate.y() : 0,
+                    Float.isNaN(fit) ? translate.z() : 0);
+        } catch (final IllegalArgumentException e) {
+            throw m.error("scale", "flattens the mesh: a scale of 0 on an axis");
+        }
+        if (Float.isNaN(fit))
+            return turned;
+        final float[] b = turned.bounds();
+        final float side = Math.max(b[3] - b[0], Math.max(b[4] - b[1], b[5] - b[2]));
+        final float s = side > 0 ? fit / side : 1;
+        return turned.transformed(s, translate.x() - s * (b[0] + b[3]) / 2, translate.y() - s * b[1],
+                translate.z() - s * (b[2] + b[5]) / 2);
+    }
+
+    /** The rotation about x, then y, then z by the angles in degrees, row by row (Rz · Ry · Rx). */
+    private static double[] rotation(final Vec3 degrees) {
+        final double a = Math.toRadians(degrees.x()), b = Math.toRadians(degrees.y()), c = Math.toRadians(degrees.z());
+        final double ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b), cc = Math.cos(c),
+                sc = Math.sin(c);
+        return new double[] { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa, sc * cb, sc * sb * sa + cc * ca,
+                sc * sb * ca - cc * sa, -sb, cb * sa, cb * ca };
     }
 
     /** What each mesh read so far is made of. */

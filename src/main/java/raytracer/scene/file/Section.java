@@ -137,8 +137,13 @@ final class Section {
     }
 
     float[] triple(final YamlNode v, final String key) {
+        return triple(v, key, "[x, y, z]");
+    }
+
+    /** Three numbers, named in the message as shape says ("[x, y, z]", "[r, g, b]"). */
+    private float[] triple(final YamlNode v, final String key, final String shape) {
         if (v.kind != YamlNode.Kind.LIST || v.list.size() != 3)
-            throw error(v, key, "should be a list of 3 numbers [x, y, z], found " + v.describe()
+            throw error(v, key, "should be a list of 3 numbers " + shape + ", found " + v.describe()
                     + (v.kind == YamlNode.Kind.LIST ? " of " + v.list.size() : ""), null);
         return new float[] { number(v.list.get(0), key), number(v.list.get(1), key), number(v.list.get(2), key) };
     }
@@ -159,7 +164,7 @@ final class Section {
 
     Color color(final String key) {
         final YamlNode v = get(key);
-        final float[] t = triple(v, key);
+        final float[] t = triple(v, key, "[r, g, b]");
         for (final float c : t)
             if (c < 0 || c > 1)
                 throw error(v, key, "colour channels go from 0 to 1, found " + c, null);

@@ -68,7 +68,7 @@ class SceneFileTest {
         final SceneFileException e = rejected("image: { width: 64, heigth: 48 }\n");
 
         assertTrue(e.getMessage().endsWith("scene.yaml:1: 'image.heigth': is not a known key; expected background, "
-                + "height, sampler, seed, supersample, width"), e.getMessage());
+                + "height, max-error, min-samples, sampler, seed, supersample, width"), e.getMessage());
     }
 
     @Test
@@ -207,5 +207,60 @@ class SceneFileTest {
         assertEquals(1, err.toString(StandardCharsets.UTF_8).lines().count(), err.toString(StandardCharsets.UTF_8));
         assertTrue(err.toString(StandardCharsets.UTF_8).contains(message), err.toString(StandardCharsets.UTF_8));
         assertTrue(!Files.exists(dir.resolve("x.png")));
+    }
+
+    /** The box of the only mesh of the scene (min x, y, z, max x, y, z). */
+    private float[] meshBox(final String mesh) throws Exception {
+        final SceneFile.Loaded s = SceneFile.load(write(HEAD + "objects:\n  - { mesh: " + mesh + ", material: { color: [1, 0, 0] } }\n"),
+                null);
+        final raytracer.geom.BBox box = ((raytracer.core.def.SimpleAccelerator) ((raytracer.core.def.StandardScene) s
+                .scene()).getAccelerator()).getObjects().get(0).bbox();
+        return new float[] { box.getMin().x(), box.getMin().y(), box.getMin().z(), box.getMax().x(), box.getMax().y(),
+                box.getMax().z() };
+    }
+
+    @Test
+    void load_meshFit_scalesToTheSideAndStandsOnTranslate() throws Exception {
+        final float[] b = meshBox("{ generate: octahedron, levels: 0, fit: 4, translate: [1, 2, 3] }");
+
+        assertEquals(4, b[3] - b[0], 1e-5);
+        assertEquals(2, b[1], 1e-5);
+        assertEquals(1, (b[0] + b[3]) / 2, 1e-5);
+        assertEquals(3, (b[2] + b[5]) / 2, 1e-5);
+    }
+
+    @Test
+    void load_meshScalePerAxisAndRotate_placeTheVertices() throws Exception {
+        // The unit octahedron stretched 3 times along x, then turned 90 degrees about z: x becomes y.
+        final float[] b = meshBox("{ generate: octahedron, levels: 0, scale: [3, 1, 1], rotate: [0, 0, 90] }");
+
+        assertEquals(-1, b[0], 1e-5);
+        assertEquals(1, b[3], 1e-5);
+        assertEquals(-3, b[1], 1e-5);
+        assertEquals(3, b[4], 1e-5);
+    }
+
+    @Test
+    void load_badPlacements_nameKeyAndValue() throws Exception {
+        final String mesh = HEAD + "objects:\n  - { mesh: { generate: octahedron, %s }, material: white }\n";
+        assertTrue(rejected(String.format(mesh, "fit: 0")).getMessage().contains("'objects.mesh.fit': should be the size"));
+        assertTrue(rejected(String.format(mesh, "scale: [1, 0, 1]")).getMessage().contains("flattens the mesh"));
+        assertTrue(rejected(String.format(mesh, "smooth: 200")).getMessage().contains("a crease angle above 0"));
+        assertTrue(rejected(String.format(mesh, "rotate: [1, 2]")).getMessage().contains("[x, y, z]"));
+    }
+
+    @Test
+    void load_errorDrivenSampling_isReadFromTheImage() throws Exception {
+        final SceneFile.Loaded s = SceneFile.load(write("image: { width: 64, height: 48, max-error: 3, min-samples: 16 }\n"
+                + "camera: { position: [0, 1, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 50 }\nobjects: []\n"), null);
+
+        assertEquals(3f, s.maxError());
+        assertEquals(16, s.minSamples());
+        assertTrue(rejected("image: { min-samples: 16 }\n").getMessage().contains("only counts with max-error"));
+    }
+
+    @Test
+    void load_colourOfTwoChannels_namesRGB() throws Exception {
+        assertTrue(rejected("image: { background: [0, 1] }\n").getMessage().contains("should be a list of 3 numbers [r, g, b]"));
     }
 }
