@@ -13,6 +13,16 @@ import raytracer.provenance.Own;
  */
 public interface FlatPrimitive extends Primitive, Own {
 
+    /**
+     * The nearest hit at a distance in [tmin, tmax], as the project's own searches ask for it. It is
+     * {@link #hit} for every primitive but the course's triangle, whose {@code hit} compares its
+     * barycentric weight with [tmin, tmax], as the course's does, for the code written for the course
+     * that calls it; the project's containers and engine compare the distance.
+     */
+    default Hit hitWithin(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        return hit(ray, obj, tmin, tmax);
+    }
+
     /** Describes this primitive's geometry to the sink. */
     void flatten(GeometrySink sink);
 

@@ -16,10 +16,11 @@ import raytracer.math.Vec3;
  *
  * <p>Its hits behave as the course's: a ray that enters the box gets a {@link LazyHitTest} that
  * runs the test when {@code hits()} is first asked (a miss too: its distance is then 0); a hit needs
- * a distance of at least {@code Constants.EPS}; {@code getPoint()} is the ray's point lifted
- * 10<sup>−4</sup> along the normal ({@link FloatError#coursePoint}). The test itself is the
- * project's watertight one, and it compares the distance, not a barycentric weight, with [tmin,
- * tmax] (see docs/course-compat.md).
+ * a distance of at least {@code Constants.EPS}, and {@link #hit} compares its barycentric weight t
+ * (of c), not its distance, with [tmin, tmax], as the course's does (a student's BVH relies on
+ * what that gives); {@code getPoint()} is the ray's point lifted 10<sup>−4</sup> along the normal
+ * ({@link FloatError#coursePoint}). The project's own searches ask {@link #hitWithin}, which compares
+ * the distance. The test itself is the project's watertight one (see docs/course-compat.md).
  */
 class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
@@ -40,7 +41,12 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-        return new Test(ray, obj, tmin, tmax);
+        return new Test(ray, obj, tmin, tmax, false);
+    }
+
+    @Override
+    public Hit hitWithin(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        return bbox().hit(ray, tmin, tmax).hits() ? new Test(ray, obj, tmin, tmax, true) : Hit.No.get();
     }
 
     @Override
@@ -61,19 +67,22 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
     private final class Test extends LazyHitTest {
         private final Ray ray;
         private final float tmin, tmax;
+        /** Whether [tmin, tmax] bounds the distance (the project's searches) or the weight t (the course's). */
+        private final boolean byDistance;
         private TriangleHit found;
         private Point missPoint;
 
-        Test(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        Test(final Ray ray, final Obj obj, final float tmin, final float tmax, final boolean byDistance) {
             super(obj);
             this.ray = ray;
             this.tmin = tmin;
             this.tmax = tmax;
+            this.byDistance = byDistance;
         }
 
         /** A test already decided: the hit the engine found. */
         Test(final Ray ray, final Obj obj, final TriangleHit found) {
-            this(ray, obj, 0, 0);
+            this(ray, obj, 0, 0, true);
             this.found = found;
         }
 
@@ -85,7 +94,10 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
             final Vec3 d = ray.dir();
             final float[] out = new float[3];
             if (!TriangleKernel.intersect(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), vertices, 0,
-                    FloatError.hitTmin(tmin), tmax, out))
+                    FloatError.hitTmin(byDistance ? tmin : 0), byDistance ? tmax : Float.POSITIVE_INFINITY, out))
+                return false;
+            // The course's test: "if (t < tmin || t > tmax) return false", t the weight of c.
+            if (!byDistance && (out[TriangleKernel.V] < tmin || out[TriangleKernel.V] > tmax))
                 return false;
             found = new TriangleHit(ray, get(), out[TriangleKernel.T], out[TriangleKernel.U], out[TriangleKernel.V],
                     vertices, 0, 3, 6, normal);

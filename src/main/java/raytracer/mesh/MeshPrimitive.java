@@ -12,7 +12,8 @@ import raytracer.math.Ray;
 
 /**
  * A whole triangle mesh as one primitive: each flat triangle behaves exactly like the course's
- * triangle of the same vertices (same test, normal, point and texture coordinates), without an
+ * triangle of the same vertices (same test, normal, point and texture coordinates; [tmin, tmax]
+ * bounds the distance, as {@link FlatPrimitive#hitWithin} does), without an
  * object per triangle; a triangle with corner normals is shaded smooth (its hit's normal is their
  * interpolation). Of triangles hit at the same distance, the one the course's BVH of the mesh tries
  * first wins, as it would there. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}

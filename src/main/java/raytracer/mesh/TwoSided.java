@@ -45,6 +45,11 @@ public final class TwoSided implements FlatPrimitive {
     }
 
     @Override
+    public Hit hitWithin(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+        return facing(ray, inner.hitWithin(ray, obj, tmin, tmax));
+    }
+
+    @Override
     public void flatten(final GeometrySink sink) {
         inner.flatten(sink);
     }

@@ -119,19 +119,45 @@ class TriangleTest {
     }
 
     @Test
-    void hit_distanceOutsideInterval_misses() {
+    void hit_boxOutsideInterval_misses() {
         assertFalse(tri.hit(alongZ(1, 1), obj, 0, 1.9f).hits());
         assertFalse(tri.hit(alongZ(1, 1), obj, 2.1f, INF).hits());
-        assertTrue(tri.hit(alongZ(1, 1), obj, 1.9f, 2.1f).hits());
     }
 
     @Test
-    void hit_intervalIsOnDistanceNotBarycentric() {
-        // Kept different from the course (docs/course-compat.md): it compared the barycentric weight
-        // t with [tmin, tmax]. Here t = 0.75 lies in [0, 1], the distance 2 does not.
-        final Hit h = tri.hit(alongZ(0.5f, 3), obj, 0, 1);
+    void hit_weightBelowTmin_missesAsTheCourses() {
+        // The course's test compares the barycentric weight of c with [tmin, tmax]: here it is 0.75,
+        // the distance 2.
+        assertFalse(tri.hit(alongZ(0.5f, 3), obj, 0.8f, INF).hits());
+        assertTrue(tri.hit(alongZ(0.5f, 3), obj, 0.7f, INF).hits());
+    }
 
-        assertFalse(h.hits());
+    @Test
+    void hit_distanceBeyondTmaxInsideBox_hitsAsTheCourses() {
+        // Only the box test bounds the distance: the tilted triangle's box spans distances 1 to 5.
+        final Triangle tilted = new Triangle(Point.ORIGIN, new Point(4, 0, 4), new Point(0, 4, 0));
+        final Ray ray = new Ray(new Point(3, 0.5f, -1), Vec3.Z);
+
+        final Hit h = tilted.hit(ray, new StandardObj(tilted, new SingleColor(Color.RED)), 0, 3);
+
+        assertTrue(h.hits());
+        assertEquals(4, h.getParameter(), 1e-6);
+    }
+
+    @Test
+    void hitWithin_distanceOutsideInterval_misses() {
+        final Triangle tilted = new Triangle(Point.ORIGIN, new Point(4, 0, 4), new Point(0, 4, 0));
+        final Ray ray = new Ray(new Point(3, 0.5f, -1), Vec3.Z);
+        final Obj o = new StandardObj(tilted, new SingleColor(Color.RED));
+
+        assertFalse(tilted.hitWithin(ray, o, 0, 3).hits());
+        assertFalse(tilted.hitWithin(ray, o, 4.5f, INF).hits());
+        assertTrue(tilted.hitWithin(ray, o, 3.5f, 4.5f).hits());
+    }
+
+    @Test
+    void hitWithin_weightOutsideInterval_hits() {
+        assertTrue(tri.hitWithin(alongZ(0.5f, 3), obj, 0.8f, INF).hits());
     }
 
     @Test

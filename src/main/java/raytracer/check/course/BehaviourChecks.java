@@ -219,7 +219,6 @@ final class BehaviourChecks {
         final Point a = new Point(0, 0, 2), b = new Point(4, 0, 2), c = new Point(0, 4, 2);
         final Primitive tri = GeomFactory.createTriangle(a, b, c);
         hitAt(tally, "triangle", tri, new Ray(new Point(1, 1, 0), Vec3.Z), 2);
-        intervalEdges(tally, "triangle", tri, new Ray(new Point(1, 1, 0), Vec3.Z), 2);
         final Hit h = hit(tri, new Ray(new Point(1, 2, 0), Vec3.Z), 0, INF);
         tally.that(h.hits() && h.getNormal().equals(new Vec3(0, 0, -1)),
                 "normal must be (c − a) × (b − a) normalised, (0, 0, -1)");

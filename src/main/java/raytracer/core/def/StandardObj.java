@@ -5,6 +5,7 @@ import raytracer.core.Obj;
 import raytracer.core.Shader;
 import raytracer.core.Trace;
 import raytracer.geom.BBox;
+import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Ray;
@@ -47,6 +48,16 @@ public class StandardObj implements Obj, Own {
     @Override
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
         return primitive.hit(ray, this, tmin, tmax);
+    }
+
+    /**
+     * This object's hit as the project's searches ask for it: the distance in [tmin, tmax] (see
+     * {@link FlatPrimitive#hitWithin}); for a primitive the project did not write, its own hit.
+     */
+    public Hit hitWithin(final Ray ray, final float tmin, final float tmax) {
+        return primitive instanceof FlatPrimitive && Own.is(primitive)
+                ? ((FlatPrimitive) primitive).hitWithin(ray, this, tmin, tmax)
+                : primitive.hit(ray, this, tmin, tmax);
     }
 
     @Override

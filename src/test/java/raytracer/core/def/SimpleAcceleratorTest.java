@@ -38,6 +38,27 @@ class SimpleAcceleratorTest {
     }
 
     @Test
+    void hit_nearerTriangleWithWeightAboveTheFoundDistance_isFound() {
+        // After the far triangle (distance 0.5) tmax is 0.5; the near one's weight of c is 0.75.
+        // The course's triangle compared that weight with tmax and was lost; the search here asks
+        // for distances.
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        final Obj far = triangleAt(0.5f), near = triangleAt(0.25f);
+        accel.add(far);
+        accel.add(near);
+
+        final Hit h = accel.hit(new Ray(new Point(0.5f, 3, 0), Vec3.Z), null, 0, Float.POSITIVE_INFINITY);
+
+        assertSame(near, h.get());
+        assertEquals(0.25f, h.getParameter(), 1e-6);
+    }
+
+    private static Obj triangleAt(final float z) {
+        return new StandardObj(GeomFactory.createTriangle(new Point(0, 0, z), new Point(4, 0, z), new Point(0, 4, z)),
+                new SingleColor(Color.WHITE));
+    }
+
+    @Test
     void hit_nothingInRange_misses() {
         final SimpleAccelerator accel = new SimpleAccelerator();
         accel.add(sphereAt(20));
