@@ -83,8 +83,17 @@ class LayeringTest {
         // What check runs against an implementation must not lean on the project's engine, so that
         // the project's own report is earned through the same classes as anyone's.
         final List<String> allowed = List.of("raytracer.check.course", "raytracer.core", "raytracer.core.def",
-                "raytracer.geom", "raytracer.shade", "raytracer.math", "raytracer.provenance");
+                "raytracer.geom", "raytracer.shade", "raytracer.math", "raytracer.provenance", "raytracer.course");
 
         assertEquals(List.of(), violations(List.of("raytracer.check.course"), allowed));
+    }
+
+    @Test
+    void courseMainScene_usesOnlyTheCoursesPackages() {
+        // It is built on a student's framework copy too, which has nothing of the project's but the API.
+        final List<String> course = List.of("raytracer.course", "raytracer.core", "raytracer.core.def",
+                "raytracer.geom", "raytracer.shade", "raytracer.math");
+
+        assertEquals(List.of(), violations(List.of("raytracer.course"), course));
     }
 }

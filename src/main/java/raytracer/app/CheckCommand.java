@@ -6,6 +6,7 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -74,7 +75,7 @@ final class CheckCommand implements Callable<Integer> {
     @Option(names = "--strict", description = "let the checks beyond the course (robustness, speed, and behaviour "
             + "the course's text does not ask for) count in the exit code too")
     boolean strict;
-    @Option(names = "--sections", paramLabel = "NAMES", split = ",", description = "only these sections, comma "
+    @Option(names = "--sections", paramLabel = "NAMES", description = "only these sections, comma "
             + "separated: api, behaviour, robustness, fidelity, speed (default: all)")
     List<String> sections;
     @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "10",
@@ -122,7 +123,7 @@ final class CheckCommand implements Callable<Integer> {
                             + " s for all") + ")");
             final long t0 = System.nanoTime();
             final List<Result> results = run(submission, chosen, pictures, table);
-            table.print(Report.table(results));
+            table.print(Report.table(results, strict));
             table.println(Report.summary(results) + (weights == null ? ""
                     : String.format(Locale.ROOT, "; %s of %s points", Report.number(Report.earned(weights, results)),
                             Report.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
@@ -219,10 +220,14 @@ final class CheckCommand implements Callable<Integer> {
     private List<String> chosen() throws UsageException {
         final List<String> known = Catalog.SECTIONS;
         if (sections != null)
-            sections = sections.stream().map(s -> s.strip().toLowerCase(Locale.ROOT)).toList();
+            // Split here, keeping empty names, so that "api," is an error, not "api".
+            sections = sections.stream().flatMap(s -> Arrays.stream(s.split(",", -1)))
+                    .map(s -> s.strip().toLowerCase(Locale.ROOT)).toList();
         if (sections != null)
             for (final String s : sections)
-                if (!known.contains(s))
+                if (s.isEmpty())
+                    throw new UsageException("--sections: an empty name; give names separated by single commas");
+                else if (!known.contains(s))
                     throw new UsageException("--sections: '" + s + "' is not a section; the sections are "
                             + String.join(", ", known));
         return Catalog.all().stream().filter(c -> sections == null || sections.contains(c.section()))

@@ -193,7 +193,7 @@ public final class RenderCommand implements Callable<Integer> {
             return "course engine";
         if (compiled != null)
             return "compiled engine";
-        return "course engine (searched and shaded by its own objects, for the class path's own "
+        return "course engine (searched and shaded by its own objects, because of the class path's own "
                 + String.join(", ", CompiledScene.uncompiled(scene)) + ")";
     }
 
@@ -308,12 +308,17 @@ public final class RenderCommand implements Callable<Integer> {
             final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
                     courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
             warnIgnored(scene.modelStats());
+            if (scene.modelWarning() != null)
+                err.println("raytracer: warning: " + scene.modelWarning());
+            if (!scene.userClasses().isEmpty() && smooth != null)
+                err.println("raytracer: warning: " + (smooth ? "--smooth" : "--no-smooth") + " changed nothing: the "
+                        + "scene is the course Main's, whose OBJReader makes flat triangles");
             final int n = scene.modelTriangles();
             final String users = scene.userClasses().isEmpty() ? ""
                     : ", built as the course's Main builds it with the class path's own "
                             + String.join(", ", scene.userClasses());
             return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
-                    : model.toString()) + " (" + n + " triangle" + (n == 1 ? "" : "s") + ")" + users, w, h,
+                    : model.toString()) + (n < 0 ? "" : " (" + n + " triangle" + (n == 1 ? "" : "s") + ")") + users, w, h,
                     superSample != null ? superSample : CourseScene.SUPERSAMPLE,
                     sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
                     seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces(),

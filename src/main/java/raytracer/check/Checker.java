@@ -21,9 +21,10 @@ import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.core.def.Main;
+import raytracer.course.MainScene;
 import raytracer.image.ImageDiff;
 import raytracer.image.Png;
+import raytracer.mesh.ObjSyntaxException;
 import raytracer.render.TileRenderer;
 import raytracer.scene.CourseScene;
 
@@ -95,7 +96,13 @@ public final class Checker {
         if (reference == null && options.model() != null && chosen.stream().anyMatch(c -> c.name().equals(Catalog.PICTURE))) {
             size[0] = CourseScene.WIDTH;
             size[1] = CourseScene.HEIGHT;
-            picture = ownPicture(options.model(), size[0], size[1]);
+            try {
+                picture = ownPicture(options.model(), size[0], size[1]);
+            } catch (final ObjSyntaxException e) {
+                // The implementation's reader may take it; there is just nothing to compare its picture with.
+                skipped.put(Catalog.PICTURE, "no expected picture: the project's reader rejects " + e.getMessage()
+                        + " (give --reference)");
+            }
             args.addAll(List.of("--size", size[0] + "x" + size[1]));
         } else if (reference != null) {
             try {
@@ -109,7 +116,7 @@ public final class Checker {
         if (model == null) {
             skipped.put(Catalog.PICTURE, "no model: " + Bundled.MODEL + " is neither in the jar nor here");
             skipped.put(Catalog.RENDER, skipped.get(Catalog.PICTURE));
-        } else if (picture == null) {
+        } else if (picture == null && !skipped.containsKey(Catalog.PICTURE)) {
             skipped.put(Catalog.PICTURE, "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
         }
         if (chosen.stream().anyMatch(c -> c.name().equals(Catalog.READ_LARGE) || c.name().equals(Catalog.BUILD_LARGE))) {
@@ -155,7 +162,7 @@ public final class Checker {
     private static int[] ownPicture(final Path model, final int width, final int height) throws IOException {
         final Scene scene;
         try {
-            scene = Main.courseScene(model.toString(), width, height);
+            scene = MainScene.build(model.toString(), width, height);
         } catch (final FileNotFoundException e) {
             throw new IllegalArgumentException("cannot read the model '" + model + "': " + e.getMessage(), e);
         }

@@ -39,9 +39,9 @@ public final class Report {
 
     /**
      * The table: the checks of what the course asks first, then, under their own heading, those
-     * beyond the course, which count only under --strict.
+     * beyond the course, which count only under --strict (and the heading says whether they do).
      */
-    public static String table(final List<Result> results) {
+    public static String table(final List<Result> results, final boolean strict) {
         int section = "section".length(), name = "check".length();
         for (final Result r : results) {
             section = Math.max(section, r.section().length());
@@ -53,7 +53,8 @@ public final class Report {
             final List<Result> part = results.stream().filter(r -> r.course() == course).toList();
             if (part.isEmpty())
                 continue;
-            b.append(course ? "what the course asks\n" : "beyond the course (shown, counted only with --strict)\n");
+            b.append(course ? "what the course asks\n" : strict ? "beyond the course (counted: --strict)\n"
+                    : "beyond the course (shown, counted only with --strict)\n");
             b.append(String.format(Locale.ROOT, row, "section", "check", "result", "figure"));
             String last = null;
             for (final Result r : part) {

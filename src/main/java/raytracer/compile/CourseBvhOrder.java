@@ -1,29 +1,22 @@
 package raytracer.compile;
 
 import java.util.ArrayDeque;
-import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Deque;
-import java.util.List;
 
-import raytracer.core.Hit;
-import raytracer.core.Obj;
-import raytracer.core.Trace;
-import raytracer.core.def.BVH;
 import raytracer.engine.PartOrder;
-import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
-import raytracer.math.Color;
-import raytracer.math.Point;
-import raytracer.math.Ray;
 import raytracer.mesh.MeshPrimitive;
 
 /**
  * How a whole mesh's triangles win ties: in the order the course's BVH of them tries them, the BVH
  * that OBJReader and {@code buildBVH} make of the same file. A model rendered as one mesh then
  * shows exactly what the course's way of holding it shows, even where a ray runs through an edge
- * that two of its triangles share. The order is worked out with the course's own BVH, on stand-ins
- * with the triangles' boxes, the first time two triangles of the mesh tie.
+ * that two of its triangles share. The order is worked out from the triangles' box minimum points,
+ * with the course BVH's split rule (the one {@code raytracer.core.def.BVH} implements), the first
+ * time two triangles of the mesh tie. It is computed here, not with the class path's {@code BVH}: that
+ * may be a student's.
  */
 final class CourseBvhOrder {
 
@@ -32,44 +25,24 @@ final class CourseBvhOrder {
 
     /** The tie order of the primitive's parts, or null where their numbering is the order. */
     static PartOrder of(final FlatPrimitive primitive) {
-        return primitive instanceof MeshPrimitive ? new PartOrder(() -> ranks(primitive)) : null;
+        return primitive instanceof MeshPrimitive ? new PartOrder(() -> ranks(minimumPoints(primitive))) : null;
     }
 
-    /** A triangle as the course's BVH sees it: its box. */
-    private static final class Part implements Obj {
-        final int index;
-        private final BBox box;
-
-        Part(final int index, final BBox box) {
-            this.index = index;
-            this.box = box;
-        }
-
-        @Override
-        public BBox bbox() {
-            return box;
-        }
-
-        @Override
-        public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-            throw new UnsupportedOperationException("a stand-in for ordering is never searched");
-        }
-
-        @Override
-        public Color shade(final Hit hit, final Trace trace) {
-            throw new UnsupportedOperationException("a stand-in for ordering is never shaded");
-        }
-    }
-
-    private static int[] ranks(final FlatPrimitive primitive) {
-        final List<Part> parts = new ArrayList<>();
+    /** Each triangle's box minimum point, as x, y, z per triangle. */
+    private static float[] minimumPoints(final FlatPrimitive primitive) {
+        final float[][] mins = { new float[48] };
+        final int[] count = { 0 };
         primitive.flatten(new GeometrySink() {
             @Override
             public void triangle(final float ax, final float ay, final float az, final float bx, final float by,
                     final float bz, final float cx, final float cy, final float cz) {
-                final Point a = new Point(ax, ay, az), b = new Point(bx, by, bz), c = new Point(cx, cy, cz);
-                // The course triangle's box.
-                parts.add(new Part(parts.size(), BBox.create(a.min(b, c), a.max(b, c))));
+                if (3 * count[0] + 3 > mins[0].length)
+                    mins[0] = Arrays.copyOf(mins[0], 2 * mins[0].length);
+                final float[] m = mins[0];
+                m[3 * count[0]] = min(ax, bx, cx);
+                m[3 * count[0] + 1] = min(ay, by, cy);
+                m[3 * count[0] + 2] = min(az, bz, cz);
+                count[0]++;
             }
 
             @Override
@@ -83,23 +56,73 @@ final class CourseBvhOrder {
                 throw new IllegalStateException("a mesh describes only triangles");
             }
         });
-        final BVH bvh = new BVH();
-        parts.forEach(bvh::add);
-        bvh.buildBVH();
-        final int[] ranks = new int[parts.size()];
+        return Arrays.copyOf(mins[0], 3 * count[0]);
+    }
+
+    /** The course's {@code Vec4.min}: a component is replaced only by a strictly smaller one. */
+    private static float min(final float a, final float b, final float c) {
+        float m = a;
+        if (b < m)
+            m = b;
+        if (c < m)
+            m = c;
+        return m;
+    }
+
+    /**
+     * The rank of each triangle in the order the course's BVH tries its leaves: a node of more than
+     * four splits at the midpoint of its minimum points' range along the axis where that is largest
+     * (the first of equal ones), those below the midpoint going first, unless one side would be
+     * empty; children are searched first to second, a leaf's objects in the order they were added.
+     */
+    static int[] ranks(final float[] mins) {
+        final int n = mins.length / 3;
+        final int[] ranks = new int[n];
+        final Deque<int[]> pending = new ArrayDeque<>();
+        final int[] all = new int[n];
+        for (int i = 0; i < n; i++)
+            all[i] = i;
+        pending.push(all);
         int next = 0;
-        final Deque<Obj> pending = new ArrayDeque<>();
-        pending.push(bvh);
         while (!pending.isEmpty()) {
-            final Obj o = pending.pop();
-            if (o instanceof BVH) {
-                final List<Obj> children = ((BVH) o).getObjects();
-                for (int i = children.size() - 1; i >= 0; i--)
-                    pending.push(children.get(i));
+            final int[] node = pending.pop();
+            final int[][] halves = node.length > 4 ? split(node, mins) : null;
+            if (halves == null) {
+                for (final int t : node)
+                    ranks[t] = next++;
             } else {
-                ranks[((Part) o).index] = next++;
+                pending.push(halves[1]);
+                pending.push(halves[0]);
             }
         }
         return ranks;
+    }
+
+    /** The two halves of the node, or null where the split would leave one empty. */
+    private static int[][] split(final int[] node, final float[] mins) {
+        final float[] lo = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY };
+        final float[] hi = { Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
+        for (final int t : node)
+            for (int k = 0; k < 3; k++) {
+                lo[k] = Math.min(lo[k], mins[3 * t + k]);
+                hi[k] = Math.max(hi[k], mins[3 * t + k]);
+            }
+        final float sx = hi[0] - lo[0], sy = hi[1] - lo[1], sz = hi[2] - lo[2];
+        final int dim = sx >= sy && sx >= sz ? 0 : sy >= sz ? 1 : 2;
+        final float pos = lo[dim] / 2 + hi[dim] / 2;
+        int below = 0;
+        for (final int t : node)
+            if (mins[3 * t + dim] < pos)
+                below++;
+        if (below == 0 || below == node.length)
+            return null;
+        final int[] a = new int[below], b = new int[node.length - below];
+        int i = 0, j = 0;
+        for (final int t : node)
+            if (mins[3 * t + dim] < pos)
+                a[i++] = t;
+            else
+                b[j++] = t;
+        return new int[][] { a, b };
     }
 }

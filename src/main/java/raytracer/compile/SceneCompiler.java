@@ -103,8 +103,8 @@ final class SceneCompiler {
     /**
      * The classes (simple names, or "null") of whatever in the scene keeps it from being compiled: the
      * scene's own class unless it is the project's StandardScene, and every object, in search order,
-     * that is not one of the project's containers or a StandardObj with one of its flat primitives.
-     * Empty for a scene that compiles.
+     * that is not one of the project's containers or a StandardObj with one of its flat primitives, and
+     * any light that is null or lacks a location or colour. Empty for a scene that compiles.
      */
     static Set<String> foreignClasses(final Scene scene) {
         final Set<String> foreign = new LinkedHashSet<>();
@@ -114,6 +114,14 @@ final class SceneCompiler {
         }
         walk(((StandardScene) scene).getAccelerator(), o -> {
         }, p -> foreign.add(name(Own.is(p) && p.getClass() == StandardObj.class ? ((StandardObj) p).getPrimitive() : p)));
+        // The course takes such a light and fails only where a shader asks it; the course's path does the same.
+        if (scene.getLightSources() == null)
+            foreign.add("null light list");
+        else
+            for (final LightSource light : scene.getLightSources())
+                if (light == null || light.getLocation() == null || light.getColor() == null)
+                    foreign.add(light == null ? "null light" : name(light) + " without "
+                            + (light.getLocation() == null ? "a location" : "a colour"));
         return foreign;
     }
 

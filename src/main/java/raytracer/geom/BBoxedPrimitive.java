@@ -3,9 +3,10 @@ package raytracer.geom;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.math.Ray;
+import raytracer.provenance.Own;
 
 /** A primitive with a bounding box that is tested before the primitive itself. */
-public abstract class BBoxedPrimitive implements Primitive {
+public abstract class BBoxedPrimitive implements Primitive, Own {
 
     private BBox bbox;
 

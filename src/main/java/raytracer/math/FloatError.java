@@ -21,7 +21,8 @@ package raytracer.math;
  * <ul>
  * <li>{@link #MIN_HIT_DISTANCE}: the course's triangle accepts a hit only at a distance of at
  * least {@link Constants#EPS}, and so do all of this project's shapes. Shadow rays written for the
- * course start on their own surface; this rule is what keeps them from hitting it again.</li>
+ * course start at {@code getPoint()}, a hair off their own surface; with the lift below, this rule
+ * keeps them from hitting it again.</li>
  * <li>{@link #COURSE_LIFT}: the course's triangle reports {@code getPoint()} lifted off its surface
  * by 10<sup>−4</sup> along its normal, the course's Plane and Sphere skeletons hand students the
  * same, and students' Phong shaders start their shadow rays there; this project's hits do the same

@@ -6,8 +6,10 @@ package raytracer.provenance;
  * not carry the mark. So whatever replaces a class's own code with the project's (the scene
  * compiler, which translates objects into the engine's numbers; the course scene, which reads its
  * model with the project's parser) does so only for objects whose class declares this mark itself,
- * directly or through an interface that extends it. A subclass does not count: it may behave
- * differently.
+ * directly or through an interface that extends it, and whose superclasses, up to the JDK's, declare
+ * it too. A subclass does not count: it may behave differently; nor does a class of the project's
+ * whose superclass the class path replaced (a student's copy of {@code StandardScene} under the
+ * project's scene of a scene file).
  */
 public interface Own {
 
@@ -16,8 +18,16 @@ public interface Own {
         return o != null && is(o.getClass());
     }
 
-    /** Whether the class declares the mark itself, directly or through an interface that extends it. */
+    /** Whether the class and each of its superclasses but the JDK's declare the mark (see above). */
     static boolean is(final Class<?> c) {
+        for (Class<?> s = c; s != null && !s.getName().startsWith("java."); s = s.getSuperclass())
+            if (!declares(s))
+                return false;
+        return true;
+    }
+
+    /** Whether the class declares the mark itself, directly or through an interface that extends it. */
+    private static boolean declares(final Class<?> c) {
         for (final Class<?> i : c.getInterfaces())
             if (Own.class.isAssignableFrom(i))
                 return true;

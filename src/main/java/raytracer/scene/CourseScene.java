@@ -13,11 +13,11 @@ import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.def.Accelerator;
 import raytracer.core.def.BVH;
-import raytracer.core.def.Main;
 import raytracer.core.def.PointLightSource;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
+import raytracer.course.MainScene;
 import raytracer.geom.BBox;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
@@ -38,7 +38,7 @@ import raytracer.shade.SingleColor;
  * ({@link TwoSided}), so that a user's model is lit however its faces are wound.
  *
  * <p>Where the class path holds course classes that are not the project's (a student's impl folder,
- * see {@link CourseClasses}), the scene is exactly the course Main's instead ({@code Main.courseScene}):
+ * see {@link CourseClasses}), the scene is exactly the course Main's instead ({@link MainScene}):
  * the model read by the class path's OBJReader into its BVH, so that the picture is that code's.
  */
 public final class CourseScene {
@@ -56,15 +56,17 @@ public final class CourseScene {
     private final MeshStats model;
     private final BBox modelBounds;
     private final long loadNanos, buildNanos;
+    private final String modelWarning;
 
     private CourseScene(final Scene scene, final List<String> userClasses, final MeshStats model,
-            final BBox modelBounds, final long loadNanos, final long buildNanos) {
+            final BBox modelBounds, final long loadNanos, final long buildNanos, final String modelWarning) {
         this.scene = scene;
         this.userClasses = userClasses;
         this.model = model;
         this.modelBounds = modelBounds;
         this.loadNanos = loadNanos;
         this.buildNanos = buildNanos;
+        this.modelWarning = modelWarning;
     }
 
     /** How the model is held. */
@@ -156,29 +158,46 @@ public final class CourseScene {
         final List<LightSource> lights = List.of(new PointLightSource(at(-10, 10, -10, offset), Color.WHITE));
         final Camera camera = new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0), 3, 4,
                 4f * height / width);
-        return new CourseScene(new StandardScene(camera, lights, accel), users, stats, bounds, t1 - t0, t2 - t1);
+        return new CourseScene(new StandardScene(camera, lights, accel), users, stats, bounds, t1 - t0, t2 - t1, null);
     }
 
     /**
      * The course Main's scene on the class path's classes. The project's parser reads the model first,
-     * for the report and so that a broken file gets the project's message naming its line.
+     * for the report. Where it rejects the file, the class path's OBJReader still gets it, as on the
+     * course's framework (some readers take what the project's does not); the model's counts are then
+     * unknown and the rejection is a warning ({@link #modelWarning}).
      */
     private static CourseScene coursesMain(final ModelSource model, final int width, final int height,
             final List<String> users) throws FileNotFoundException {
-        final ObjParser.Result read = model.mesh(MODEL_SCALE, MODEL_TRANSLATE);
-        final MeshStats stats = MeshStats.of(model.name(), read);
-        final float[] b = read.mesh().bounds();
-        final BBox bounds = BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
+        MeshStats stats;
+        BBox bounds;
+        String warning = null;
+        try {
+            final ObjParser.Result read = model.mesh(MODEL_SCALE, MODEL_TRANSLATE);
+            stats = MeshStats.of(model.name(), read);
+            final float[] b = read.mesh().bounds();
+            bounds = BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
+        } catch (final IllegalArgumentException e) {
+            stats = MeshStats.unknown(model.name());
+            bounds = null;
+            warning = "the project's reader rejects " + e.getMessage() + "; the class path's OBJReader reads the "
+                    + "model instead, so its counts are unknown";
+        }
         final long t0 = System.nanoTime();
         final Scene scene;
         try (ModelSource.OnDisk file = model.onDisk()) {
-            scene = Main.courseScene(file.path(), width, height);
+            scene = MainScene.build(file.path(), width, height);
         } catch (final FileNotFoundException e) {
             throw e;
         } catch (final IOException e) {
             throw new UncheckedIOException("cannot copy the model " + model.name() + " for the class path's OBJReader", e);
         }
-        return new CourseScene(scene, users, stats, bounds, System.nanoTime() - t0, 0);
+        return new CourseScene(scene, users, stats, bounds, System.nanoTime() - t0, 0, warning);
+    }
+
+    /** What the user should know about how the model was read, or null. */
+    public String modelWarning() {
+        return modelWarning;
     }
 
     /**
@@ -202,7 +221,7 @@ public final class CourseScene {
         return scene;
     }
 
-    /** The number of triangles the model has. */
+    /** The number of triangles the model has; −1 when only the class path's reader read it. */
     public int modelTriangles() {
         return model.triangles();
     }
@@ -217,7 +236,7 @@ public final class CourseScene {
         return model;
     }
 
-    /** The box around the model, where the scene puts it. */
+    /** The box around the model, where the scene puts it; null when only the class path's reader read it. */
     public BBox modelBounds() {
         return modelBounds;
     }

@@ -20,6 +20,11 @@ public record MeshStats(String name, int vertices, int faces, int triangles, int
                 read.degenerateFaces(), read.describeIgnored());
     }
 
+    /** A mesh read by a reader that does not count (a student's OBJReader): every count −1. */
+    public static MeshStats unknown(final String name) {
+        return new MeshStats(name, -1, -1, -1, 0, "");
+    }
+
     /** "ignored 2 usemtl, 120 vt in model.obj: materials, texture coordinates ... are not rendered", or null. */
     public String ignoredWarning() {
         return ignored.isEmpty() ? null : name + ": ignored " + ignored + " (materials, texture coordinates, lines and "
@@ -27,6 +32,8 @@ public record MeshStats(String name, int vertices, int faces, int triangles, int
     }
 
     public String describe() {
+        if (triangles < 0)
+            return name + ": read by the class path's OBJReader, not counted";
         return String.format(Locale.ROOT, "%s: %s, %s, %s%s", name, count(vertices, "vertex", "vertices"),
                 count(faces, "face", "faces"), count(triangles, "triangle", "triangles"),
                 skippedFaces == 0 ? "" : ", " + count(skippedFaces, "face", "faces") + " without area skipped");

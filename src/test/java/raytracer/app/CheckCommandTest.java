@@ -35,12 +35,12 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.OK, cli.run("check", "--json", json.toString()), cli.out() + cli.errors());
 
-        assertTrue(cli.out().contains("check: the course 18 passed, 0 failed; beyond it 18 passed, 0 failed ("), cli.out());
+        assertTrue(cli.out().contains("check: the course 18 passed, 0 failed; beyond it 19 passed, 0 failed ("), cli.out());
         final JsonNode report = new ObjectMapper().readTree(json.toFile());
         assertEquals(0, report.get("exitCode").asInt());
         assertEquals(18, report.get("summary").get("course").get("pass").asInt());
-        assertEquals(18, report.get("summary").get("beyond").get("pass").asInt());
-        assertEquals(36, report.get("checks").size());
+        assertEquals(19, report.get("summary").get("beyond").get("pass").asInt());
+        assertEquals(37, report.get("checks").size());
         JsonNode picture = null;
         for (final JsonNode c : report.get("checks"))
             if (c.get("check").asText().equals("course-scene"))
@@ -64,6 +64,34 @@ class CheckCommandTest {
         assertTrue(row("mesh-leaks").startsWith("pass "), cli.out());
         assertTrue(row("read-200k").matches("pass +[0-9.]+ s, project [0-9.]+ s \\([0-9.]+×\\)"), cli.out());
         assertTrue(cli.out().contains("\ncheck: "), cli.out());
+    }
+
+    @Test
+    void check_modelTheProjectsReaderRejects_skipsThePictureNamingTheLine() throws Exception {
+        // A reader of the course may take what the project's does not; there is then no expected picture.
+        final Path model = dir.resolve("odd.obj");
+        Files.writeString(model, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n");
+
+        assertEquals(RenderCommand.OK, cli.run("check", "--model", model.toString(), "--sections", "fidelity"),
+                cli.errors());
+
+        assertTrue(row("course-scene").startsWith("skip      no expected picture: the project's reader rejects "),
+                cli.out());
+    }
+
+    @Test
+    void check_unknownSection_isAUsageErrorListingTheSections() {
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--sections", "api,speeed"));
+
+        assertEquals("raytracer: --sections: 'speeed' is not a section; the sections are api, behaviour, robustness, "
+                + "fidelity, speed\n", cli.errors());
+    }
+
+    @Test
+    void check_emptySectionName_isAUsageError() {
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--sections", "api,"));
+
+        assertTrue(cli.errors().contains("an empty name"), cli.errors());
     }
 
     @Test

@@ -52,20 +52,25 @@ class ReportTest {
     void table_namesEachSectionOnceAndCutsLongFigures() {
         final List<Result> long_ = List.of(new Result("robustness", "x", BEYOND, Status.FAIL, "y".repeat(300), 0.5));
 
-        final String table = Report.table(RESULTS.subList(0, 3));
+        final String table = Report.table(RESULTS.subList(0, 3), false);
 
         assertEquals(5, table.lines().count(), table);
         assertTrue(table.lines().skip(4).findFirst().orElseThrow().startsWith("           "), table);
-        assertTrue(Report.table(long_).lines().allMatch(l -> l.length() < 130));
+        assertTrue(Report.table(long_, false).lines().allMatch(l -> l.length() < 130));
     }
 
     @Test
     void table_showsTheChecksBeyondTheCourseUnderTheirOwnHeading() {
-        final List<String> lines = Report.table(RESULTS).lines().toList();
+        final List<String> lines = Report.table(RESULTS, false).lines().toList();
 
         assertEquals("what the course asks", lines.get(0));
-        assertTrue(lines.get(5).startsWith("beyond the course"), String.join("\n", lines));
+        assertEquals("beyond the course (shown, counted only with --strict)", lines.get(5));
         assertTrue(lines.get(7).startsWith("speed"), String.join("\n", lines));
+    }
+
+    @Test
+    void table_strict_saysTheChecksBeyondTheCourseCount() {
+        assertEquals("beyond the course (counted: --strict)", Report.table(RESULTS, true).lines().toList().get(5));
     }
 
     @Test

@@ -71,6 +71,26 @@ class CompiledSceneTest {
     }
 
     @Test
+    void of_lightWithoutLocation_isNotCompiled() {
+        // The course takes it and fails only when a shader asks the light; so does the course's path.
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 0, 5), 1), new SingleColor(Color.RED)));
+        final List<LightSource> broken = List.of(new PointLightSource(null, Color.WHITE));
+
+        final StandardScene scene = new StandardScene(camera, broken, accel);
+
+        assertNull(CompiledScene.of(scene));
+        assertEquals("[PointLightSource without a location]", SceneCompiler.foreignClasses(scene).toString());
+    }
+
+    @Test
+    void of_nullLightList_isNotCompiled() {
+        final SimpleAccelerator accel = new SimpleAccelerator();
+
+        assertNull(CompiledScene.of(new StandardScene(camera, null, accel)));
+    }
+
+    @Test
     void occluded_blockerBeforeOrBeyondTheDistance() {
         final SimpleAccelerator accel = new SimpleAccelerator();
         accel.add(new StandardObj(GeomFactory.createSphere(new Point(0, 0, 5), 1), new SingleColor(Color.RED)));

@@ -99,6 +99,10 @@ public class BVH extends BVHBase implements Own {
         return new Pair<>(new Point(minX, minY, minZ), new Point(maxX, maxY, maxZ));
     }
 
+    /**
+     * The same as BVHBase's default, declared here because a solution of the 2023–24 edition declares
+     * it: check tells a BVH's edition by the methods it declares, and this one is of both.
+     */
     @Override
     public Point calculateMaxOfMinPoints() {
         return calculateMinMax().b;

@@ -52,8 +52,9 @@ public final class ApiSignatures {
         /**
          * The problems an edition of the course would see when it compiles code against these classes: a
          * BVH need only have its edition's method of the two that differ, which its edition's BVHBase may
-         * declare abstract, and a member may declare fewer checked exceptions than listed (the 2020
-         * skeleton's read(InputStream, ...) declared none).
+         * declare abstract, a member may declare fewer checked exceptions than listed (the 2020
+         * skeleton's read(InputStream, ...) declared none), and a method may be final where the list's
+         * is not.
          */
         public List<String> problems(final Edition edition) {
             final List<String> problems = new ArrayList<>();
@@ -61,9 +62,9 @@ public final class ApiSignatures {
             if (c != null)
                 for (final String m : members) {
                     final String signature = m.substring(0, m.length() - 1);
-                    if (!edition.requires(className(), signature) || memberExistsThrowingFewer(c, signature)
+                    if (!edition.requires(className(), signature) || memberExistsCompatibly(c, signature)
                             || edition.mayBeAbstract(className(), signature)
-                                    && memberExistsThrowingFewer(c, signature.replaceFirst("^public ", "public abstract ")))
+                                    && memberExistsCompatibly(c, signature.replaceFirst("^public ", "public abstract ")))
                         continue;
                     problems.add(className() + ": missing or different: " + m);
                 }
@@ -169,15 +170,19 @@ public final class ApiSignatures {
         return false;
     }
 
-    /** A member of the signature, or one that differs only in declaring some of its checked exceptions. */
-    private static boolean memberExistsThrowingFewer(final Class<?> c, final String signature) {
+    /**
+     * A member of the signature, or a method or constructor that differs from it only in ways code
+     * compiled against the signature cannot see: declaring some of its checked exceptions only, or
+     * being {@code final} where the signature is not (as a solution's {@code public final Hit hit}).
+     */
+    private static boolean memberExistsCompatibly(final Class<?> c, final String signature) {
         if (memberExists(c, signature))
             return true;
         final int at = signature.indexOf(" throws ");
-        if (at < 0)
-            return false;
-        final String head = signature.substring(0, at).replaceAll("\\s+", " ");
-        final List<String> listed = Arrays.asList(signature.substring(at + " throws ".length()).split(",\\s*"));
+        final String head = (at < 0 ? signature : signature.substring(0, at)).replaceAll("\\s+", " ");
+        final List<String> listed = at < 0 ? List.of()
+                : Arrays.asList(signature.substring(at + " throws ".length()).split(",\\s*"));
+        final boolean listedFinal = modifiers(head).contains("final");
         try {
             for (final Executable e : executables(c))
                 for (final boolean generic : new boolean[] { true, false }) {
@@ -186,13 +191,37 @@ public final class ApiSignatures {
                     final String dHead = t < 0 ? d : d.substring(0, t);
                     final List<String> thrown = t < 0 ? List.of()
                             : Arrays.asList(d.substring(t + " throws ".length()).split(",\\s*"));
-                    if (dHead.equals(head) && listed.containsAll(thrown))
+                    if ((listedFinal ? dHead : withoutFinal(dHead)).equals(head) && listed.containsAll(thrown))
                         return true;
                 }
         } catch (final LinkageError e) {
             return false;
         }
         return false;
+    }
+
+    private static final List<String> MODIFIERS = List.of("public", "protected", "private", "abstract", "static",
+            "final", "transient", "volatile", "synchronized", "native", "strictfp", "default");
+
+    /** The leading modifier words of a member line. */
+    private static List<String> modifiers(final String member) {
+        final List<String> found = new ArrayList<>();
+        for (final String w : member.split(" ")) {
+            if (!MODIFIERS.contains(w))
+                break;
+            found.add(w);
+        }
+        return found;
+    }
+
+    private static String withoutFinal(final String member) {
+        final List<String> mods = modifiers(member);
+        if (!mods.contains("final"))
+            return member;
+        final String rest = member.substring(String.join(" ", mods).length()).strip();
+        final List<String> kept = new ArrayList<>(mods);
+        kept.remove("final");
+        return (String.join(" ", kept) + " " + rest).strip();
     }
 
     private static List<Executable> executables(final Class<?> c) {

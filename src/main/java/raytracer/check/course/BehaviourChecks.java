@@ -75,10 +75,16 @@ final class BehaviourChecks {
                 course("obj-reader", CourseText.OBJ_READER, BehaviourChecks::objReader),
                 beyond("obj-reader-file-name", "read(String) given a null or empty name: the Javadoc asks for "
                         + "IllegalArgumentException, but the course's skeleton hands that overload out written, as "
-                        + "read(new FileInputStream(filename), ...), so it is not the solution's code",
+                        + "read(new FileInputStream(filename), ...), so it is not the solution's code; and, for a "
+                        + "solution of the 2015–2021 BVHBase, read(InputStream) given null, which the 2015 Javadoc "
+                        + "does not name (its clause speaks of the file name)",
                         setup -> objReaderFileName()),
                 course("bvh-parts", CourseText.BVH_PARTS, setup -> bvhParts()),
                 course("bvh-build", CourseText.BVH_BUILD, setup -> bvhBuild()),
+                beyond("bvh-structure", "the tree seen through getObjects(): after buildBVH a node of more than "
+                        + "THRESHOLD objects holds its two child BVHs, and each object is in one leaf. The text asks "
+                        + "for nodes of two BVHs, but documents getObjects() only as \"the inner objects\", and a "
+                        + "solution may keep its children in fields of its own", setup -> bvhStructure()),
                 course("bvh-termination", CourseText.BVH_TERMINATION, setup -> bvhTermination()),
                 beyond("bvh-empty", "a BVH without objects, built and searched: no scene of the course makes one",
                         setup -> bvhEmpty()),
@@ -394,8 +400,8 @@ final class BehaviourChecks {
                 () -> OBJReader.read(missing, new Collected(), gray(), 1, Vec3.ZERO));
         final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
         final String f = file.toString();
-        tally.throwsOf(iae, "read((InputStream) null, ...)",
-                () -> OBJReader.read((InputStream) null, new Collected(), gray(), 1, move));
+        if (Edition.ofBvh() != Edition.EDITION_2015)
+            nullStream(tally);
         tally.throwsOf(iae, "read(file, null accelerator, ...)", () -> OBJReader.read(f, null, gray(), 1, move));
         tally.throwsOf(iae, "read(file, acc, null shader, ...)", () -> OBJReader.read(f, new Collected(), null, 1, move));
         tally.throwsOf(iae, "read(file, ..., scale NaN, ...)",
@@ -406,13 +412,24 @@ final class BehaviourChecks {
         return tally.verdict();
     }
 
-    /** read(String) with a null or empty name: the course hands that overload out written. */
+    /** read(InputStream) given null: the 2020 and 2023 Javadoc name it, the 2015 one does not. */
+    private static void nullStream(final Tally tally) {
+        tally.throwsOf(IllegalArgumentException.class, "read((InputStream) null, ...)",
+                () -> OBJReader.read((InputStream) null, new Collected(), gray(), 1, new Vec3(1, 2, 3)));
+    }
+
+    /**
+     * read(String) with a null or empty name, which the course hands out written; and for a solution
+     * of the 2015 BVHBase, read(InputStream) given null.
+     */
     private static Verdict objReaderFileName() {
         final Tally tally = new Tally();
         final Vec3 move = new Vec3(1, 2, 3);
         final Class<IllegalArgumentException> iae = IllegalArgumentException.class;
         tally.throwsOf(iae, "read((String) null, ...)", () -> OBJReader.read((String) null, new Collected(), gray(), 1, move));
         tally.throwsOf(iae, "read(\"\", ...)", () -> OBJReader.read("", new Collected(), gray(), 1, move));
+        if (Edition.ofBvh() == Edition.EDITION_2015)
+            nullStream(tally);
         return tally.verdict();
     }
 
@@ -483,13 +500,6 @@ final class BehaviourChecks {
         objects.forEach(bvh::add);
         objects.forEach(list::add);
         bvh.buildBVH();
-        final List<Obj> top = bvh.getObjects();
-        tally.that(top.size() == 2 && top.stream().allMatch(o -> o instanceof BVHBase),
-                "after buildBVH a node of 400 objects holds " + top.size() + " objects, expected its two child BVHs");
-        final Map<Obj, Integer> found = new IdentityHashMap<>();
-        leaves(bvh, found, 0);
-        tally.that(found.size() == objects.size() && found.values().stream().allMatch(n -> n == 1),
-                found.size() + " of 400 objects are in the tree's leaves, or some more than once");
         final SplittableRandom random = new SplittableRandom(14);
         int differ = 0;
         final int rays = 2000;
@@ -510,6 +520,22 @@ final class BehaviourChecks {
         four.buildBVH();
         tally.that(four.getObjects().size() == BVHBase.THRESHOLD && four.getObjects().containsAll(small),
                 "a node of THRESHOLD objects must stay a leaf holding them");
+        return tally.verdict();
+    }
+
+    private static Verdict bvhStructure() {
+        final Tally tally = new Tally();
+        final List<Obj> objects = randomSpheres(400, 13);
+        final BVH bvh = new BVH();
+        objects.forEach(bvh::add);
+        bvh.buildBVH();
+        final List<Obj> top = bvh.getObjects();
+        tally.that(top.size() == 2 && top.stream().allMatch(o -> o instanceof BVHBase),
+                "after buildBVH a node of 400 objects holds " + top.size() + " objects, expected its two child BVHs");
+        final Map<Obj, Integer> found = new IdentityHashMap<>();
+        leaves(bvh, found, 0);
+        tally.that(found.size() == objects.size() && found.values().stream().allMatch(n -> n == 1),
+                found.size() + " of 400 objects are in the tree's leaves, or some more than once");
         return tally.verdict();
     }
 
@@ -643,10 +669,12 @@ final class BehaviourChecks {
                 1), new SingleColor(Color.RED));
         colour(tally, "an object beyond the light", phongLit(inner, ambient, kd, ks, shininess, light, h, ray, lit),
                 Trace.primary(Scenes.of(lit, light, floor, beyond), ray).shade());
-        final Shader none = ShaderFactory.createPhong(new SingleColor(inner), ambient, 0, 0, 1);
-        colour(tally, "diffuse and specular 0", ambientOnly,
-                Trace.primary(Scenes.of(lit, light, new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), none)),
-                        ray).shade());
+        // 2015–2021's createPhong asks for positive parts, so only 2023–2024's accepts 0.
+        if (Edition.ofBvh() != Edition.EDITION_2015) {
+            final Shader none = ShaderFactory.createPhong(new SingleColor(inner), ambient, 0, 0, 1);
+            colour(tally, "diffuse and specular 0", ambientOnly, Trace.primary(Scenes.of(lit, light,
+                    new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), none)), ray).shade());
+        }
         return tally.verdict();
     }
 }

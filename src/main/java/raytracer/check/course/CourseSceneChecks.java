@@ -10,8 +10,8 @@ import javax.imageio.ImageIO;
 import raytracer.core.OBJReader;
 import raytracer.core.Scene;
 import raytracer.core.def.BVH;
-import raytracer.core.def.Main;
 import raytracer.core.def.SimpleAccelerator;
+import raytracer.course.MainScene;
 import raytracer.math.Color;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
@@ -45,7 +45,7 @@ final class CourseSceneChecks {
 
     /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */
     static Scene build(final Path model, final int width, final int height) throws FileNotFoundException {
-        return Main.courseScene(model.toString(), width, height);
+        return MainScene.build(model.toString(), width, height);
     }
 
     /** Renders the scene at the size the parent's reference has and leaves it in the work directory. */

@@ -15,12 +15,9 @@ final class CourseText {
     static final String API = T2023 + "§1: \"Files to be edited are: geom/GeomFactory.java, shade/ShaderFactory.java, "
             + "core/OBJReader.java and core/def/BVH.java. All other existing files will be overwritten.\"";
 
-    static final String RANGE = T2023 + "§3.2: \"In the hit() method, parameters tmin and tmax are passed. These "
-            + "describe a range as distance from the start point of the ray in which a hit is 'good'.\"";
-
     static final String PLANE = T2023 + "§3.2 Plane: \"If the denominator is 0, the ray is parallel to the plane and "
             + "thus the plane is not hit. [...] λ must not be negative, otherwise the intersection point is behind the "
-            + "starting point of the ray.\"; " + RANGE;
+            + "starting point of the ray.\"";
 
     static final String PLANE_UV = T2023 + "§3.2: \"Use the already implemented geom.Util.computePlaneUV() method to "
             + "complete getUV() [...] The parameters of computePlaneUV() are the normal and the receptor point of the "
@@ -29,7 +26,7 @@ final class CourseText {
     static final String SPHERE = T2023 + "§3.2 Spheres: \"the smaller solution for λ must not be negative, otherwise "
             + "the intersection point is again behind the starting point of the ray. The larger solution is always to be "
             + "ignored\"; §3.2 Bounding Box: \"the bounding box of a sphere has as side lengths exactly the diameter of "
-            + "the sphere\"; " + RANGE;
+            + "the sphere\"";
 
     static final String SPHERE_NORMAL_UV = T2023 + "§4.1 Phong: \"(scalar product of normal of the surface n and vector "
             + "to the light source v greater than 0). Both vectors must be normalized.\"; §3.2: \"The parameter of "
@@ -50,7 +47,9 @@ final class CourseText {
             + "and comment lines (starting with a #) are to be ignored.\", §1: \"make sure to scale and move the read "
             + "object correctly\"; OBJReader Javadoc: \"@throws IllegalArgumentException If the filename is null or the "
             + "empty string, the accelerator is null, the shader is null, the translate vector is null, the translate "
-            + "vector is not finite or scale does not represent a legal (finite) floating point number\"";
+            + "vector is not finite or scale does not represent a legal (finite) floating point number\"; for the "
+            + "2020 and 2023–24 editions the Javadoc of read(InputStream, ...): \"If the InputStream is null, the "
+            + "accelerator is null, [...]\"";
 
     static final String BVH_PARTS = "2015–2021 (Prog2 SS 2020, §3.6): \"calculateMinMax soll aus den Minimalpunkten der "
             + "zu den Objekten gehörigen BBoxes komponentweise [...] Minimum und Maximum berechnen\"; 2023–2024 (SS "

@@ -4,12 +4,13 @@ import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.core.Trace;
 import raytracer.math.Color;
+import raytracer.provenance.Own;
 
 /**
  * A container of objects that finds the nearest hit among them. It is an {@link Obj} so that
  * containers nest, but it is never shaded itself: its hits report the contained object.
  */
-public abstract class Accelerator implements Obj {
+public abstract class Accelerator implements Obj, Own {
 
     public Accelerator() {
     }

@@ -6,6 +6,7 @@ import raytracer.core.Obj;
 import raytracer.math.Pair;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.provenance.Own;
 
 /**
  * The course's bounding volume hierarchy: a node holds objects until {@link #buildBVH()} splits it
@@ -17,7 +18,7 @@ import raytracer.math.Vec3;
  * the extent from the node box's minimum to that point. A solution overrides the method of its
  * edition; the other one keeps the definition here, computed from {@link #getObjects()}.
  */
-public abstract class BVHBase extends Accelerator {
+public abstract class BVHBase extends Accelerator implements Own {
 
     /** A node with more objects than this is split. */
     public static final int THRESHOLD = 4;
