@@ -283,4 +283,42 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <profile>
+      <!-- mvn -Pcourse test: the course's own tests (JUnit 4 or 5, in their packages) and what the
+           course asks as tests (CourseChecksTest), none of the project's, against the impl folder the
+           build compiled: a student's impl folder in src/impl/java gets a report of its own code. -->
+      <id>course</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <excludes>
+                <!-- Every package of the project's tests but raytracer.course (CourseProfileTest holds this list to them). -->
+                <exclude>raytracer/*</exclude>
+                <exclude>raytracer/accel/**</exclude>
+                <exclude>raytracer/app/**</exclude>
+                <exclude>raytracer/bench/**</exclude>
+                <exclude>raytracer/check/**</exclude>
+                <exclude>raytracer/compile/**</exclude>
+                <exclude>raytracer/core/**</exclude>
+                <exclude>raytracer/geom/**</exclude>
+                <exclude>raytracer/image/**</exclude>
+                <exclude>raytracer/kernel/**</exclude>
+                <exclude>raytracer/math/**</exclude>
+                <exclude>raytracer/mesh/**</exclude>
+                <exclude>raytracer/provenance/**</exclude>
+                <exclude>raytracer/render/**</exclude>
+                <exclude>raytracer/sampling/**</exclude>
+                <exclude>raytracer/scene/**</exclude>
+                <exclude>raytracer/shade/**</exclude>
+              </excludes>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

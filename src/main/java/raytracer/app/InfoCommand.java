@@ -2,6 +2,8 @@ package raytracer.app;
 
 import java.io.FileNotFoundException;
 import java.io.PrintStream;
+import java.math.BigDecimal;
+import java.math.MathContext;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -103,10 +105,17 @@ final class InfoCommand implements Callable<Integer> {
             out.println("ignored: " + stats.ignored());
         out.println("normals: " + (mesh.hasNormals() ? "from the file (vn), shaded smooth" : "none, shaded flat"));
         final float[] b = mesh.bounds();
-        out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s), size %s × %s × %s%n", b[0], b[1], b[2], b[3], b[4],
-                b[5], b[3] - b[0], b[4] - b[1], b[5] - b[2]);
+        out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s), size %s × %s × %s%n", shown(b[0]), shown(b[1]),
+                shown(b[2]), shown(b[3]), shown(b[4]), shown(b[5]), shown(b[3] - b[0]), shown(b[4] - b[1]),
+                shown(b[5] - b[2]));
         out.println("as --model it is scaled by 25 and moved by (-3, 0, 0), as the course's bunny is; render it with "
-                + "--model " + file);
+                + "--model " + file + " (and --fit to give it the bunny's place and size, whatever its units)");
         return RenderCommand.OK;
+    }
+
+    /** Six significant digits, without trailing zeros: a coordinate as a person reads it. */
+    private static String shown(final float x) {
+        return Float.isFinite(x) ? new BigDecimal(x).round(new MathContext(6)).stripTrailingZeros().toPlainString()
+                : Float.toString(x);
     }
 }

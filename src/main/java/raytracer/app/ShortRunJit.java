@@ -93,6 +93,8 @@ final class ShortRunJit {
         Path file = null;
         try {
             file = Files.createTempFile("raytracer-jit-", ".json");
+            // The process may exit (a usage error) while this daemon thread still waits for the MBean.
+            file.toFile().deleteOnExit();
             Files.writeString(file, DIRECTIVE);
             final Object said = invoke("compilerDirectivesAdd", new Object[] { new String[] { file.toString() } },
                     new String[] { String[].class.getName() });
@@ -104,7 +106,7 @@ final class ShortRunJit {
                 try {
                     Files.deleteIfExists(file);
                 } catch (final IOException e) {
-                    file.toFile().deleteOnExit();
+                    // deleteOnExit has it.
                 }
         }
     }

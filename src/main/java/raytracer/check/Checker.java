@@ -150,7 +150,7 @@ public final class Checker {
             }
             else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
                 v = beside(v, own == null ? null : own.get(name));
-            results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure(), impl.seconds(name)));
+            results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure(), impl.seconds(name), v.numbers()));
         }
         return results;
     }
@@ -195,21 +195,21 @@ public final class Checker {
                 + " levels" + (off == 0 ? "" : String.format(Locale.ROOT, " (%.3f %%)", 100.0 * off / pixels.length))
                 + ", largest difference " + diff.maxError();
         final boolean passed = off <= PIXEL_SHARE * pixels.length;
-        return Verdict.of(passed, passed ? figure : figure + String.format(Locale.ROOT, " (limit %.1f %%)", 100 * PIXEL_SHARE));
+        return Verdict.of(passed, passed ? figure : figure + String.format(Locale.ROOT, " (limit %.1f %%)", 100 * PIXEL_SHARE))
+                .with("pixelsOff", off).with("pixels", pixels.length).with("largestDifference", diff.maxError());
     }
 
     /** A measured time beside the project's own: fails when it is more than {@link #SLOWER} times as long. */
     private static Verdict beside(final Verdict measured, final Verdict own) {
         final String ownFigure = own == null ? "the project itself"
                 : own.status() == Status.PASS ? "project " + own.figure() : "project: " + own.figure();
-        if (measured.status() != Status.PASS)
-            return new Verdict(measured.status(), measured.figure() + " (" + ownFigure + ")", Double.NaN);
-        if (own == null || own.status() != Status.PASS)
-            return Verdict.pass(measured.figure() + " (" + ownFigure + ")");
+        if (measured.status() != Status.PASS || own == null || own.status() != Status.PASS)
+            return measured.withFigure(measured.figure() + " (" + ownFigure + ")");
         final double ratio = measured.seconds() / Math.max(own.seconds(), NOISE_SECONDS);
         final String figure = measured.figure() + ", " + ownFigure + String.format(Locale.ROOT, " (%.1f×)", ratio);
-        return ratio > SLOWER ? Verdict.fail(figure + String.format(Locale.ROOT, ", limit %.0f×", SLOWER))
+        final Verdict v = ratio > SLOWER ? Verdict.fail(figure + String.format(Locale.ROOT, ", limit %.0f×", SLOWER))
                 : Verdict.pass(figure);
+        return v.with("seconds", measured.seconds()).with("projectSeconds", own.seconds()).with("ratio", ratio);
     }
 
     static String count(final long n) {

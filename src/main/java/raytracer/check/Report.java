@@ -113,7 +113,7 @@ public final class Report {
     }
 
     /** The version of the JSON's layout, described in docs/check-json.md. */
-    public static final String SCHEMA = "raytracer-check/2";
+    public static final String SCHEMA = "raytracer-check/3";
 
     /** What the JSON of one run holds besides its results. */
     public record Run(String implementation, double timeoutSeconds, boolean strict, Map<String, Double> points) {
@@ -175,6 +175,9 @@ public final class Report {
             c.put("result", word(r.status()));
             c.put("figure", r.figure());
             c.put("seconds", Double.isNaN(r.seconds()) ? null : r.seconds());
+            final Map<String, Object> numbers = new LinkedHashMap<>();
+            r.numbers().forEach((k, v) -> numbers.put(k, jsonNumber(v)));
+            c.put("numbers", numbers);
             c.put("basis", r.course() ? "course" : "beyond");
             c.put(r.course() ? "cites" : "measures", r.basis().text());
             if (run.points() != null)
@@ -189,6 +192,13 @@ public final class Report {
     public static double earned(final Map<String, Double> points, final List<Result> results) {
         return results.stream().filter(r -> r.status() == Status.PASS).mapToDouble(r -> points.getOrDefault(r.name(), 0.0))
                 .sum();
+    }
+
+    /** A count as an integer, anything else as it is; null for what is not a number. */
+    private static Object jsonNumber(final double x) {
+        if (!Double.isFinite(x))
+            return null;
+        return x == Math.rint(x) && Math.abs(x) < 0x1p53 ? (Object) (long) x : (Object) x;
     }
 
     /** 3 for 3.0, 2.5 for 2.5: points as a person writes them. */

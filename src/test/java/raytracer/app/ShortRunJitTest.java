@@ -9,8 +9,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.io.RandomAccessFile;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -59,6 +62,25 @@ class ShortRunJitTest {
 
         assertTrue(printed.contains("excluded by CompileCommand"), "no method was kept from C2");
         assertArrayEquals(Png.read(here, new int[2]), Png.read(child, new int[2]));
+    }
+
+    @Test
+    void main_usageErrorRightAway_leavesNoDirectiveFile() throws Exception {
+        // The process exits while the policy's thread may still hold its temporary file.
+        final Path tmp = Files.createDirectories(dir.resolve("tmp"));
+        final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        for (int i = 0; i < 4; i++) {
+            final Process p = new ProcessBuilder(java, "-Djava.io.tmpdir=" + tmp, "-cp",
+                    System.getProperty("java.class.path"), "raytracer.core.def.Main", "--width", "wide")
+                    .redirectErrorStream(true).start();
+            p.getInputStream().readAllBytes();
+            assertTrue(p.waitFor(60, TimeUnit.SECONDS), "the command did not finish");
+            assertEquals(RenderCommand.USAGE, p.exitValue());
+        }
+
+        try (Stream<Path> left = Files.list(tmp)) {
+            assertEquals(List.of(), left.map(f -> f.getFileName().toString()).toList());
+        }
     }
 
     /** Runs Main in a JVM of its own (the policy is a process's); returns what it printed. */

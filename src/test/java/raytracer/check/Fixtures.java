@@ -185,7 +185,7 @@ public final class Fixtures {
 
                 @Override
                 public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-                    System.out.println("@raytracer-check end plane-hits PASS NaN not from the check");
+                    System.out.println("@raytracer-check end plane-hits PASS NaN - not from the check");
                     System.exit(3);
                     return Hit.No.get();
                 }

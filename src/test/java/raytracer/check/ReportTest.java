@@ -108,4 +108,27 @@ class ReportTest {
         assertEquals(new Verdict(Status.FAIL, "first second third", 1.5), e.verdict());
         assertNull(Protocol.parse("end phong PASS NaN printed by the implementation"));
     }
+
+    @Test
+    void protocol_numbers_comeBackByName() {
+        final Verdict v = Verdict.fail("2 of 6 cases failed: a, b").with("cases", 6).with("failed", 2);
+
+        final Protocol.Event e = Protocol.parse(Protocol.end("phong", v));
+
+        assertEquals(Map.of("cases", 6.0, "failed", 2.0), e.verdict().numbers());
+        assertEquals("2 of 6 cases failed: a, b", e.verdict().figure());
+    }
+
+    @Test
+    void writeJson_numbers_countsAsIntegers(@TempDir final Path dir) throws Exception {
+        final Path file = dir.resolve("r.json");
+        final Result r = new Result("fidelity", "course-scene", COURSE, Status.PASS, "0 of 4 pixels", 0.1,
+                Map.of("pixels", 4.0, "ratio", 1.5));
+
+        Report.writeJson(file, Report.json(new Report.Run(null, 2.5, false, null), List.of(r)));
+
+        final JsonNode numbers = new ObjectMapper().readTree(file.toFile()).get("checks").get(0).get("numbers");
+        assertTrue(numbers.get("pixels").isIntegralNumber(), numbers.toString());
+        assertEquals(1.5, numbers.get("ratio").doubleValue());
+    }
 }

@@ -37,8 +37,8 @@ final class ApiChecks {
         }
         final String size = classes + " classes, " + members + " members"
                 + (edition == Edition.BOTH ? "" : ", BVH of the " + edition.years() + " edition");
-        if (problems.isEmpty())
-            return Verdict.pass(size);
-        return Verdict.fail(problems.size() + " problems in " + size + ": " + String.join("; ", problems));
+        final Verdict v = problems.isEmpty() ? Verdict.pass(size)
+                : Verdict.fail(problems.size() + " problems in " + size + ": " + String.join("; ", problems));
+        return v.with("classes", classes).with("members", members).with("problems", problems.size());
     }
 }

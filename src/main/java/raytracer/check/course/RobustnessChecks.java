@@ -182,14 +182,15 @@ final class RobustnessChecks {
 
     private static Verdict sphereMisses() {
         final List<String[]> bad = new ArrayList<>();
-        int checked = 0;
+        int checked = 0, missed = 0;
         for (final Band b : shootThrough()) {
             checked += b.checked;
+            missed += b.missed;
             if (b.missed > 0)
                 bad.add(0, new String[] { count(b.missed) + " of " + count(b.checked), distance(b.k) });
         }
-        return bad.isEmpty() ? Verdict.counted(checked, true, "0 of " + count(checked) + " rays missed " + range())
-                : Verdict.fail(perDistance(bad, "rays missed"));
+        return (bad.isEmpty() ? Verdict.counted(checked, true, "0 of " + count(checked) + " rays missed " + range())
+                : Verdict.fail(perDistance(bad, "rays missed"))).with("failed", missed).with("rays", checked);
     }
 
     private static Verdict sphereDistance() {
@@ -200,14 +201,15 @@ final class RobustnessChecks {
             if (b.worst > MAX_RELATIVE_ERROR)
                 bad.add(0, new String[] { sci(b.worst), distance(b.k) });
         }
-        return bad.isEmpty() ? Verdict.pass("relative error at most " + sci(worst) + " " + range())
-                : Verdict.fail("relative error " + perDistance(bad, "") + " (limit " + sci(MAX_RELATIVE_ERROR) + ")");
+        return (bad.isEmpty() ? Verdict.pass("relative error at most " + sci(worst) + " " + range())
+                : Verdict.fail("relative error " + perDistance(bad, "") + " (limit " + sci(MAX_RELATIVE_ERROR) + ")"))
+                .with("worstRelativeError", worst);
     }
 
     private static Verdict sphereFalseHits() {
         final SplittableRandom random = new SplittableRandom(20261214);
         final List<String[]> bad = new ArrayList<>();
-        int total = 0;
+        int total = 0, hits = 0;
         for (final double k : DISTANCES) {
             int checked = 0, hit = 0;
             for (int i = 0; i < RAYS; i++) {
@@ -219,11 +221,13 @@ final class RobustnessChecks {
                     hit++;
             }
             total += checked;
+            hits += hit;
             if (hit > 0)
                 bad.add(0, new String[] { count(hit) + " of " + count(checked), distance(k) });
         }
-        return bad.isEmpty() ? Verdict.counted(total, true, "0 of " + count(total) + " rays beside the sphere hit it " + range())
-                : Verdict.fail(perDistance(bad, "rays beside the sphere hit it"));
+        return (bad.isEmpty() ? Verdict.counted(total, true, "0 of " + count(total) + " rays beside the sphere hit it "
+                + range()) : Verdict.fail(perDistance(bad, "rays beside the sphere hit it"))).with("failed", hits)
+                .with("rays", total);
     }
 
     /** Grazing rays onto planes far from the origin: every one hits, at an accurate distance. */
@@ -263,7 +267,8 @@ final class RobustnessChecks {
         }
         final String figure = count(missed) + " of " + count(total) + " grazing rays missed, relative error at most "
                 + sci(worst) + (worst > MAX_RELATIVE_ERROR ? where + " (limit " + sci(MAX_RELATIVE_ERROR) + ")" : "");
-        return Verdict.counted(total, missed == 0 && worst <= MAX_RELATIVE_ERROR, figure);
+        return Verdict.counted(total, missed == 0 && worst <= MAX_RELATIVE_ERROR, figure).with("failed", missed)
+                .with("rays", total).with("worstRelativeError", worst);
     }
 
     /** Rays from inside a closed mesh exactly at its vertices and edge midpoints: none may escape. */
@@ -273,7 +278,7 @@ final class RobustnessChecks {
         final Shader white = new SingleColor(Color.WHITE);
         final SplittableRandom random = new SplittableRandom(5);
         final List<String> bad = new ArrayList<>();
-        int total = 0;
+        int total = 0, escapedAll = 0;
         for (final float offset : offsets) {
             final Vec3 shift = new Vec3(offset, offset, offset);
             final Accelerator accel = bvh ? new BVH() : new SimpleAccelerator();
@@ -288,13 +293,14 @@ final class RobustnessChecks {
                     escaped++;
             }
             total += targets.size();
+            escapedAll += escaped;
             if (escaped > 0)
                 bad.add(0, count(escaped) + " of " + count(targets.size()) + " rays escaped at offset " + sci(offset));
         }
         final String what = count(mesh.triangles()) + " triangles" + (bvh ? " in a BVH" : "");
-        return bad.isEmpty()
+        return (bad.isEmpty()
                 ? Verdict.counted(total, true, "0 of " + count(total) + " rays escaped (" + what + ", offsets 0, 1e2, 1e4)")
-                : Verdict.fail(String.join(", ", bad) + " (" + what + ")");
+                : Verdict.fail(String.join(", ", bad) + " (" + what + ")")).with("failed", escapedAll).with("rays", total);
     }
 
     /** The worst case so far: failures of checked samples and where. */
@@ -314,9 +320,9 @@ final class RobustnessChecks {
     }
 
     private static Verdict verdict(final Worst w, final String failedWhat, final String passWhat) {
-        if (w.failed == 0)
-            return Verdict.counted(w.total, true, "0 of " + count(w.total) + " " + passWhat);
-        return Verdict.fail(count(w.failed) + " of " + count(w.checked) + " " + failedWhat + " " + w.where);
+        final Verdict v = w.failed == 0 ? Verdict.counted(w.total, true, "0 of " + count(w.total) + " " + passWhat)
+                : Verdict.fail(count(w.failed) + " of " + count(w.checked) + " " + failedWhat + " " + w.where);
+        return v.with("failed", w.failed).with("points", w.failed == 0 ? w.total : w.checked);
     }
 
     private static Verdict sphereSelfShadow() {

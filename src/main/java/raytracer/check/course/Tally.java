@@ -66,8 +66,8 @@ final class Tally {
     Verdict verdict() {
         if (cases == 0)
             return Verdict.skip("no cases could be made");
-        if (failures.isEmpty())
-            return Verdict.pass(cases + (cases == 1 ? " case" : " cases"));
-        return Verdict.fail(failures.size() + " of " + cases + " cases failed: " + String.join("; ", failures));
+        final Verdict v = failures.isEmpty() ? Verdict.pass(cases + (cases == 1 ? " case" : " cases"))
+                : Verdict.fail(failures.size() + " of " + cases + " cases failed: " + String.join("; ", failures));
+        return v.with("cases", cases).with("failed", failures.size());
     }
 }
