@@ -303,6 +303,7 @@
                 <exclude>raytracer/bench/**</exclude>
                 <exclude>raytracer/check/**</exclude>
                 <exclude>raytracer/compile/**</exclude>
+                <exclude>raytracer/engine/**</exclude>
                 <exclude>raytracer/core/**</exclude>
                 <exclude>raytracer/geom/**</exclude>
                 <exclude>raytracer/image/**</exclude>

@@ -18,6 +18,7 @@ import java.util.Map;
 import java.util.Set;
 
 import raytracer.compile.CompiledScene;
+import raytracer.compile.SearchTests;
 import raytracer.core.Renderer;
 import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
@@ -50,7 +51,7 @@ public final class Bench {
     /** One measured configuration. */
     record Result(BenchScene scene, String model, Config config, int pixels, double buildMs, double coldMs,
             double warmMs, long primaryRays, long shadowRays, double peakHeapMb, double compiledBytesPerTriangle,
-            ErrorStats error) {
+            ErrorStats error, SearchTests tests) {
 
         /** Camera rays per pixel: what the adaptive rules took on average (shaders of these scenes spawn none). */
         double samplesPerPixel() {
@@ -66,11 +67,23 @@ public final class Bench {
     private final int width, height, runs;
     private final int cores = Runtime.getRuntime().availableProcessors();
 
-    private Bench(final boolean quick) {
+    Bench(final boolean quick) {
         this.quick = quick;
         this.width = quick ? QUICK_WIDTH : WIDTH;
         this.height = quick ? QUICK_HEIGHT : HEIGHT;
         this.runs = quick ? 2 : 5;
+    }
+
+    boolean quick() {
+        return quick;
+    }
+
+    int width() {
+        return width;
+    }
+
+    int height() {
+        return height;
     }
 
     public static void main(final String[] args) throws Exception {
@@ -131,8 +144,10 @@ public final class Bench {
         final long start = System.nanoTime();
         final List<Result> results = new ArrayList<>();
         final Map<BenchScene, Double> truthErrors = new EnumMap<>(BenchScene.class);
+        System.err.println("bench: counting the searches' box and triangle tests, in a JVM of their own");
+        final Map<String, SearchTests> tests = SearchCounts.measure(scenes, quick);
         for (final BenchScene scene : scenes)
-            results.addAll(bench.measure(scene, truthErrors));
+            results.addAll(bench.measure(scene, truthErrors, tests));
         final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
         Files.createDirectories(out);
         final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
@@ -149,7 +164,7 @@ public final class Bench {
     }
 
     /** The configurations worth measuring on a scene (a linear search over a million triangles is not). */
-    private List<Config> configs(final BenchScene scene) {
+    List<Config> configs(final BenchScene scene) {
         final List<Config> configs = new ArrayList<>();
         final int[] samples = quick ? new int[] { 1, 3 } : new int[] { 1, 2, 3, 4 };
         for (final Config.Accelerator a : Config.Accelerator.values()) {
@@ -176,7 +191,8 @@ public final class Bench {
         return configs;
     }
 
-    private List<Result> measure(final BenchScene scene, final Map<BenchScene, Double> truthErrors) throws Exception {
+    private List<Result> measure(final BenchScene scene, final Map<BenchScene, Double> truthErrors,
+            final Map<String, SearchTests> tests) throws Exception {
         final GroundTruth truth = truth(scene);
         truthErrors.put(scene, quick ? truth.ownError() : Manifest.ownError(truthFile(scene)));
         final List<Result> results = new ArrayList<>();
@@ -207,7 +223,8 @@ public final class Bench {
             Arrays.sort(times);
             results.add(new Result(scene, scene.modelName(quick), config, width * height, (t1 - t0) / 1e6, (t2 - t1) / 1e6,
                     times[runs / 2], cold.primaryRays(), cold.shadowRays(), peakHeapMb(),
-                    bytesPerTriangle(traced), ErrorStats.of(image, truth)));
+                    bytesPerTriangle(traced), ErrorStats.of(image, truth),
+                    tests.getOrDefault(SearchCounts.key(scene, config), SearchTests.NONE)));
         }
         return results;
     }

@@ -46,11 +46,12 @@ final class Report {
             own.add(String.format(Locale.ROOT, "%s %.3f", e.getKey().id, e.getValue()));
         b.append(String.join(", ", own)).append(".\n\n");
         b.append("| scene | model | accelerator | sampler | stop | spp | threads | build ms | cold ms | warm ms | primary rays"
-                + " | shadow rays | M rays/s | peak heap MB | compiled B/tri | RMSE | PSNR dB | max err | > 2 levels |\n");
-        b.append("| --- | --- | --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+                + " | shadow rays | M rays/s | peak heap MB | compiled B/tri | RMSE | PSNR dB | max err | > 2 levels"
+                + " | box / tri tests per camera ray | box / tri tests per shadow ray |\n");
+        b.append("| --- | --- | --- | --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
         for (final Bench.Result r : results)
             b.append(String.format(Locale.ROOT,
-                    "| %s | %s | %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% |%n",
+                    "| %s | %s | %s | %s | %s | %d×%d | %d | %.0f | %.0f | %.1f | %d | %d | %.2f | %.0f | %s | %.3f | %.1f | %.1f | %.2f %% | %s | %s |%n",
                     r.scene().id, r.model(), r.config().accelerator().label, r.config().sampler().id(),
                     stop(r), r.config().superSample(), r.config().superSample(), r.config().threads(),
                     r.buildMs(), r.coldMs(),
@@ -58,7 +59,9 @@ final class Report {
                     Double.isNaN(r.compiledBytesPerTriangle()) ? "" : String.format(Locale.ROOT, "%.1f",
                             r.compiledBytesPerTriangle()),
                     r.error().rmse(), r.error().psnr(),
-                    r.error().maxAbs(), 100 * r.error().shareOver2()));
+                    r.error().maxAbs(), 100 * r.error().shareOver2(),
+                    tests(r.tests().cameraBoxTests(), r.tests().cameraTriangleTests(), r.tests().cameraRays()),
+                    tests(r.tests().shadowBoxTests(), r.tests().shadowTriangleTests(), r.tests().shadowRays())));
         b.append("\n## Speed-up of the compiled engine over the course BVH (same scene, samples and threads)\n\n");
         b.append("| scene | spp | threads | course BVH ms | compiled ms | speed-up |\n| --- | --- | --- | ---: | ---: | ---: |\n");
         for (final Bench.Result c : results) {
@@ -154,17 +157,31 @@ final class Report {
     static String csv(final List<Bench.Result> results) {
         final StringBuilder b = new StringBuilder("scene,model,accelerator,sampler,stop,max_error_levels,spp,mean_spp,threads,build_ms,cold_ms,warm_ms,"
                 + "primary_rays,shadow_rays,rays_per_s,peak_heap_mb,compiled_bytes_per_triangle,rmse,psnr_db,max_abs_error,"
-                + "share_over_2_levels\n");
+                + "share_over_2_levels,box_tests_per_camera_ray,triangle_tests_per_camera_ray,box_tests_per_shadow_ray,"
+                + "triangle_tests_per_shadow_ray\n");
         for (final Bench.Result r : results)
-            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%s,%s,%s,%d,%.2f,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f%n",
+            b.append(String.format(Locale.ROOT, "%s,\"%s\",%s,%s,%s,%s,%d,%.2f,%d,%.3f,%.3f,%.3f,%d,%d,%.0f,%.1f,%.1f,%.5f,%.3f,%.3f,%.6f,%s,%s,%s,%s%n",
                     r.scene().id, r.model(), r.config().accelerator().name(), r.config().sampler().id(),
                     r.config().adaptive() ? "corners" : r.config().errorDriven() ? "error" : "",
                     r.config().errorDriven() ? Float.toString(r.config().maxError()) : "",
                     r.config().superSample(), r.samplesPerPixel(),
                     r.config().threads(), r.buildMs(), r.coldMs(), r.warmMs(), r.primaryRays(), r.shadowRays(),
                     r.raysPerSecond(), r.peakHeapMb(), r.compiledBytesPerTriangle(), r.error().rmse(), r.error().psnr(), r.error().maxAbs(),
-                    r.error().shareOver2()));
+                    r.error().shareOver2(), perRay(r.tests().cameraBoxTests(), r.tests().cameraRays()),
+                    perRay(r.tests().cameraTriangleTests(), r.tests().cameraRays()),
+                    perRay(r.tests().shadowBoxTests(), r.tests().shadowRays()),
+                    perRay(r.tests().shadowTriangleTests(), r.tests().shadowRays())));
         return b.toString();
+    }
+
+    /** "5.16 / 1.00": box and triangle tests per ray; empty where none were counted. */
+    private static String tests(final long boxes, final long triangles, final long rays) {
+        return rays == 0 ? "" : perRay(boxes, rays) + " / " + perRay(triangles, rays);
+    }
+
+    /** Tests per ray with two decimals; empty where none were counted (the course's path, or no such rays). */
+    private static String perRay(final long tests, final long rays) {
+        return rays == 0 ? "" : String.format(Locale.ROOT, "%.2f", (double) tests / rays);
     }
 
     /** The configurations no other one beats in both time and error, by increasing time. */

@@ -53,4 +53,11 @@ final class EngineSampler implements Sampler {
     public long shadowRays() {
         return tracer.shadowRays() + fallback.shadowRays();
     }
+
+    @Override
+    public SearchTests searchTests() {
+        return new SearchTests(tracer.primaryRays(), tracer.primaryQuery().boxTests(),
+                tracer.primaryQuery().triangleTests(), tracer.shadowRays(), tracer.shadowQuery().boxTests(),
+                tracer.shadowQuery().triangleTests());
+    }
 }

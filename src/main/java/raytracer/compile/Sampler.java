@@ -19,6 +19,11 @@ public interface Sampler {
     /** Shadow rays traced so far. */
     long shadowRays();
 
+    /** The engine's box and triangle tests so far (none for samplers that trace the course's objects). */
+    default SearchTests searchTests() {
+        return SearchTests.NONE;
+    }
+
     /** Samplers that trace the scene's own objects, as the course's renderer does. */
     static Supplier<Sampler> course(final Scene scene) {
         return () -> new CourseSampler(scene);

@@ -7,6 +7,7 @@ import java.util.function.Supplier;
 
 import raytracer.compile.CompiledScene;
 import raytracer.compile.Sampler;
+import raytracer.compile.SearchTests;
 import raytracer.math.Color;
 
 /**
@@ -145,6 +146,13 @@ public class Renderer {
     public long shadowRays() {
         synchronized (made) {
             return made.stream().mapToLong(Sampler::shadowRays).sum();
+        }
+    }
+
+    /** The engine's box and triangle tests so far, by this renderer's threads (see {@link SearchTests}). */
+    public SearchTests searchTests() {
+        synchronized (made) {
+            return made.stream().map(Sampler::searchTests).reduce(SearchTests.NONE, SearchTests::plus);
         }
     }
 

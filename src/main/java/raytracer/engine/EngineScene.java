@@ -24,6 +24,10 @@ public final class EngineScene {
     final float[] planeAxes;
     final PinholeCamera camera;
     final float backgroundR, backgroundG, backgroundB;
+    /** The shapes binned around the camera's pinhole, for camera rays; null where that does not serve. */
+    final RadialBins cameraBins;
+    /** Per light, the shapes binned around it, for shadow rays; an entry is null where that does not serve. */
+    final RadialBins[] lightBins;
 
     /**
      * @param sourceMaterial the material of each source of the shapes
@@ -55,6 +59,10 @@ public final class EngineScene {
         this.backgroundR = background[0];
         this.backgroundG = background[1];
         this.backgroundB = background[2];
+        cameraBins = camera == null ? null : shapes.binsAround(camera.px, camera.py, camera.pz);
+        lightBins = new RadialBins[lights.length / 6];
+        for (int i = 0; i < lightBins.length; i++)
+            lightBins[i] = shapes.binsAround(lights[6 * i], lights[6 * i + 1], lights[6 * i + 2]);
         final float[] p = shapes.planeData();
         planeAxes = new float[p.length];
         for (int i = 0; i < p.length; i += 6) {

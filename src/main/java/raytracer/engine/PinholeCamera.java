@@ -9,7 +9,7 @@ import raytracer.kernel.SurfaceKernel;
  */
 public final class PinholeCamera {
 
-    private final float px, py, pz;
+    final float px, py, pz;
     private final float[] frame;
 
     /**

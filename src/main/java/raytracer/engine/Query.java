@@ -12,19 +12,37 @@ public final class Query {
     /** What {@link #kind()} says when nothing was hit. */
     public static final int NONE = -1;
 
+    /**
+     * Whether searches count their box and triangle tests, for the benchmark: only in a JVM started
+     * with {@code -Draytracer.countSearchTests=true}. A static final constant, so that with counting
+     * off the JIT drops the counting code and timed runs do not pay for it (counting always cost 3–10 %
+     * of a render here); the benchmark counts in a JVM of its own.
+     */
+    public static final boolean COUNTING = Boolean.getBoolean("raytracer.countSearchTests");
+
     final TriangleKernel.PreparedRay ray = new TriangleKernel.PreparedRay();
     final float[] out = new float[3];
     final int[] stack;
     final float[] entries;
+    /** The cell range a search through {@link RadialBins} looks in. */
+    final int[] cells = new int[4];
     float ix, iy, iz;
     int nx, ny, nz;
 
     int kind = NONE, index;
     float t, u, v;
+    /** Box and triangle tests of every search of this query so far, when {@link #COUNTING}. */
+    long boxTests, triangleTests;
 
-    Query(final int depth) {
+    /** The planes' heights above the origin whose float bits are heightsX, Y, Z (when haveHeights). */
+    final double[] planeHeights;
+    int heightsX, heightsY, heightsZ;
+    boolean haveHeights;
+
+    Query(final int depth, final int planes) {
         stack = new int[Math.max(1, depth + 1)];
         entries = new float[stack.length];
+        planeHeights = new double[planes];
     }
 
     /** Prepares the ray o + t·d (d of unit length) for the next search. */
@@ -63,6 +81,16 @@ public final class Query {
 
     public float dz() {
         return ray.dz();
+    }
+
+    /** Box tests of this query's searches so far (0 unless {@link #COUNTING}). */
+    public long boxTests() {
+        return boxTests;
+    }
+
+    /** Triangle tests of this query's searches so far (0 unless {@link #COUNTING}). */
+    public long triangleTests() {
+        return triangleTests;
     }
 
     /** The kind of shape the last search found ({@link Shapes#TRIANGLE} …), or {@link #NONE}. */

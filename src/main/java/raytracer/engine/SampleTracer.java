@@ -76,9 +76,19 @@ public final class SampleTracer {
         return shadowRays;
     }
 
+    /** The query of the nearest-hit searches (its test counts: {@link Query#COUNTING}). */
+    public Query primaryQuery() {
+        return primary;
+    }
+
+    /** The query of the shadow rays' searches. */
+    public Query shadowQuery() {
+        return shadow;
+    }
+
     private boolean shade() {
         final Query q = primary;
-        if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY)) {
+        if (!shapes.nearest(q, 0, Float.POSITIVE_INFINITY, scene.cameraBins)) {
             primaryRays++;
             r = scene.backgroundR;
             g = scene.backgroundG;
@@ -155,15 +165,19 @@ public final class SampleTracer {
             final float distance = SurfaceKernel.length(lights[i] - origin[0], lights[i + 1] - origin[1],
                     lights[i + 2] - origin[2]);
             shadowRays++;
-            if (shapes.any(shadow.set(origin[0], origin[1], origin[2], lx, ly, lz), 0, Math.nextDown(distance)))
+            if (shapes.any(shadow.set(origin[0], origin[1], origin[2], lx, ly, lz), 0, Math.nextDown(distance),
+                    scene.lightBins[i / 6]))
                 continue;
             final float lr = lights[i + 3], lg = lights[i + 4], lb = lights[i + 5];
             final float f = diffuse * cos;
             cr = Color.clamp(cr + Color.clamp(f * Color.clamp(lr * br)));
             cg = Color.clamp(cg + Color.clamp(f * Color.clamp(lg * bg)));
             cb = Color.clamp(cb + Color.clamp(f * Color.clamp(lb * bb)));
-            if (specular != 0) {
-                final float w = specular * (float) Math.pow(Math.max(0, rx * lx + ry * ly + rz * lz), shininess);
+            final float rl = rx * lx + ry * ly + rz * lz;
+            // r·l ≤ 0 gives pow(0, shininess), 0 for a positive shininess, and adding 0 changes no
+            // channel; a NaN still goes through, as it does in the course's Phong.
+            if (specular != 0 && (!(rl <= 0) || !(shininess > 0))) {
+                final float w = specular * (float) Math.pow(Math.max(0, rl), shininess);
                 cr = Color.clamp(cr + Color.clamp(w * lr));
                 cg = Color.clamp(cg + Color.clamp(w * lg));
                 cb = Color.clamp(cb + Color.clamp(w * lb));

@@ -9,8 +9,9 @@ import raytracer.math.FloatError;
 
 /**
  * A scene's shapes in flat arrays: triangles and spheres in the leaf order of one {@link FlatBvh},
- * planes aside, tested first so that their distance bounds the tree search. Immutable once built; searched through a per-thread
- * {@link Query}, which makes a search allocate nothing.
+ * planes aside, tested first so that their distance bounds the search. Rays from a camera or towards
+ * a light may search {@link RadialBins} of the bounded shapes instead of the tree. Immutable once
+ * built; searched through a per-thread {@link Query}, which makes a search allocate nothing.
  *
  * <p><b>The tie rule.</b> The nearest hit wins; of hits at exactly the same distance, the one of
  * the earlier source wins, and within a source the earlier part (in the source's {@link PartOrder},
@@ -30,6 +31,8 @@ public final class Shapes {
     /** Floats per tree node (see {@link FlatBvh}). */
     private static final int NODE = FlatBvh.NODE;
     private static final int NONE = Query.NONE;
+    /** Scenes of more bounded shapes than this are searched through the tree alone. */
+    private static final int MAX_BINNED = 300_000;
 
     /** Triangles in leaf order, 9 floats each, with their source and part number. */
     private final float[] triangles;
@@ -93,7 +96,7 @@ public final class Shapes {
 
     /** A query sized for this tree, for one thread. */
     public Query query() {
-        return new Query(depth);
+        return new Query(depth, planeSource.length);
     }
 
     public int triangleCount() {
@@ -193,23 +196,78 @@ public final class Shapes {
      * the query says what was found. Returns whether anything was.
      */
     public boolean nearest(final Query q, final float tmin, final float tmax) {
-        search(q, tmin, tmax, false);
+        search(q, tmin, tmax, false, null);
         return q.kind != NONE;
     }
 
     /** Whether anything is hit at a distance in [tmin, tmax]; stops at the first hit found. */
     public boolean any(final Query q, final float tmin, final float tmax) {
-        search(q, tmin, tmax, true);
+        search(q, tmin, tmax, true, null);
         return q.kind != NONE;
     }
 
-    private void search(final Query q, final float tmin, float tmax, final boolean any) {
+    /** {@link #nearest}, through bins around the ray's origin where it starts at their centre. */
+    boolean nearest(final Query q, final float tmin, final float tmax, final RadialBins bins) {
+        search(q, tmin, tmax, false, bins);
+        return q.kind != NONE;
+    }
+
+    /** {@link #any}, through bins around the point the ray runs towards (its light) where they serve. */
+    boolean any(final Query q, final float tmin, final float tmax, final RadialBins bins) {
+        search(q, tmin, tmax, true, bins);
+        return q.kind != NONE;
+    }
+
+    /**
+     * The bounded shapes binned around the point c (see {@link RadialBins}), for rays from it or
+     * towards it; null where bins do not serve there.
+     */
+    RadialBins binsAround(final float cx, final float cy, final float cz) {
+        // Binning a million triangles takes longer than most renders of them gain.
+        if (items.length > MAX_BINNED)
+            return null;
+        final float[] boxes = new float[6 * items.length];
+        for (int i = 0; i < items.length; i++) {
+            final int index = items[i] & INDEX_MASK;
+            if (items[i] >>> KIND_SHIFT == TRIANGLE) {
+                final int v = 9 * index;
+                for (int axis = 0; axis < 3; axis++) {
+                    final float p = triangles[v + axis], q = triangles[v + 3 + axis], r = triangles[v + 6 + axis];
+                    boxes[6 * i + axis] = Math.min(p, Math.min(q, r));
+                    boxes[6 * i + 3 + axis] = Math.max(p, Math.max(q, r));
+                }
+            } else {
+                final int k = 4 * index;
+                final float radius = spheres[k + 3];
+                for (int axis = 0; axis < 3; axis++) {
+                    // Rounded outwards: the box holds the whole sphere.
+                    boxes[6 * i + axis] = Math.nextDown(spheres[k + axis] - radius);
+                    boxes[6 * i + 3 + axis] = Math.nextUp(spheres[k + axis] + radius);
+                }
+            }
+        }
+        return RadialBins.build(cx, cy, cz, items, boxes);
+    }
+
+    private void search(final Query q, final float tmin, float tmax, final boolean any, final RadialBins bins) {
         q.kind = NONE;
         final TriangleKernel.PreparedRay r = q.ray;
         final float from = FloatError.hitTmin(tmin);
+        final double[] heights = q.planeHeights;
+        if (Float.floatToRawIntBits(r.ox()) != q.heightsX || Float.floatToRawIntBits(r.oy()) != q.heightsY
+                || Float.floatToRawIntBits(r.oz()) != q.heightsZ || !q.haveHeights) {
+            // Rays from one origin (the camera's) share the planes' heights above it.
+            for (int p = 0, i = 0; p < planes.length; p += 6, i++)
+                heights[i] = PlaneKernel.height(r.ox(), r.oy(), r.oz(), planes[p], planes[p + 1], planes[p + 2],
+                        planes[p + 3], planes[p + 4], planes[p + 5]);
+            q.heightsX = Float.floatToRawIntBits(r.ox());
+            q.heightsY = Float.floatToRawIntBits(r.oy());
+            q.heightsZ = Float.floatToRawIntBits(r.oz());
+            q.haveHeights = true;
+        }
         for (int p = 0, i = 0; p < planes.length; p += 6, i++) {
-            final float t = PlaneKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), planes[p], planes[p + 1],
-                    planes[p + 2], planes[p + 3], planes[p + 4], planes[p + 5], from, tmax);
+            final float t = PlaneKernel.intersect(r.dx(), r.dy(), r.dz(), planes[p + 3], planes[p + 4], planes[p + 5],
+                    heights[i], from, tmax);
             if (t < tmax || t == tmax && outranks(q, PLANE, i)) {
                 take(q, PLANE, i, t);
                 tmax = t;
@@ -217,21 +275,97 @@ public final class Shapes {
                     return;
             }
         }
-        if (nodeCount > 0)
+        if (nodeCount == 0)
+            return;
+        if (bins != null && !any && bins.startsAtCentre(r.ox(), r.oy(), r.oz()))
+            searchFromCentre(q, bins, from, tmax);
+        else if (bins == null || !any || !searchTowards(q, bins, from, tmax))
             searchTree(q, from, tmax, any);
     }
 
+    /** The nearest hit of a ray from the bins' centre: their everywhere shapes, then its cell's. */
+    private void searchFromCentre(final Query q, final RadialBins bins, final float tmin, float tmax) {
+        for (final int item : bins.everywhere())
+            tmax = test(q, item, tmin, tmax);
+        final int cell = bins.cellOf(q.ray.dx(), q.ray.dy(), q.ray.dz());
+        if (cell < 0)
+            return;
+        // Ascending lower bounds: a shape whose bound passes tmax cannot be hit at tmax or nearer.
+        for (int e = bins.cellStart(cell), end = bins.cellStart(cell + 1); e < end && bins.lowerBound(e) <= tmax; e++)
+            tmax = test(q, bins.entry(e), tmin, tmax);
+    }
+
+    /**
+     * Whether any shape is hit by a ray towards the bins' centre, through the cells it runs across;
+     * false (nothing decided) where those are too many: the tree must then be searched.
+     */
+    private boolean searchTowards(final Query q, final RadialBins bins, final float tmin, final float tmax) {
+        final TriangleKernel.PreparedRay r = q.ray;
+        final int[] range = q.cells;
+        final double farthest = bins.cellsTowards(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), tmax, range);
+        if (Double.isNaN(farthest))
+            return false;
+        for (final int item : bins.everywhere()) {
+            test(q, item, tmin, tmax);
+            if (q.kind != NONE)
+                return true;
+        }
+        if (farthest < 0)
+            return true;
+        final int columns = bins.columns();
+        for (int row = range[2]; row <= range[3]; row++)
+            for (int column = range[0]; column <= range[1]; column++) {
+                final int cell = row * columns + column;
+                for (int e = bins.cellStart(cell), end = bins.cellStart(cell + 1); e < end
+                        && bins.lowerBound(e) <= farthest; e++) {
+                    test(q, bins.entry(e), tmin, tmax);
+                    if (q.kind != NONE)
+                        return true;
+                }
+            }
+        return true;
+    }
+
+    /** Tests one leaf entry; returns the new tmax (the entry's distance if it became the best). */
+    private float test(final Query q, final int item, final float tmin, final float tmax) {
+        final int index = item & INDEX_MASK;
+        if (item >>> KIND_SHIFT == TRIANGLE) {
+            if (Query.COUNTING)
+                q.triangleTests++;
+            final float[] out = q.out;
+            if (TriangleKernel.intersect(q.ray, triangles, 9 * index, tmin, tmax, out)) {
+                final float t = out[TriangleKernel.T];
+                if (t < tmax || outranks(q, TRIANGLE, index)) {
+                    take(q, TRIANGLE, index, t);
+                    q.u = out[TriangleKernel.U];
+                    q.v = out[TriangleKernel.V];
+                    return t;
+                }
+            }
+            return tmax;
+        }
+        final TriangleKernel.PreparedRay r = q.ray;
+        final int k = 4 * index;
+        final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), spheres[k], spheres[k + 1],
+                spheres[k + 2], spheres[k + 3], tmin, tmax);
+        if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
+            take(q, SPHERE, index, t);
+            return t;
+        }
+        return tmax;
+    }
+
     private float entry(final int node, final Query q, final float tmin, final float tmax) {
+        if (Query.COUNTING)
+            q.boxTests++;
         return BoxKernel.entry(nodes, NODE * node, q.nx, q.ny, q.nz, q.ray.ox(), q.ray.oy(), q.ray.oz(), q.ix, q.iy, q.iz,
                 tmin, tmax);
     }
 
     /** The tree part of {@link #search}. */
     private void searchTree(final Query q, final float tmin, float tmax, final boolean any) {
-        final TriangleKernel.PreparedRay r = q.ray;
         final int[] stack = q.stack;
         final float[] entries = q.entries;
-        final float[] out = q.out;
         if (entry(0, q, tmin, tmax) == BoxKernel.MISS)
             return;
         // Every node on the stack (and the current one) has a box the ray enters; children are tested
@@ -262,31 +396,9 @@ public final class Shapes {
                 }
             } else {
                 for (int i = -1 - c, end = i + Float.floatToRawIntBits(nodes[NODE * node + 7]); i < end; i++) {
-                    final int item = items[i];
-                    final int index = item & INDEX_MASK;
-                    if (item >>> KIND_SHIFT == TRIANGLE) {
-                        if (TriangleKernel.intersect(r, triangles, 9 * index, tmin, tmax, out)) {
-                            final float t = out[TriangleKernel.T];
-                            if (t < tmax || outranks(q, TRIANGLE, index)) {
-                                take(q, TRIANGLE, index, t);
-                                q.u = out[TriangleKernel.U];
-                                q.v = out[TriangleKernel.V];
-                                tmax = t;
-                                if (any)
-                                    return;
-                            }
-                        }
-                    } else {
-                        final int k = 4 * index;
-                        final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), spheres[k],
-                                spheres[k + 1], spheres[k + 2], spheres[k + 3], tmin, tmax);
-                        if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
-                            take(q, SPHERE, index, t);
-                            tmax = t;
-                            if (any)
-                                return;
-                        }
-                    }
+                    tmax = test(q, items[i], tmin, tmax);
+                    if (any && q.kind != NONE)
+                        return;
                 }
             }
             do {

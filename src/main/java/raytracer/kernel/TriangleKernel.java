@@ -10,7 +10,7 @@ package raytracer.kernel;
  * with the conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
  *
  * <p>What depends only on the ray (the axis permutation and the shear) is computed once in a
- * {@link PreparedRay}, which a traversal reuses for every triangle it tests.
+ * {@link PreparedRay}, at its first triangle test, and reused for every triangle it tests.
  */
 public final class TriangleKernel {
 
@@ -24,13 +24,18 @@ public final class TriangleKernel {
     private TriangleKernel() {
     }
 
-    /** A ray prepared for triangle tests; mutable so that one instance serves many rays. */
+    /**
+     * A ray prepared for triangle tests; mutable so that one instance serves many rays. The
+     * permutation and shear are computed at the ray's first triangle test: most rays of a scene
+     * test none.
+     */
     public static final class PreparedRay {
         float ox, oy, oz, dx, dy, dz;
         int kx, ky, kz;
         double sx, sy, o0, o1, o2;
+        boolean sheared;
 
-        /** Prepares the ray o + t·d. */
+        /** Takes the ray o + t·d. */
         public PreparedRay set(final float ox, final float oy, final float oz, final float dx, final float dy,
                 final float dz) {
             this.ox = ox;
@@ -39,6 +44,12 @@ public final class TriangleKernel {
             this.dx = dx;
             this.dy = dy;
             this.dz = dz;
+            sheared = false;
+            return this;
+        }
+
+        private void shear() {
+            sheared = true;
             // Permute so that the dominant direction axis becomes z, keeping the winding (kx, ky).
             final float adx = Math.abs(dx), ady = Math.abs(dy), adz = Math.abs(dz);
             kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2);
@@ -50,7 +61,6 @@ public final class TriangleKernel {
             final double d2 = pick(dx, dy, dz, kz);
             sx = -pick(dx, dy, dz, kx) / d2;
             sy = -pick(dx, dy, dz, ky) / d2;
-            return this;
         }
 
         public float ox() {
@@ -87,6 +97,8 @@ public final class TriangleKernel {
      */
     public static boolean intersect(final PreparedRay ray, final float[] v, final int i, final float tmin, final float tmax,
             final float[] out) {
+        if (!ray.sheared)
+            ray.shear();
         final int kx = ray.kx, ky = ray.ky, kz = ray.kz;
         final double sx = ray.sx, sy = ray.sy;
         // Vertices relative to the origin, permuted and sheared. In double, the differences of float

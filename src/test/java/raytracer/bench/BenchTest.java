@@ -6,9 +6,12 @@ import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.compile.SearchTests;
 
 /** The benchmark's quick mode, on one scene, so that the benchmark cannot rot unnoticed. */
 class BenchTest {
@@ -36,7 +39,13 @@ class BenchTest {
         assertTrue(md.contains("| triangle | project (watertight)"), md);
         assertTrue(md.contains("| course scene, bundled model (`--width 160 --height 120`) | 1 |"), md);
         assertTrue(!md.contains("failed:"), md);
-        assertTrue(Files.readString(out.resolve("results.csv")).lines().count() > 4);
+        final List<String> csv = Files.readAllLines(out.resolve("results.csv"));
+        assertTrue(csv.size() > 4);
+        assertTrue(csv.get(0).endsWith(",box_tests_per_camera_ray,triangle_tests_per_camera_ray,box_tests_per_shadow_ray,"
+                + "triangle_tests_per_shadow_ray"), csv.get(0));
+        // The compiled engine's rows have the counting JVM's figures, numbers in every column.
+        assertTrue(csv.stream().anyMatch(l -> l.contains(",COMPILED,") && l.matches(".*(,[0-9]+\\.[0-9]{2}){4}")),
+                String.join("\n", csv));
         assertTrue(Files.size(out.resolve("time-vs-error.png")) > 1000);
     }
 
@@ -62,6 +71,7 @@ class BenchTest {
     }
 
     private static Bench.Result result(final Config c, final double ms, final double rmse) {
-        return new Bench.Result(BenchScene.HORIZON, "none", c, 1, 0, ms, ms, 1, 0, 1, Double.NaN, new ErrorStats(rmse, 0, 0, 0));
+        return new Bench.Result(BenchScene.HORIZON, "none", c, 1, 0, ms, ms, 1, 0, 1, Double.NaN, new ErrorStats(rmse, 0, 0, 0),
+                SearchTests.NONE);
     }
 }

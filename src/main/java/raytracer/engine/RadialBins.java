@@ -1,0 +1,330 @@
+package raytracer.engine;
+
+import java.util.Arrays;
+
+/**
+ * The bounded shapes of a scene binned by their direction as seen from one point, the centre: the
+ * camera's pinhole, which every camera ray starts from, or a point light, which every shadow ray
+ * towards it ends at (the item buffer of Weghorst, Hooper and Greenberg, 1984, and the light buffer
+ * of Haines and Greenberg, 1986). A ray from or to the centre then tests the few shapes binned where
+ * it points, nearest to the centre first, instead of descending the tree.
+ *
+ * <p><b>The projection.</b> Directions are projected onto a plane perpendicular to one axis k on one
+ * side σ of the centre: p(X) = ((X − c)<sub>a</sub>, (X − c)<sub>b</sub>) / (σ(X − c)<sub>k</sub>),
+ * a and b the other two axes. It is defined for every shape whose box lies beyond the centre on that
+ * side; a box's image is within the box of its eight corners' images, since the projection maps
+ * segments to segments where the denominator is positive. Every shape is binned into each cell its
+ * image box meets, widened by a margin far above the rounding of these double computations (and of
+ * the kernels' hit decisions, which are those of the exact shapes up to double rounding). Shapes
+ * not beyond the centre (a box reaching the centre's side of the plane) are tested by every query.
+ *
+ * <p><b>Why the answer is the tree's.</b> A ray from the centre c with direction d reaches only
+ * points X = c + t·d, whose image p(X) = p(d); a shape it hits has X in its box, so the shape is
+ * binned in the cell of p(d). A shadow ray from a point towards the centre reaches, within the slab
+ * of k where shapes are, only points whose images lie on the segment between the images of its two
+ * ends there; the cells around that segment hold every shape it can hit. Each cell lists its shapes
+ * by a lower bound of their distance from the centre, so a nearest search stops once that bound
+ * passes its best distance (ties included), and an any-hit search once it passes the far end of the
+ * segment. The nearest search keeps the tie rule of {@link Shapes}, which does not depend on the
+ * order of the candidates, so it finds what the tree finds, to the bit.
+ */
+final class RadialBins {
+
+    /** Shapes whose image or whose place near the centre keeps them out of the cells, at most. */
+    private static final int MAX_EVERYWHERE = 64;
+    /** Entries (shape–cell pairs) at most: beyond this the tree is searched. */
+    private static final long MAX_ENTRIES = 1L << 23;
+    /** Relative margin of the images, far above their rounding (about 10⁻¹⁵). */
+    private static final double MARGIN = 1e-7;
+    /** A shadow ray that would look in more cells than this is searched in the tree. */
+    private static final int MAX_QUERY_CELLS = 16;
+
+    final float cx, cy, cz;
+    private final int k, a, b;
+    /** σ: +1 when the shapes lie on the side of larger k, −1 on the smaller. */
+    private final double side;
+    /** The slab of σ(X − c)<sub>k</sub> over the binned shapes. */
+    private final double nearK, farK;
+    private final double u0, v0, su, sv;
+    private final int nu, nv;
+    /** Cell i's entries are entries[start[i] .. start[i+1]). */
+    private final int[] start;
+    private final int[] entries;
+    /** Per entry, a lower bound of its shape's distance from the centre; ascending within a cell. */
+    private final float[] lowerBounds;
+    /** Shapes tested by every query, with their lower bounds. */
+    private final int[] everywhere;
+
+    private RadialBins(final float cx, final float cy, final float cz, final int k, final double side,
+            final double nearK, final double farK, final double u0, final double v0, final double su,
+            final double sv, final int nu, final int nv, final int[] start, final int[] entries,
+            final float[] lowerBounds, final int[] everywhere) {
+        this.cx = cx;
+        this.cy = cy;
+        this.cz = cz;
+        this.k = k;
+        this.a = k == 0 ? 1 : 0;
+        this.b = k == 2 ? 1 : 2;
+        this.side = side;
+        this.nearK = nearK;
+        this.farK = farK;
+        this.u0 = u0;
+        this.v0 = v0;
+        this.su = su;
+        this.sv = sv;
+        this.nu = nu;
+        this.nv = nv;
+        this.start = start;
+        this.entries = entries;
+        this.lowerBounds = lowerBounds;
+        this.everywhere = everywhere;
+    }
+
+    /**
+     * Bins the items (leaf entries of {@link Shapes}: kind and index) whose boxes are
+     * {@code boxes[6i .. 6i+5]} around the centre; null where that does not pay or cannot be done
+     * (no items, too many shapes around the centre, too many entries).
+     */
+    static RadialBins build(final float cx, final float cy, final float cz, final int[] items, final float[] boxes) {
+        final int n = items.length;
+        if (n == 0)
+            return null;
+        final double[] c = { cx, cy, cz };
+        // The axis and side with the most boxes wholly beyond the centre; of equal counts, the widest gap.
+        int bestK = -1, bestCount = -1;
+        double bestSide = 1, bestGap = Double.NEGATIVE_INFINITY;
+        for (int axis = 0; axis < 3; axis++)
+            for (final double s : new double[] { 1, -1 }) {
+                int count = 0;
+                double gap = Double.POSITIVE_INFINITY;
+                for (int i = 0; i < n; i++) {
+                    final double near = near(boxes, i, axis, s, c);
+                    if (near > 0) {
+                        count++;
+                        gap = Math.min(gap, near);
+                    }
+                }
+                if (count > bestCount || count == bestCount && gap > bestGap) {
+                    bestK = axis;
+                    bestSide = s;
+                    bestCount = count;
+                    bestGap = gap;
+                }
+            }
+        if (n - bestCount > MAX_EVERYWHERE)
+            return null;
+        final int k = bestK, a = k == 0 ? 1 : 0, b = k == 2 ? 1 : 2;
+        final double side = bestSide;
+        // Each binned box's image (widened) and lower bound of distance; the rest go everywhere.
+        final double[] image = new double[4 * n];
+        final boolean[] binned = new boolean[n];
+        final float[] lower = new float[n];
+        double uLo = Double.POSITIVE_INFINITY, uHi = Double.NEGATIVE_INFINITY, vLo = Double.POSITIVE_INFINITY,
+                vHi = Double.NEGATIVE_INFINITY, nearK = Double.POSITIVE_INFINITY, farK = Double.NEGATIVE_INFINITY;
+        int everywhereCount = 0;
+        for (int i = 0; i < n; i++) {
+            lower[i] = lowerBound(boxes, i, c);
+            final double near = near(boxes, i, k, side, c);
+            if (!(near > 0)) {
+                everywhereCount++;
+                continue;
+            }
+            binned[i] = true;
+            final double far = near(boxes, i, k, -side, c) * -1;
+            nearK = Math.min(nearK, near);
+            farK = Math.max(farK, far);
+            double iuLo = Double.POSITIVE_INFINITY, iuHi = Double.NEGATIVE_INFINITY, ivLo = Double.POSITIVE_INFINITY,
+                    ivHi = Double.NEGATIVE_INFINITY;
+            for (int corner = 0; corner < 8; corner++) {
+                final double xk = boxes[6 * i + k + ((corner & 1) == 0 ? 0 : 3)] - c[k];
+                final double xa = boxes[6 * i + a + ((corner & 2) == 0 ? 0 : 3)] - c[a];
+                final double xb = boxes[6 * i + b + ((corner & 4) == 0 ? 0 : 3)] - c[b];
+                final double u = xa / (side * xk), v = xb / (side * xk);
+                iuLo = Math.min(iuLo, u);
+                iuHi = Math.max(iuHi, u);
+                ivLo = Math.min(ivLo, v);
+                ivHi = Math.max(ivHi, v);
+            }
+            image[4 * i] = iuLo - margin(iuLo);
+            image[4 * i + 1] = iuHi + margin(iuHi);
+            image[4 * i + 2] = ivLo - margin(ivLo);
+            image[4 * i + 3] = ivHi + margin(ivHi);
+            uLo = Math.min(uLo, image[4 * i]);
+            uHi = Math.max(uHi, image[4 * i + 1]);
+            vLo = Math.min(vLo, image[4 * i + 2]);
+            vHi = Math.max(vHi, image[4 * i + 3]);
+        }
+        final int binnedCount = n - everywhereCount;
+        if (binnedCount == 0 || !(uHi > uLo) || !(vHi > vLo) || !Double.isFinite(uHi - uLo)
+                || !Double.isFinite(vHi - vLo))
+            return null;
+        // About four cells per shape, as square as the image's box allows (two: 5 % slower here, eight: no faster).
+        final double aspect = (uHi - uLo) / (vHi - vLo);
+        final double cells = 4.0 * binnedCount;
+        final int nu = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells * aspect))));
+        final int nv = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells / aspect))));
+        final double su = nu / (uHi - uLo), sv = nv / (vHi - vLo);
+        final int[] count = new int[nu * nv + 1];
+        long total = 0;
+        for (int i = 0; i < n; i++) {
+            if (!binned[i])
+                continue;
+            final int i0 = cell(image[4 * i], uLo, su, nu), i1 = cell(image[4 * i + 1], uLo, su, nu);
+            final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
+            total += (long) (i1 - i0 + 1) * (j1 - j0 + 1);
+            if (total > MAX_ENTRIES)
+                return null;
+            for (int j = j0; j <= j1; j++)
+                for (int u = i0; u <= i1; u++)
+                    count[j * nu + u + 1]++;
+        }
+        for (int cell = 0; cell < nu * nv; cell++)
+            count[cell + 1] += count[cell];
+        final int[] start = count.clone();
+        // The binned shapes by lower bound (a non-negative float's bits order as the float does),
+        // then counted into their cells in that order: each cell's list comes out ascending.
+        final long[] byBound = new long[binnedCount];
+        for (int i = 0, j = 0; i < n; i++)
+            if (binned[i])
+                byBound[j++] = (long) Float.floatToRawIntBits(lower[i]) << 32 | i;
+        Arrays.sort(byBound);
+        final int[] entries = new int[(int) total];
+        final float[] lowerBounds = new float[(int) total];
+        final int[] fill = Arrays.copyOf(count, nu * nv);
+        for (final long key : byBound) {
+            final int i = (int) key;
+            final int i0 = cell(image[4 * i], uLo, su, nu), i1 = cell(image[4 * i + 1], uLo, su, nu);
+            final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
+            for (int j = j0; j <= j1; j++)
+                for (int u = i0; u <= i1; u++) {
+                    final int e = fill[j * nu + u]++;
+                    entries[e] = items[i];
+                    lowerBounds[e] = lower[i];
+                }
+        }
+        final int[] everywhere = new int[everywhereCount];
+        for (int i = 0, e = 0; i < n; i++)
+            if (!binned[i])
+                everywhere[e++] = items[i];
+        final double slack = margin(farK);
+        return new RadialBins(cx, cy, cz, k, side, nearK - slack, farK + slack, uLo, vLo, su, sv, nu, nv, start,
+                entries, lowerBounds, everywhere);
+    }
+
+    /** σ·(the box's nearest k-coordinate on side σ − c): positive when the box lies wholly beyond c. */
+    private static double near(final float[] boxes, final int i, final int axis, final double side, final double[] c) {
+        return side > 0 ? boxes[6 * i + axis] - c[axis] : c[axis] - boxes[6 * i + 3 + axis];
+    }
+
+    /** A lower bound of the distance from c to the box, rounded down. */
+    private static float lowerBound(final float[] boxes, final int i, final double[] c) {
+        double sum = 0;
+        for (int axis = 0; axis < 3; axis++) {
+            final double g = Math.max(0, Math.max(boxes[6 * i + axis] - c[axis], c[axis] - boxes[6 * i + 3 + axis]));
+            sum += g * g;
+        }
+        // A ray's distance t is |X − c| / |d|, and a float unit vector's length is 1 within 2⁻²².
+        return Math.max(0, Math.nextDown((float) (Math.sqrt(sum) * (1 - 1e-6))));
+    }
+
+    private static double margin(final double x) {
+        return MARGIN * (1 + Math.abs(x));
+    }
+
+    private static int cell(final double x, final double lo, final double scale, final int n) {
+        final double f = (x - lo) * scale;
+        return f <= 0 ? 0 : f >= n ? n - 1 : (int) f;
+    }
+
+    /** The shapes tested by every query (kind and index, as {@link Shapes}' items). */
+    int[] everywhere() {
+        return everywhere;
+    }
+
+    /** Entries of cell i: {@link #entry}(e) for e in [{@link #cellStart}(i), cellStart(i + 1)). */
+    int cellStart(final int cell) {
+        return start[cell];
+    }
+
+    int entry(final int e) {
+        return entries[e];
+    }
+
+    float lowerBound(final int e) {
+        return lowerBounds[e];
+    }
+
+    /** Whether the ray starts at the centre, to the bit (a camera ray). */
+    boolean startsAtCentre(final float ox, final float oy, final float oz) {
+        return ox == cx && oy == cy && oz == cz && Float.floatToRawIntBits(ox) == Float.floatToRawIntBits(cx)
+                && Float.floatToRawIntBits(oy) == Float.floatToRawIntBits(cy)
+                && Float.floatToRawIntBits(oz) == Float.floatToRawIntBits(cz);
+    }
+
+    /**
+     * The cell of a ray from the centre with direction d; −1 when no binned shape can lie that way
+     * (the ray leaves the side of the shapes, or points beyond their images).
+     */
+    int cellOf(final float dx, final float dy, final float dz) {
+        final double dk = side * pick(dx, dy, dz, k);
+        if (!(dk > 0))
+            return -1;
+        final double inv = 1 / dk;
+        final double u = pick(dx, dy, dz, a) * inv, v = pick(dx, dy, dz, b) * inv;
+        final double fu = (u - u0) * su, fv = (v - v0) * sv;
+        if (!(fu >= 0 && fu < nu && fv >= 0 && fv < nv))
+            return -1;
+        return (int) fv * nu + (int) fu;
+    }
+
+    /**
+     * For a ray from o with direction d towards the centre, searched up to tmax: the cells its part
+     * within the shapes' slab may meet, as {first column, last column, first row, last row} into
+     * range, and the largest distance from the centre of that part; NaN where the cells are too many
+     * or the ray does not run towards the centre's side, so the tree must be searched; −1 where the
+     * ray cannot reach any binned shape.
+     */
+    double cellsTowards(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz,
+            final float tmax, final int[] range) {
+        final double ok = side * (pick(ox, oy, oz, k) - pick(cx, cy, cz, k)), dk = side * pick(dx, dy, dz, k);
+        if (!(dk < 0) || !(tmax >= 0))
+            return Double.NaN;
+        // σ(X − c)_k = ok + t·dk falls along the ray; the part with it in [nearK, farK]:
+        final double inv = 1 / dk;
+        final double t0 = Math.max(0, (farK - ok) * inv), t1 = Math.min(tmax, (nearK - ok) * inv);
+        if (!(t0 <= t1))
+            return -1;
+        final double oa = pick(ox, oy, oz, a) - pick(cx, cy, cz, a), ob = pick(ox, oy, oz, b) - pick(cx, cy, cz, b);
+        final double da = pick(dx, dy, dz, a), db = pick(dx, dy, dz, b);
+        final double k0 = ok + t0 * dk, k1 = ok + t1 * dk;
+        if (!(k0 > 0 && k1 > 0))
+            return Double.NaN;
+        final double a0 = oa + t0 * da, b0 = ob + t0 * db, a1 = oa + t1 * da, b1 = ob + t1 * db;
+        final double inv0 = 1 / k0, inv1 = 1 / k1;
+        final double ua = a0 * inv0, va = b0 * inv0, ub = a1 * inv1, vb = b1 * inv1;
+        final double uLo = Math.min(ua, ub), uHi = Math.max(ua, ub), vLo = Math.min(va, vb), vHi = Math.max(va, vb);
+        final double fu0 = (uLo - margin(uLo) - u0) * su, fu1 = (uHi + margin(uHi) - u0) * su;
+        final double fv0 = (vLo - margin(vLo) - v0) * sv, fv1 = (vHi + margin(vHi) - v0) * sv;
+        if (fu1 < 0 || fu0 >= nu || fv1 < 0 || fv0 >= nv)
+            return -1;
+        final int i0 = (int) Math.max(0, fu0), i1 = (int) Math.min(nu - 1, fu1);
+        final int j0 = (int) Math.max(0, fv0), j1 = (int) Math.min(nv - 1, fv1);
+        if ((long) (i1 - i0 + 1) * (j1 - j0 + 1) > MAX_QUERY_CELLS)
+            return Double.NaN;
+        range[0] = i0;
+        range[1] = i1;
+        range[2] = j0;
+        range[3] = j1;
+        // The distance from c is convex along the ray, so the part's largest is at one of its ends.
+        return Math.sqrt(Math.max(k0 * k0 + a0 * a0 + b0 * b0, k1 * k1 + a1 * a1 + b1 * b1)) * (1 + 1e-6);
+    }
+
+    /** Columns of the grid (cell = row · columns + column). */
+    int columns() {
+        return nu;
+    }
+
+    private static double pick(final float x, final float y, final float z, final int axis) {
+        return axis == 0 ? x : axis == 1 ? y : z;
+    }
+}
