@@ -20,17 +20,6 @@ public interface Own {
 
     /** Whether the class and each of its superclasses but the JDK's declare the mark (see above). */
     static boolean is(final Class<?> c) {
-        for (Class<?> s = c; s != null && !s.getName().startsWith("java."); s = s.getSuperclass())
-            if (!declares(s))
-                return false;
-        return true;
-    }
-
-    /** Whether the class declares the mark itself, directly or through an interface that extends it. */
-    private static boolean declares(final Class<?> c) {
-        for (final Class<?> i : c.getInterfaces())
-            if (Own.class.isAssignableFrom(i))
-                return true;
-        return false;
+        return OwnMarks.OWN.get(c);
     }
 }
