@@ -15,6 +15,7 @@ import picocli.CommandLine.Parameters;
 
 import raytracer.compile.CompiledScene;
 import raytracer.core.Scene;
+import raytracer.engine.EngineScene;
 import raytracer.engine.Shapes;
 import raytracer.math.Vec3;
 import raytracer.mesh.ObjParser;
@@ -84,9 +85,16 @@ final class InfoCommand implements Callable<Integer> {
                         b[3], b[4], b[5]));
         if (g.unbounded())
             out.println("unbounded: " + MeshStats.count(g.planeCount(), "plane", "planes"));
-        out.printf(Locale.ROOT, "BVH: %d nodes, depth %d, built in %.1f ms%n", g.nodeCount(), g.depth(), (t1 - t0) / 1e6);
+        out.printf(Locale.ROOT, "BVH: %d nodes, depth %d (the scene compiled in %.1f ms)%n", g.nodeCount(), g.depth(),
+                (t1 - t0) / 1e6);
         out.printf(Locale.ROOT, "compiled form: %.1f MB%s%n", g.bytes() / 1e6, g.triangleCount() == 0 ? ""
                 : String.format(Locale.ROOT, " (%.1f bytes per triangle)", (double) g.bytes() / g.triangleCount()));
+        final List<EngineScene.BinsSize> bins = compiled.engine().bins();
+        if (bins.isEmpty())
+            out.println("bins: none (camera and shadow rays search the BVH)");
+        for (final EngineScene.BinsSize s : bins)
+            out.printf(Locale.ROOT, "bins around %s: %,d cells, %,d entries (shape and cell), %.1f MB%n", s.around(), s.cells(),
+                    s.entries(), s.bytes() / 1e6);
         return RenderCommand.OK;
     }
 

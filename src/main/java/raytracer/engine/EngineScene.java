@@ -1,5 +1,8 @@
 package raytracer.engine;
 
+import java.util.ArrayList;
+import java.util.List;
+
 import raytracer.math.ONB;
 import raytracer.math.Vec3;
 
@@ -76,6 +79,22 @@ public final class EngineScene {
 
     public Shapes shapes() {
         return shapes;
+    }
+
+    /** The size of one point's bins: around the camera, or light i (1, 2, ...). */
+    public record BinsSize(String around, int cells, int entries, long bytes) {
+    }
+
+    /** The bins this scene has, the camera's first; none where the tree serves alone. */
+    public List<BinsSize> bins() {
+        final List<BinsSize> sizes = new ArrayList<>();
+        if (cameraBins != null)
+            sizes.add(new BinsSize("the camera", cameraBins.cells(), cameraBins.entryCount(), cameraBins.bytes()));
+        for (int i = 0; i < lightBins.length; i++)
+            if (lightBins[i] != null)
+                sizes.add(new BinsSize("light " + (i + 1), lightBins[i].cells(), lightBins[i].entryCount(),
+                        lightBins[i].bytes()));
+        return sizes;
     }
 
     /** Whether rays can be cast here, or must be given to {@link SampleTracer#trace}. */

@@ -319,6 +319,21 @@ final class RadialBins {
         return Math.sqrt(Math.max(k0 * k0 + a0 * a0 + b0 * b0, k1 * k1 + a1 * a1 + b1 * b1)) * (1 + 1e-6);
     }
 
+    /** The cells of the grid. */
+    int cells() {
+        return nu * nv;
+    }
+
+    /** Shape–cell pairs listed. */
+    int entryCount() {
+        return entries.length;
+    }
+
+    /** Bytes held by the arrays (object headers aside). */
+    long bytes() {
+        return 4L * (start.length + entries.length + lowerBounds.length + everywhere.length);
+    }
+
     /** Columns of the grid (cell = row · columns + column). */
     int columns() {
         return nu;

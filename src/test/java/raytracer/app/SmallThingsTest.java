@@ -135,6 +135,7 @@ class SmallThingsTest {
         assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane"), info);
         assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);
         assertTrue(info.contains("unbounded: 1 plane"), info);
+        assertTrue(info.contains("bins around the camera: "), info);
     }
 
     @Test
