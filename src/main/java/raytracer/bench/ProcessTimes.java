@@ -34,6 +34,9 @@ record ProcessTimes(List<Row> rows) {
         rows.add(time("course scene, bundled model, --engine course", args(small, "--engine", "course"), out, runs));
         if (!quick && Files.isReadable(BUNNY))
             rows.add(time("course scene, the course's bunny", args(small, "--model", BUNNY.toString()), out, runs));
+        if (!quick)
+            rows.add(time("course scene, 1920×1080, the README's final setting", args(small, "--width", "1920",
+                    "--height", "1080", "--sampler", "sobol", "-s", "8", "--max-error", "16"), out, runs));
         if (!quick) {
             final Path big = dir.resolve("million.obj");
             try (Writer w = Files.newBufferedWriter(big)) {
