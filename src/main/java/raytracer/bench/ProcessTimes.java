@@ -1,5 +1,6 @@
 package raytracer.bench;
 
+import java.io.File;
 import java.io.IOException;
 import java.io.Writer;
 import java.nio.file.Files;
@@ -74,14 +75,20 @@ record ProcessTimes(List<Row> rows) {
                 final int code = p.waitFor();
                 seconds[r] = (System.nanoTime() - t0) / 1e9;
                 if (code != 0)
-                    return new Row(what, String.join(" ", arguments), r + 1, Double.NaN, Double.NaN,
+                    return new Row(what, shown(arguments, out.getParent()), r + 1, Double.NaN, Double.NaN,
                             "exit " + code + ": " + Files.readString(log).strip());
             }
         } finally {
             Files.deleteIfExists(log);
         }
         Arrays.sort(seconds);
-        return new Row(what, String.join(" ", arguments), runs, seconds[0], seconds[runs / 2], null);
+        return new Row(what, shown(arguments, out.getParent()), runs, seconds[0], seconds[runs / 2], null);
+    }
+
+    /** The arguments as the table shows them: files of the results folder by their names alone. */
+    private static String shown(final List<String> arguments, final Path dir) {
+        final String prefix = dir.toString() + File.separator;
+        return String.join(" ", arguments.stream().map(a -> a.startsWith(prefix) ? a.substring(prefix.length()) : a).toList());
     }
 
     String markdown() {
