@@ -131,11 +131,22 @@ final class CheckCommand implements Callable<Integer> {
             table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
                     + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
                     + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
+            table.print(Report.cutShort(results));
+            if (results.stream().anyMatch(r -> r.status() == Status.TIMEOUT))
+                table.println("a check that times out may only be slow: give it more time with --timeout SECONDS (now "
+                        + seconds(timeout) + ")");
             // The pictures are kept where the picture was compared, passed or not.
-            if (pictures != null && results.stream().anyMatch(r -> r.name().equals(Catalog.PICTURE)
-                    && (r.status() == Status.PASS || r.status() == Status.FAIL)))
-                table.println("pictures of the course scene in " + pictures + ": " + Checker.YOURS + ", "
-                        + Checker.EXPECTED + ", " + Checker.DIFFERENCE);
+            if (pictures != null) {
+                final Result picture = results.stream().filter(r -> r.name().equals(Catalog.PICTURE)).findFirst()
+                        .orElse(null);
+                if (picture != null && (picture.status() == Status.PASS || picture.status() == Status.FAIL))
+                    table.println("pictures of the course scene in " + pictures + ": " + Checker.YOURS + ", "
+                            + Checker.EXPECTED + ", " + Checker.DIFFERENCE);
+                else
+                    table.println("no pictures kept in " + pictures + ": " + (picture == null
+                            ? "the fidelity section did not run"
+                            : "the course scene was not rendered (" + Report.word(picture.status()) + ")"));
+            }
             final Map<String, Object> report = Report.header();
             report.putAll(Report.json(new Report.Run(given == null ? null : given.toString(), timeout, strict, weights),
                     results));
@@ -148,7 +159,7 @@ final class CheckCommand implements Callable<Integer> {
                         results, null)), weights);
             return Report.exitCode(results, strict);
         } catch (final Submission.CompileException e) {
-            throw new UsageException("cannot compile " + given + ":\n" + e.getMessage());
+            throw new UsageException(e.found() ? "cannot compile " + given + ":\n" + e.getMessage() : e.getMessage());
         }
     }
 

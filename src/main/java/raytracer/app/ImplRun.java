@@ -50,7 +50,7 @@ final class ImplRun {
             copyErr.join();
             return code;
         } catch (final Submission.CompileException e) {
-            throw new UsageException("cannot compile " + impl + ":\n" + e.getMessage());
+            throw new UsageException(e.found() ? "cannot compile " + impl + ":\n" + e.getMessage() : e.getMessage());
         }
     }
 

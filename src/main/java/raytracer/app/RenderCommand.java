@@ -210,9 +210,11 @@ public final class RenderCommand implements Callable<Integer> {
                     MeshStats.count(job.skippedFaces, "face", "faces"), job.skippedFaces == 1 ? "has" : "have",
                     sceneFile == null ? "the model" : MeshStats.count(job.meshesSkipping, "mesh", "meshes"));
         final long rays = renderer.primaryRays() + renderer.shadowRays();
-        report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %.1f M rays/s)%n",
+        final double millionsPerSecond = rays / (renderNanos / 1e3);
+        // A slow implementation of the user's own traces thousands, not millions, of rays a second.
+        report.printf(Locale.ROOT, "load %.1f ms, build %.1f ms, render %.1f ms (%d rays, %s M rays/s)%n",
                 job.loadNanos / 1e6, (job.buildNanos + compileNanos) / 1e6, renderNanos / 1e6, rays,
-                rays / (renderNanos / 1e3));
+                String.format(Locale.ROOT, millionsPerSecond < 0.1 ? "%.3f" : "%.1f", millionsPerSecond));
     }
 
     /** Checks the options before any work; returns whether the course engine was asked for. */

@@ -38,6 +38,19 @@ public final class Report {
     }
 
     /**
+     * The checks that did not pass whose figure the table cut, each in full on lines of its own; ""
+     * when there are none.
+     */
+    public static String cutShort(final List<Result> results) {
+        final StringBuilder b = new StringBuilder();
+        for (final Result r : results)
+            if (r.status() != Status.PASS && r.figure().length() > FIGURE_WIDTH)
+                b.append(b.length() == 0 ? "in full:\n" : "").append("  ").append(r.name()).append(": ")
+                        .append(r.figure()).append('\n');
+        return b.toString();
+    }
+
+    /**
      * The table: the checks of what the course asks first, then, under their own heading, those
      * beyond the course, which count only under --strict (and the heading says whether they do).
      */

@@ -112,7 +112,7 @@ public final class Submission implements AutoCloseable {
             }
         }
         if (sources.stream().noneMatch(f -> IMPL.contains(className(root, f))))
-            throw new CompileException(folder + ": no impl classes (raytracer/geom/Plane.java, ...) under " + root);
+            throw CompileException.notFound(folder + ": no impl classes (raytracer/geom/Plane.java, ...) under " + root);
         final Path into = Files.createTempDirectory("raytracer-impl-");
         try {
             compile(sources, into);
@@ -129,7 +129,7 @@ public final class Submission implements AutoCloseable {
         for (final String candidate : List.of("impl", "src/impl/java", "src/main/java", "src", "."))
             if (Files.isDirectory(folder.resolve(candidate).resolve("raytracer")))
                 return folder.resolve(candidate).normalize();
-        throw new CompileException(folder + ": no raytracer/ source folder in it, nor in its impl/, src/impl/java or src/");
+        throw CompileException.notFound(folder + ": no raytracer/ source folder in it, nor in its impl/, src/impl/java or src/");
     }
 
     private static String className(final Path root, final Path file) {
@@ -162,10 +162,14 @@ public final class Submission implements AutoCloseable {
         }
     }
 
-    /** "impl/raytracer/geom/Plane.java:12: cannot find symbol ...", as javac prints it. */
+    /**
+     * "impl/raytracer/geom/Plane.java:12: cannot find symbol; symbol: variable EPSX; location: class
+     * Constants": javac's message on one line.
+     */
     private static String line(final Diagnostic<? extends JavaFileObject> d) {
         final String file = d.getSource() == null ? "" : Path.of(d.getSource().toUri()).toString() + ":" + d.getLineNumber() + ": ";
-        return file + d.getMessage(Locale.ROOT).lines().findFirst().orElse("");
+        return file + d.getMessage(Locale.ROOT).lines().map(l -> l.strip().replaceAll("\\s+", " "))
+                .filter(l -> !l.isEmpty()).collect(Collectors.joining("; "));
     }
 
     /** The directory or jar of the classes, for the check JVM's class path. */
@@ -207,9 +211,24 @@ public final class Submission implements AutoCloseable {
     /** Sources that could not be compiled, or not found; the message names each error as file:line. */
     public static final class CompileException extends Exception {
         private static final long serialVersionUID = 1L;
+        private final boolean found;
 
         public CompileException(final String message) {
+            this(message, true);
+        }
+
+        private CompileException(final String message, final boolean found) {
             super(message);
+            this.found = found;
+        }
+
+        static CompileException notFound(final String message) {
+            return new CompileException(message, false);
+        }
+
+        /** Whether there were sources, which did not compile; false where none were found. */
+        public boolean found() {
+            return found;
         }
     }
 }

@@ -2,6 +2,8 @@ package raytracer.provenance;
 
 import java.net.URL;
 import java.security.CodeSource;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.ExecutionException;
 
 /**
  * Where a failure lies for the person who has to fix it: the first frame of its stack trace in code
@@ -16,7 +18,11 @@ public final class Blame {
     }
 
     /** "java.lang.X: message at Class.method (File.java:12)", and ", caused by …" for a cause. */
-    public static String describe(final Throwable t) {
+    public static String describe(final Throwable thrown) {
+        // A worker thread's failure arrives wrapped; what it says is the cause's.
+        Throwable t = thrown;
+        while ((t instanceof ExecutionException || t instanceof CompletionException) && t.getCause() != null)
+            t = t.getCause();
         final StringBuilder b = new StringBuilder(t.toString());
         final StackTraceElement at = blamed(t);
         if (at != null)

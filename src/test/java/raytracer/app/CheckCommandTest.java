@@ -125,6 +125,27 @@ class CheckCommandTest {
     }
 
     @Test
+    void check_unknownSymbol_errorKeepsJavacsDetailOnItsLine() throws Exception {
+        Files.createDirectories(dir.resolve("src/raytracer/geom"));
+        Files.writeString(dir.resolve("src/raytracer/geom/GeomFactory.java"),
+                "package raytracer.geom;\n\npublic class GeomFactory {\n    float e = raytracer.math.Constants.EPSX;\n}\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", dir.resolve("src").toString()));
+
+        assertTrue(cli.errors().contains("GeomFactory.java:4: cannot find symbol; symbol: variable EPSX"), cli.errors());
+    }
+
+    @Test
+    void check_folderWithoutSources_saysSoWithoutCompiling() throws Exception {
+        final Path empty = Files.createDirectories(dir.resolve("empty"));
+
+        assertEquals(RenderCommand.USAGE, cli.run("check", empty.toString()));
+
+        assertEquals("raytracer: " + empty + ": no raytracer/ source folder in it, nor in its impl/, src/impl/java or src/\n",
+                cli.errors());
+    }
+
+    @Test
     void check_timeoutNotANumber_isAUsageErrorNamingTheValue() {
         assertEquals(RenderCommand.USAGE, cli.run("check", "--timeout", "soon"));
 

@@ -110,6 +110,15 @@ class ReportTest {
     }
 
     @Test
+    void cutShort_failureLongerThanTheTable_isGivenInFull() {
+        final String longFigure = "exception: " + "x".repeat(200);
+        final List<Result> results = List.of(new Result("fidelity", "course-scene", COURSE, Status.ERROR, longFigure, 1),
+                new Result("behaviour", "phong", COURSE, Status.PASS, "y".repeat(200), 1));
+
+        assertEquals("in full:\n  course-scene: " + longFigure + "\n", Report.cutShort(results));
+    }
+
+    @Test
     void protocol_numbers_comeBackByName() {
         final Verdict v = Verdict.fail("2 of 6 cases failed: a, b").with("cases", 6).with("failed", 2);
 

@@ -510,6 +510,10 @@ final class BehaviourChecks {
                     (float) random.nextDouble(-20, 20)).sub(o).normalized();
             final Ray ray = new Ray(o, d);
             final Hit x = bvh.hit(ray, null, 0, INF), y = list.hit(ray, null, 0, INF);
+            if (x == null) {
+                tally.that(false, "BVH.hit returned null instead of a Hit (a miss is Hit.No.get())");
+                return tally.verdict();
+            }
             if (x.hits() != y.hits() || x.hits() && Math.abs(x.getParameter() - y.getParameter()) > 1e-4f)
                 differ++;
         }

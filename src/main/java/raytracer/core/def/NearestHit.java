@@ -28,6 +28,10 @@ final class NearestHit {
             final Hit h = o instanceof StandardObj && Own.is(o)
                     ? ((StandardObj) o).hitWithin(ray, tmin, tmax)
                     : o.hit(ray, o, tmin, tmax);
+            // The course's search fails here too, with a bare NullPointerException; this one says why.
+            if (h == null)
+                throw new NullPointerException(o.getClass().getName() + ".hit returned null instead of a Hit: a miss is "
+                        + "Hit.No.get()");
             if (h.hits()) {
                 final float t = h.getParameter();
                 if (t < tmax) {

@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.core.Trace;
 import raytracer.geom.BBox;
 import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
@@ -56,6 +57,37 @@ class SimpleAcceleratorTest {
     private static Obj triangleAt(final float z) {
         return new StandardObj(GeomFactory.createTriangle(new Point(0, 0, z), new Point(4, 0, z), new Point(0, 4, z)),
                 new SingleColor(Color.WHITE));
+    }
+
+    @Test
+    void hit_objectAnsweringNull_failsNamingItsClass() {
+        // The course's search fails too, with a NullPointerException; this one says what went wrong.
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(new NullHit());
+
+        final NullPointerException e = assertThrows(NullPointerException.class,
+                () -> accel.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, Float.POSITIVE_INFINITY));
+
+        assertEquals(NullHit.class.getName() + ".hit returned null instead of a Hit: a miss is Hit.No.get()",
+                e.getMessage());
+    }
+
+    /** An object as a student's BVH may be written: null for a miss. */
+    private static final class NullHit implements Obj {
+        @Override
+        public BBox bbox() {
+            return BBox.INF;
+        }
+
+        @Override
+        public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
+            return null;
+        }
+
+        @Override
+        public Color shade(final Hit hit, final Trace trace) {
+            return Color.BLACK;
+        }
     }
 
     @Test
