@@ -310,6 +310,7 @@
                 <exclude>raytracer/kernel/**</exclude>
                 <exclude>raytracer/math/**</exclude>
                 <exclude>raytracer/mesh/**</exclude>
+                <exclude>raytracer/pixels/**</exclude>
                 <exclude>raytracer/provenance/**</exclude>
                 <exclude>raytracer/render/**</exclude>
                 <exclude>raytracer/sampling/**</exclude>

@@ -6,8 +6,16 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashMap;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
 import java.util.spi.ToolProvider;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
@@ -16,11 +24,14 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * The seam between the course's API and the engine, as the compiled classes have it (read by
- * jdeps): the engine's packages know nothing of the course's, and the course's packages reach the
- * engine only through the adapter, {@code raytracer.compile}. The kernels (plain-number ray tests)
- * and {@code raytracer.math} (immutable values) are shared by both sides. The checks of
- * {@code check} see nothing but the course's packages.
+ * The layers as the compiled classes have them (read by jdeps). The engine's packages know nothing
+ * of the course's, and the course's packages reach the engine only through the adapter,
+ * {@code raytracer.compile}. The kernels (plain-number ray tests) and {@code raytracer.math}
+ * (immutable values) are shared by both sides. The checks of {@code check} see nothing but the
+ * course's packages. No packages depend on each other in a circle, except the course's own
+ * {@code core}, {@code core.def} and {@code geom}, whose API refers both ways; the course classes
+ * that are facades over the project (its Renderer, OBJReader and Main) count as layers of their own,
+ * above what they delegate to.
  */
 class LayeringTest {
 
@@ -54,6 +65,87 @@ class LayeringTest {
             if (from.contains(packageOf(e[0])) && !allowed.contains(packageOf(e[1])))
                 bad.add(e[0] + " -> " + e[1]);
         return bad;
+    }
+
+    /** The course's classes whose work the project's packages do; each is a node of its own. */
+    private static final Set<String> FACADES = Set.of("raytracer.core.Renderer", "raytracer.core.OBJReader",
+            "raytracer.core.def.Main");
+    /** The course's packages that refer to each other through its API. */
+    private static final Set<String> COURSE_CYCLE = Set.of("raytracer.core", "raytracer.core.def", "raytracer.geom");
+
+    /** A class's node in the package graph: its package, or itself for a facade (with its nested classes). */
+    private static String node(final String className) {
+        final String top = className.contains("$") ? className.substring(0, className.indexOf('$')) : className;
+        return FACADES.contains(top) ? top : packageOf(top);
+    }
+
+    @Test
+    void packages_dependOnEachOtherInNoCircle_butTheCoursesOwn() {
+        final Map<String, Set<String>> graph = new TreeMap<>();
+        for (final String[] e : edges) {
+            final String a = node(e[0]), b = node(e[1]);
+            graph.computeIfAbsent(a, k -> new TreeSet<>());
+            graph.computeIfAbsent(b, k -> new TreeSet<>());
+            if (!a.equals(b))
+                graph.get(a).add(b);
+        }
+        final List<String> circles = new ArrayList<>();
+        for (final Set<String> component : new StronglyConnected(graph).components())
+            if (component.size() > 1 && !COURSE_CYCLE.containsAll(component)) {
+                final StringBuilder why = new StringBuilder(component.toString());
+                for (final String a : component)
+                    for (final String b : graph.get(a))
+                        if (component.contains(b))
+                            why.append("\n  ").append(a).append(" -> ").append(b);
+                circles.add(why.toString());
+            }
+
+        assertEquals(List.of(), circles);
+    }
+
+    /** Tarjan's strongly connected components. */
+    private static final class StronglyConnected {
+        private final Map<String, Set<String>> graph;
+        private final Map<String, Integer> index = new HashMap<>(), low = new HashMap<>();
+        private final Deque<String> stack = new ArrayDeque<>();
+        private final Set<String> onStack = new HashSet<>();
+        private final List<Set<String>> found = new ArrayList<>();
+
+        StronglyConnected(final Map<String, Set<String>> graph) {
+            this.graph = graph;
+        }
+
+        List<Set<String>> components() {
+            for (final String v : graph.keySet())
+                if (!index.containsKey(v))
+                    visit(v);
+            return found;
+        }
+
+        private void visit(final String v) {
+            index.put(v, index.size());
+            low.put(v, index.get(v));
+            stack.push(v);
+            onStack.add(v);
+            for (final String w : graph.get(v)) {
+                if (!index.containsKey(w)) {
+                    visit(w);
+                    low.put(v, Math.min(low.get(v), low.get(w)));
+                } else if (onStack.contains(w)) {
+                    low.put(v, Math.min(low.get(v), index.get(w)));
+                }
+            }
+            if (low.get(v).equals(index.get(v))) {
+                final Set<String> component = new TreeSet<>();
+                String w;
+                do {
+                    w = stack.pop();
+                    onStack.remove(w);
+                    component.add(w);
+                } while (!w.equals(v));
+                found.add(component);
+            }
+        }
     }
 
     @Test

@@ -15,12 +15,14 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.math.Vec3;
+import raytracer.pixels.Sampling;
+import raytracer.pixels.StopRule;
 import raytracer.render.RenderException;
 import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
+import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
 import raytracer.scene.ModelSource;
@@ -72,7 +74,7 @@ public final class RenderCommand implements Callable<Integer> {
     Float maxError;
     @Option(names = "--min-samples", paramLabel = "N", description = "with --max-error: 2 to "
             + RenderLimits.MAX_SUPERSAMPLE * RenderLimits.MAX_SUPERSAMPLE + " samples every pixel takes first"
-            + " (default: " + Renderer.ERROR_MIN_SAMPLES + ")")
+            + " (default: " + StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES + ")")
     Integer minSamples;
     @Option(names = "--smooth", negatable = true,
             description = "shade meshes smooth (--smooth; without vn normals they are computed) or flat (--no-smooth);"
@@ -152,8 +154,6 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     private Renderer renderer(final Job job, final Scene scene, final boolean courseEngine) throws UsageException {
-        Renderer r = new Renderer(scene, job.width, job.height, job.superSample,
-                courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED).sampler(job.sampler, job.seed);
         if (adaptive && job.sampler != SamplePattern.COURSE)
             throw new UsageException("option '--adaptive' (the corner rule) needs the course sampler, not "
                     + job.sampler.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
@@ -161,15 +161,15 @@ public final class RenderCommand implements Callable<Integer> {
         if (seed != null && job.sampler == SamplePattern.COURSE)
             err.println("raytracer: warning: --seed moves only the jitter and sobol samplers' samples; the course"
                     + " sampler has none to move");
-        if (adaptive)
-            r = r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
-        if (maxError != null)
-            r = r.errorAdaptive(maxError, minSamples());
-        return r;
+        final StopRule stop = adaptive ? new StopRule.Corners(StopRule.Corners.DEFAULT_THRESHOLD)
+                : maxError != null ? new StopRule.ErrorBelow(maxError, minSamples()) : StopRule.ALL;
+        return new Renderer(scene, job.width, job.height, job.superSample,
+                courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED)
+                .sampling(new Sampling(job.sampler, job.seed, stop));
     }
 
     private int minSamples() {
-        return minSamples != null ? minSamples : Renderer.ERROR_MIN_SAMPLES;
+        return minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES;
     }
 
     /** How the samples were taken, for the report: the sampler, and what an adaptive rule took. */
@@ -323,7 +323,7 @@ public final class RenderCommand implements Callable<Integer> {
                     : model.toString()) + (n < 0 ? "" : " (" + n + " triangle" + (n == 1 ? "" : "s") + ")") + users, w, h,
                     superSample != null ? superSample : CourseScene.SUPERSAMPLE,
                     sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
-                    seed != null ? seed : Renderer.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces(),
+                    seed != null ? seed : Sampling.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces(),
                     scene.skippedFaces() > 0 ? 1 : 0);
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());

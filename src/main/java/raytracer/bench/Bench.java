@@ -20,10 +20,11 @@ import java.util.Set;
 import raytracer.compile.CompiledScene;
 import raytracer.compile.SearchTests;
 import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.engine.Shapes;
+import raytracer.pixels.StopRule;
 import raytracer.render.TileRenderer;
+import raytracer.sampling.SamplePattern;
 
 /**
  * The benchmark: render time against error for every render configuration the project has, on fixed
@@ -177,18 +178,24 @@ public final class Bench {
         for (final int s : samples)
             if (s >= 3)
                 configs.add(Config.cornerRule(s, cores));
-        for (final SamplePattern p : List.of(SamplePattern.JITTER, SamplePattern.SOBOL))
+        for (final SamplePattern p : randomPatterns())
             for (final int s : samples)
-                configs.add(Config.sampled(p, s, cores, -1));
-        for (final SamplePattern p : List.of(SamplePattern.JITTER, SamplePattern.SOBOL))
+                configs.add(Config.sampled(p, s, cores, StopRule.ALL));
+        for (final SamplePattern p : randomPatterns())
             for (final float e : quick ? QUICK_MAX_ERRORS : MAX_ERRORS)
-                configs.add(Config.sampled(p, ERROR_DRIVEN_SAMPLES, cores, e));
+                configs.add(Config.sampled(p, ERROR_DRIVEN_SAMPLES, cores,
+                        new StopRule.ErrorBelow(e, StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES)));
         if (cores > 1) {
             configs.add(new Config(Config.Accelerator.COMPILED, 2, 1));
             if (scene != BenchScene.BIGMESH || !quick)
                 configs.add(new Config(Config.Accelerator.COURSE_BVH, 2, 1));
         }
         return configs;
+    }
+
+    /** Every pattern but the course's grid: those whose samples a seed places. */
+    private static List<SamplePattern> randomPatterns() {
+        return Arrays.stream(SamplePattern.values()).filter(p -> p != SamplePattern.COURSE).toList();
     }
 
     private List<Result> measure(final BenchScene scene, final Map<BenchScene, Double> truthErrors,

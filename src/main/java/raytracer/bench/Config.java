@@ -3,41 +3,57 @@ package raytracer.bench;
 import java.io.FileNotFoundException;
 import java.util.Locale;
 
-import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
-import raytracer.core.Scene;
 import raytracer.compile.CompiledScene;
+import raytracer.core.Renderer;
+import raytracer.core.Scene;
+import raytracer.pixels.Sampling;
+import raytracer.pixels.StopRule;
+import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 
 /**
  * One way of rendering: which accelerator or engine, how many samples where, how many threads, and
- * whether pixels stop early: by the corner rule (adaptive, the course grid only) or when their
- * estimated standard error falls below maxError levels (negative: off).
+ * whether pixels stop early (the sampling's {@link StopRule}).
  */
-record Config(Accelerator accelerator, int superSample, int threads, boolean adaptive, SamplePattern sampler,
-        float maxError) {
+record Config(Accelerator accelerator, int superSample, int threads, Sampling sampling) {
 
+    /** Every sample of the course's grid. */
     Config(final Accelerator accelerator, final int superSample, final int threads) {
-        this(accelerator, superSample, threads, false, SamplePattern.COURSE, -1);
+        this(accelerator, superSample, threads, Sampling.COURSE);
     }
 
     /** The course grid with the corner rule. */
     static Config cornerRule(final int superSample, final int threads) {
-        return new Config(Accelerator.COMPILED, superSample, threads, true, SamplePattern.COURSE, -1);
+        return new Config(Accelerator.COMPILED, superSample, threads,
+                Sampling.COURSE.stop(new StopRule.Corners(StopRule.Corners.DEFAULT_THRESHOLD)));
     }
 
-    /** The compiled engine with another sampler, every sample taken (maxError negative) or error-driven. */
-    static Config sampled(final SamplePattern sampler, final int superSample, final int threads, final float maxError) {
-        return new Config(Accelerator.COMPILED, superSample, threads, false, sampler, maxError);
+    /** The compiled engine with another sampler, every sample taken or error-driven. */
+    static Config sampled(final SamplePattern sampler, final int superSample, final int threads, final StopRule stop) {
+        return new Config(Accelerator.COMPILED, superSample, threads,
+                new Sampling(sampler, Sampling.DEFAULT_SEED, stop));
+    }
+
+    SamplePattern sampler() {
+        return sampling.pattern();
+    }
+
+    boolean adaptive() {
+        return sampling.stop() instanceof StopRule.Corners;
     }
 
     boolean errorDriven() {
-        return maxError >= 0;
+        return sampling.stop() instanceof StopRule.ErrorBelow;
+    }
+
+    /** The error threshold of an error-driven configuration, in 0–255 levels. */
+    float maxError() {
+        return ((StopRule.ErrorBelow) sampling.stop()).levels();
     }
 
     /** How pixels stop early, for the tables: "", "corners" or "error < 2". */
     String stopping() {
-        return adaptive ? "corners" : errorDriven() ? String.format(Locale.ROOT, "error < %s", trim(maxError)) : "";
+        return adaptive() ? "corners" : errorDriven() ? String.format(Locale.ROOT, "error < %s", trim(maxError())) : "";
     }
 
     private static String trim(final float f) {
@@ -65,7 +81,7 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
     }
 
     String label() {
-        return accelerator.label + ", " + sampler.id() + " " + superSample + "x" + superSample
+        return accelerator.label + ", " + sampler().id() + " " + superSample + "x" + superSample
                 + (stopping().isEmpty() ? "" : " (" + stopping() + ")") + " spp, " + threads + " thread"
                 + (threads == 1 ? "" : "s");
     }
@@ -81,11 +97,7 @@ record Config(Accelerator accelerator, int superSample, int threads, boolean ada
     }
 
     Renderer renderer(final Scene traced, final int width, final int height) {
-        final Renderer r = new Renderer(traced, width, height, superSample,
-                accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE)
-                .sampler(sampler, Renderer.DEFAULT_SEED);
-        if (adaptive)
-            return r.adaptive(Renderer.ADAPTIVE_THRESHOLD);
-        return errorDriven() ? r.errorAdaptive(maxError, Renderer.ERROR_MIN_SAMPLES) : r;
+        return new Renderer(traced, width, height, superSample,
+                accelerator.compiled ? Renderer.Engine.COMPILED : Renderer.Engine.COURSE).sampling(sampling);
     }
 }

@@ -16,12 +16,13 @@ import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
-import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
-import raytracer.core.SamplePositions;
-import raytracer.core.Scene;
 import raytracer.compile.Sampler;
+import raytracer.core.Renderer;
+import raytracer.core.Scene;
 import raytracer.image.AtomicFile;
+import raytracer.pixels.Sampling;
+import raytracer.sampling.SamplePattern;
+import raytracer.sampling.SamplePositions;
 
 /**
  * A scene's ground truth: per pixel the mean, kept in double, of two independent stratified-jitter
@@ -32,7 +33,7 @@ import raytracer.image.AtomicFile;
  */
 final class GroundTruth {
 
-    /** The seeds of the two halves; the benchmark's configurations use {@link Renderer#DEFAULT_SEED}. */
+    /** The seeds of the two halves; the benchmark's configurations use {@link Sampling#DEFAULT_SEED}. */
     static final long SEED_A = 0x5EED_0A, SEED_B = 0x5EED_0B;
 
     private final int width, height;

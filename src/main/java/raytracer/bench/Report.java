@@ -8,7 +8,8 @@ import java.util.Locale;
 import java.util.Map;
 
 import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
+import raytracer.pixels.StopRule;
+import raytracer.sampling.SamplePattern;
 
 /** The benchmark's tables. */
 final class Report {
@@ -37,7 +38,7 @@ final class Report {
         b.append("Sampler: where a pixel's samples go (course: the course's grid; jitter: one random sample per cell; "
                 + "sobol: Owen-scrambled Sobol points). Stop: corners = the corner rule (`--adaptive`); error < L = "
                 + "samples in batches until the pixel's estimated standard error is below L levels (`--max-error L`), "
-                + "at least " + Renderer.ERROR_MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
+                + "at least " + StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES + "; in brackets the samples per pixel it took on average, of at most "
                 + "the spp column. Errors take each 8-bit level v of a render at v + 0.5, the middle of the values it "
                 + "stands for, so a channel's largest possible error is 255.5.\n\n");
         b.append("Each ground truth's own error (RMSE, estimated from its two halves): ");

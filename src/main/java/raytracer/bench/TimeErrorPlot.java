@@ -23,8 +23,8 @@ import org.knowm.xchart.style.lines.SeriesLines;
 import org.knowm.xchart.style.markers.Marker;
 import org.knowm.xchart.style.markers.SeriesMarkers;
 
-import raytracer.core.SamplePattern;
 import raytracer.image.Png;
+import raytracer.sampling.SamplePattern;
 
 /**
  * The benchmark's plot, log-log: warm render time against RMSE, all cores. Colour says the scene,

@@ -27,6 +27,7 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
+import raytracer.mesh.CourseBvhOrder;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;

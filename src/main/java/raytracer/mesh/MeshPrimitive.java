@@ -1,6 +1,5 @@
 package raytracer.mesh;
 
-import raytracer.compile.CompiledPrimitive;
 import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.geom.BBox;
@@ -23,7 +22,7 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     private final TriangleMesh mesh;
     private final BBox bbox;
-    private volatile CompiledPrimitive compiled;
+    private volatile MeshSearch search;
 
     public MeshPrimitive(final TriangleMesh mesh) {
         this.mesh = mesh;
@@ -43,15 +42,15 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     @Override
     public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-        CompiledPrimitive c = compiled;
-        if (c == null) {
+        MeshSearch s = search;
+        if (s == null) {
             synchronized (this) {
-                if (compiled == null)
-                    compiled = CompiledPrimitive.of(this);
-                c = compiled;
+                if (search == null)
+                    search = new MeshSearch(this);
+                s = search;
             }
         }
-        return c.hit(ray, obj, tmin, tmax);
+        return s.hit(ray, obj, tmin, tmax);
     }
 
     @Override

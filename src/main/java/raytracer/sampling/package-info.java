@@ -1,6 +1,9 @@
 /**
- * Sample positions inside a pixel as pure functions of a seed, the pixel and the sample's number:
- * stratified jitter and Owen-scrambled Sobol points. Nothing here keeps state, so the positions a
- * pixel gets do not depend on which thread renders it or in which order.
+ * Where a pixel's samples go: the course's grid ({@link raytracer.sampling.SampleGrid}, accumulated
+ * in float as the course does), stratified jitter and Owen-scrambled Sobol points
+ * ({@link raytracer.sampling.SamplePattern}), walked pixel by pixel by
+ * {@link raytracer.sampling.SamplePositions}. Jitter and Sobol positions are pure functions of the
+ * seed, the pixel and the sample's number, so a pixel gets the same positions whichever thread
+ * renders it and in whatever order.
  */
 package raytracer.sampling;

@@ -18,6 +18,7 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.render.TileRenderer;
+import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 
 class RendererTest {

@@ -13,7 +13,6 @@ import raytracer.core.Camera;
 import raytracer.core.LightSource;
 import raytracer.core.PerspectiveCamera;
 import raytracer.core.Renderer;
-import raytracer.core.SamplePattern;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.def.Accelerator;
@@ -27,8 +26,10 @@ import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
+import raytracer.pixels.Sampling;
 import raytracer.provenance.Own;
 import raytracer.render.RenderLimits;
+import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
 
@@ -117,7 +118,7 @@ public final class SceneFile {
         if (tooBig != null)
             throw root.error("image", tooBig);
         final SamplePattern sampler = sampler(section);
-        final long seed = section.bounded("seed", (int) Renderer.DEFAULT_SEED, 0, RenderLimits.MAX_SEED);
+        final long seed = section.bounded("seed", (int) Sampling.DEFAULT_SEED, 0, RenderLimits.MAX_SEED);
         final Float maxError = section.has("max-error") ? section.number("max-error") : null;
         if (maxError != null && !(maxError >= 0 && maxError <= 255))
             throw section.error("max-error", "should be between 0 and 255 levels, found " + maxError);

@@ -19,10 +19,10 @@ import org.junit.jupiter.params.provider.MethodSource;
 import raytracer.app.Cli;
 import raytracer.app.RenderCommand;
 import raytracer.core.Hit;
-import raytracer.core.SamplePattern;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.sampling.SamplePattern;
 
 class SceneFileTest {
 

@@ -1,4 +1,4 @@
-package raytracer.core;
+package raytracer.sampling;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

@@ -1,4 +1,4 @@
-package raytracer.core;
+package raytracer.sampling;
 
 import java.util.Locale;
 

@@ -1,4 +1,4 @@
-package raytracer.compile;
+package raytracer.mesh;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 

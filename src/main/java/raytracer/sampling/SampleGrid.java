@@ -1,4 +1,4 @@
-package raytracer.core;
+package raytracer.sampling;
 
 /**
  * Where the course casts a pixel's samples, in image fractions. With s = superSample, sample (i, j)

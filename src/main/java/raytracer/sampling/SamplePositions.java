@@ -1,9 +1,6 @@
-package raytracer.core;
+package raytracer.sampling;
 
 import java.util.Arrays;
-
-import raytracer.sampling.Hash;
-import raytracer.sampling.OwenSobol;
 
 /**
  * The sample positions of each pixel of a work unit, in image fractions, walked pixel by pixel like

@@ -1,13 +1,10 @@
-package raytracer.compile;
+package raytracer.mesh;
 
 import java.util.ArrayDeque;
-import java.util.Arrays;
 import java.util.Deque;
 
 import raytracer.engine.PartOrder;
 import raytracer.geom.FlatPrimitive;
-import raytracer.geom.GeometrySink;
-import raytracer.mesh.MeshPrimitive;
 
 /**
  * How a whole mesh's triangles win ties: in the order the course's BVH of them tries them, the BVH
@@ -18,45 +15,26 @@ import raytracer.mesh.MeshPrimitive;
  * time two triangles of the mesh tie. It is computed here, not with the class path's {@code BVH}: that
  * may be a student's.
  */
-final class CourseBvhOrder {
+public final class CourseBvhOrder {
 
     private CourseBvhOrder() {
     }
 
     /** The tie order of the primitive's parts, or null where their numbering is the order. */
-    static PartOrder of(final FlatPrimitive primitive) {
-        return primitive instanceof MeshPrimitive ? new PartOrder(() -> ranks(minimumPoints(primitive))) : null;
+    public static PartOrder of(final FlatPrimitive primitive) {
+        return primitive instanceof MeshPrimitive
+                ? new PartOrder(() -> ranks(minimumPoints(((MeshPrimitive) primitive).mesh())))
+                : null;
     }
 
     /** Each triangle's box minimum point, as x, y, z per triangle. */
-    private static float[] minimumPoints(final FlatPrimitive primitive) {
-        final float[][] mins = { new float[48] };
-        final int[] count = { 0 };
-        primitive.flatten(new GeometrySink() {
-            @Override
-            public void triangle(final float ax, final float ay, final float az, final float bx, final float by,
-                    final float bz, final float cx, final float cy, final float cz) {
-                if (3 * count[0] + 3 > mins[0].length)
-                    mins[0] = Arrays.copyOf(mins[0], 2 * mins[0].length);
-                final float[] m = mins[0];
-                m[3 * count[0]] = min(ax, bx, cx);
-                m[3 * count[0] + 1] = min(ay, by, cy);
-                m[3 * count[0] + 2] = min(az, bz, cz);
-                count[0]++;
-            }
-
-            @Override
-            public void sphere(final float cx, final float cy, final float cz, final float r) {
-                throw new IllegalStateException("a mesh describes only triangles");
-            }
-
-            @Override
-            public void plane(final float sx, final float sy, final float sz, final float nx, final float ny,
-                    final float nz) {
-                throw new IllegalStateException("a mesh describes only triangles");
-            }
-        });
-        return Arrays.copyOf(mins[0], 3 * count[0]);
+    private static float[] minimumPoints(final TriangleMesh mesh) {
+        final float[] mins = new float[3 * mesh.triangleCount()];
+        for (int t = 0; t < mesh.triangleCount(); t++)
+            for (int k = 0; k < 3; k++)
+                mins[3 * t + k] = min(mesh.coordinate(mesh.corner(t, 0), k), mesh.coordinate(mesh.corner(t, 1), k),
+                        mesh.coordinate(mesh.corner(t, 2), k));
+        return mins;
     }
 
     /** The course's {@code Vec4.min}: a component is replaced only by a strictly smaller one. */
