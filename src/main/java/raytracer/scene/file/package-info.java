@@ -1,0 +1,6 @@
+/**
+ * Scene files (YAML): camera, image, lights, shapes, meshes and materials. Each section is read
+ * through {@link raytracer.scene.file.Section}, which names the file and line of a bad key or value
+ * and rejects keys it does not know.
+ */
+package raytracer.scene.file;
