@@ -11,30 +11,25 @@ import javax.management.ObjectName;
 
 /**
  * The JIT policy of a render run as its own process. HotSpot's optimising compiler (C2) spends about
- * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that time
- * from the render threads; its first tier (C1) compiles at once, to code that renders about 1.4 times
- * slower once warm. Measured whole (README, "Whole command-line renders"), C1 alone is the faster up
- * to renders of several seconds. So for a render of at most {@link #SHORT_SAMPLES} samples, of a model
- * of at most {@link #SHORT_MODEL_BYTES}, the command line asks the JVM, through its DiagnosticCommand
- * MBean (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render
- * keeps the JIT's defaults. Java's float arithmetic
- * is the same in every tier, so the pixels are too.
+ * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that
+ * time from the render threads; its first tier (C1) compiles at once, to slower code. Measured whole
+ * (the start-up pairs in docs/bench/README.md), C1 alone is the faster up to renders of several
+ * seconds. So for a render of at most {@link #SHORT_SAMPLES} samples, of a model of at most
+ * {@link #SHORT_MODEL_BYTES}, the command line asks the JVM, through its DiagnosticCommand MBean
+ * (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render keeps
+ * the JIT's defaults. Java's float arithmetic is the same in every tier, so the pixels are too.
  *
- * <p>Asking costs about 0.1 s (the platform MBean server starts), so it starts with the process and
- * runs in the background while the command line is read and the scene loads. Where the MBean or a temporary file is not to be had, the JIT keeps its defaults,
- * which changes nothing but the time.
+ * <p>Asking starts the platform MBean server, which takes a while, so it starts with the process and
+ * runs in the background while the command line is read and the scene loads. Where the MBean or a
+ * temporary file is not to be had, the JIT keeps its defaults, which changes nothing but the time.
  */
 final class ShortRunJit {
 
-    /**
-     * Renders of at most this many samples are short: 640 × 480 at 10 × 10 is 30.7 million, some 3 s
-     * here, where C1 alone still wins; at 20 × 20 C2 does.
-     */
+    /** Renders of at most this many samples are short (640 × 480 at 10 × 10 is 30.7 million). */
     static final long SHORT_SAMPLES = 32_000_000L;
     /**
-     * Models of at most this many bytes are read and built with C1 alone: a 500,000-triangle OBJ (20
-     * MB) is, here, at 1 spp 0.82–0.93 s in all against 0.94–1.11 s; at a million triangles (41 MB)
-     * C2's faster parsing and tree building make up for its compiling.
+     * Models of at most this many bytes are read and built with C1 alone; above it (a million
+     * triangles is 41 MB) C2's faster parsing and tree building make up for its compiling.
      */
     static final long SHORT_MODEL_BYTES = 32L << 20;
     /** Every method: C2 excluded, so HotSpot compiles it with C1 alone (its tier 1). */
