@@ -3,6 +3,7 @@ package raytracer.shade;
 import raytracer.core.Hit;
 import raytracer.core.Shader;
 import raytracer.core.Trace;
+import raytracer.kernel.ShadingKernel;
 import raytracer.math.Color;
 import raytracer.math.Vec2;
 
@@ -22,8 +23,7 @@ class CheckerBoard implements CompilableShader {
     @Override
     public Color shade(final Hit hit, final Trace trace) {
         final Vec2 uv = hit.getUV();
-        final long square = (long) Math.floor(uv.x() / scale) + (long) Math.floor(uv.y() / scale);
-        return ((square & 1) == 0 ? a : b).shade(hit, trace);
+        return (ShadingKernel.evenSquare(uv.x(), uv.y(), scale) ? a : b).shade(hit, trace);
     }
 
     @Override

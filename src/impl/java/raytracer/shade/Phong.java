@@ -5,6 +5,7 @@ import raytracer.core.LightSource;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.Trace;
+import raytracer.kernel.ShadingKernel;
 import raytracer.math.Color;
 import raytracer.math.FloatError;
 import raytracer.math.Point;
@@ -14,7 +15,8 @@ import raytracer.math.Vec3;
 /**
  * Phong shading: ambient + Σ over the lights L in front of the surface (n·l > 0) and not blocked
  * of (c_L * c_inner)·k_d·(n·l) + c_L·k_s·max(0, r·l)^shininess, where l is the unit vector to the
- * light and r the viewing direction mirrored at the normal n. Lights have no fall-off.
+ * light and r the viewing direction mirrored at the normal n. Lights have no fall-off. The terms are
+ * {@link ShadingKernel#addPhongLight}, the engine's too.
  */
 class Phong implements CompilableShader {
 
@@ -33,16 +35,16 @@ class Phong implements CompilableShader {
 
     @Override
     public Color shade(final Hit hit, final Trace trace) {
-        Color c = ambient;
         // Without diffuse and specular terms the lights cannot change the colour: no shadow rays.
         if (diffuse == 0 && specular == 0)
-            return c;
+            return ambient;
         final Color base = inner.shade(hit, trace);
         final Point p = hit.getSurfacePoint(), shadowFrom = hit.getShadowPoint();
         final Vec3 n = hit.getNormal(), surface = hit.getGeometricNormal();
         final Vec3 error = hit.getPointError();
         final Vec3 r = trace.getRay().dir().reflect(n);
         final Scene scene = trace.getScene();
+        final float[] c = { ambient.x(), ambient.y(), ambient.z() };
         for (final LightSource light : scene.getLightSources()) {
             final Vec3 l = light.getLocation().sub(p).normalized();
             final float cos = n.dot(l);
@@ -52,11 +54,10 @@ class Phong implements CompilableShader {
             if (scene.occluded(new Ray(origin, l), light.getLocation().sub(origin).norm()))
                 continue;
             final Color lc = light.getColor();
-            c = c.add(lc.mul(base).scale(diffuse * cos));
-            if (specular != 0)
-                c = c.add(lc.scale(specular * (float) Math.pow(Math.max(0, r.dot(l)), shininess)));
+            ShadingKernel.addPhongLight(c, 0, base.x(), base.y(), base.z(), lc.x(), lc.y(), lc.z(), diffuse * cos,
+                    specular, shininess, r.dot(l));
         }
-        return c;
+        return new Color(c[0], c[1], c[2]);
     }
 
     @Override

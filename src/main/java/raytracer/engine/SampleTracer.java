@@ -1,7 +1,7 @@
 package raytracer.engine;
 
+import raytracer.kernel.ShadingKernel;
 import raytracer.kernel.SurfaceKernel;
-import raytracer.math.Color;
 import raytracer.math.FloatError;
 
 /**
@@ -20,7 +20,7 @@ public final class SampleTracer {
     private final Materials materials;
     private final Query primary, shadow;
     private final float[] surface = new float[SurfaceKernel.SIZE], shading = new float[SurfaceKernel.SIZE];
-    private final float[] local = new float[3], origin = new float[3];
+    private final float[] local = new float[3], origin = new float[3], colour = new float[3];
     private boolean haveSurface, haveUV;
     /** The source of the primary ray's hit. */
     private int source;
@@ -115,10 +115,8 @@ public final class SampleTracer {
                 return;
             case Materials.CHECKER: {
                 uv();
-                final float scale = materials.param(m, 0);
-                final long square = (long) Math.floor(surface[SurfaceKernel.UV] / scale)
-                        + (long) Math.floor(surface[SurfaceKernel.UV + 1] / scale);
-                evaluate((square & 1) == 0 ? materials.first(m) : materials.second(m));
+                evaluate(ShadingKernel.evenSquare(surface[SurfaceKernel.UV], surface[SurfaceKernel.UV + 1],
+                        materials.param(m, 0)) ? materials.first(m) : materials.second(m));
                 return;
             }
             default:
@@ -127,21 +125,25 @@ public final class SampleTracer {
     }
 
     /**
-     * ambient + Σ over unblocked lights with n·l > 0 of (c_L·c_inner)·k_d·(n·l) +
-     * c_L·k_s·max(0, r·l)^shininess, each product and sum clamped as the course's colours clamp.
+     * ambient + Σ over unblocked lights with n·l > 0 of {@link ShadingKernel#addPhongLight}, as the
+     * project's Phong computes it.
      */
     private void phong(final int m) {
-        float cr = materials.param(m, 0), cg = materials.param(m, 1), cb = materials.param(m, 2);
         final float diffuse = materials.param(m, 3), specular = materials.param(m, 4),
                 shininess = materials.param(m, 5);
         if (diffuse == 0 && specular == 0) {
-            r = cr;
-            g = cg;
-            b = cb;
+            r = materials.param(m, 0);
+            g = materials.param(m, 1);
+            b = materials.param(m, 2);
             return;
         }
         evaluate(materials.first(m));
         final float br = r, bg = g, bb = b;
+        // Set only now: the inner material may be a Phong of its own, using the same scratch colour.
+        final float[] c = colour;
+        c[0] = materials.param(m, 0);
+        c[1] = materials.param(m, 1);
+        c[2] = materials.param(m, 2);
         orient();
         final float px = surface[SurfaceKernel.POINT], py = surface[SurfaceKernel.POINT + 1],
                 pz = surface[SurfaceKernel.POINT + 2];
@@ -168,24 +170,12 @@ public final class SampleTracer {
             if (shapes.any(shadow.set(origin[0], origin[1], origin[2], lx, ly, lz), 0, Math.nextDown(distance),
                     scene.lightBins[i / 6]))
                 continue;
-            final float lr = lights[i + 3], lg = lights[i + 4], lb = lights[i + 5];
-            final float f = diffuse * cos;
-            cr = Color.clamp(cr + Color.clamp(f * Color.clamp(lr * br)));
-            cg = Color.clamp(cg + Color.clamp(f * Color.clamp(lg * bg)));
-            cb = Color.clamp(cb + Color.clamp(f * Color.clamp(lb * bb)));
-            final float rl = rx * lx + ry * ly + rz * lz;
-            // r·l ≤ 0 gives pow(0, shininess), 0 for a positive shininess, and adding 0 changes no
-            // channel; a NaN still goes through, as it does in the course's Phong.
-            if (specular != 0 && (!(rl <= 0) || !(shininess > 0))) {
-                final float w = specular * (float) Math.pow(Math.max(0, rl), shininess);
-                cr = Color.clamp(cr + Color.clamp(w * lr));
-                cg = Color.clamp(cg + Color.clamp(w * lg));
-                cb = Color.clamp(cb + Color.clamp(w * lb));
-            }
+            ShadingKernel.addPhongLight(c, 0, br, bg, bb, lights[i + 3], lights[i + 4], lights[i + 5], diffuse * cos,
+                    specular, shininess, rx * lx + ry * ly + rz * lz);
         }
-        r = cr;
-        g = cg;
-        b = cb;
+        r = c[0];
+        g = c[1];
+        b = c[2];
     }
 
     /** The hit's shading normal n, its surface's own normal g, both on the ray's side, and where shadow rays start. */

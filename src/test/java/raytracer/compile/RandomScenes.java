@@ -187,6 +187,7 @@ final class RandomScenes {
         s.add(ShaderFactory.createPhong(s.get(3), new Color(0.1f, 0, 0.1f), 0.7f, r.nextBoolean() ? 0 : 0.8f, 20));
         s.add(ShaderFactory.createCheckerBoard(s.get(4), s.get(5), (float) r.nextDouble(0.2, 2)));
         s.add(ShaderFactory.createPhong(s.get(6), Color.BLACK, 0, 0, 5)); // no light terms: ambient only
+        s.add(ShaderFactory.createPhong(s.get(4), new Color(0.02f, 0.03f, 0.01f), 0.5f, 0.4f, 12)); // Phong of a Phong
         if (r.nextInt(3) == 0)
             s.add(new NormalShader());
         if (r.nextInt(3) == 0)
