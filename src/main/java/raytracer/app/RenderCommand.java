@@ -227,7 +227,7 @@ public final class RenderCommand implements Callable<Integer> {
             try {
                 SamplePattern.byId(sampler);
             } catch (final IllegalArgumentException e) {
-                throw new UsageException("option '--sampler' takes course, jitter or sobol, got '" + sampler + "'");
+                throw new UsageException("option '--sampler' takes " + SamplePattern.names() + ", got '" + sampler + "'");
             }
         if (seed != null && (seed < 0 || seed > RenderLimits.MAX_SEED))
             throw new UsageException("option '--seed' must be between 0 and " + RenderLimits.MAX_SEED + ", got " + seed);

@@ -119,8 +119,11 @@ public final class SampleTracer {
                         materials.param(m, 0)) ? materials.first(m) : materials.second(m));
                 return;
             }
-            default:
+            case Materials.PHONG:
                 phong(m);
+                return;
+            default:
+                throw new IllegalStateException("material " + m + " is of no kind the tracer shades: " + materials.kind(m));
         }
     }
 
@@ -264,7 +267,7 @@ public final class SampleTracer {
                         c[k + 3], surface);
                 return;
             }
-            default: {
+            case Shapes.PLANE: {
                 final float[] p = shapes.planeData();
                 final int k = 6 * i;
                 planeLocal(p, k);
@@ -273,7 +276,10 @@ public final class SampleTracer {
                 surface[SurfaceKernel.NORMAL] = p[k + 3];
                 surface[SurfaceKernel.NORMAL + 1] = p[k + 4];
                 surface[SurfaceKernel.NORMAL + 2] = p[k + 5];
+                return;
             }
+            default:
+                throw new IllegalStateException("a hit of no kind the tracer knows: " + q.kind);
         }
     }
 
@@ -293,13 +299,16 @@ public final class SampleTracer {
                 SurfaceKernel.sphereUV(surface[SurfaceKernel.NORMAL], surface[SurfaceKernel.NORMAL + 1],
                         surface[SurfaceKernel.NORMAL + 2], surface);
                 return;
-            default: {
+            case Shapes.PLANE: {
                 final int k = 6 * q.index;
                 planeLocal(shapes.planeData(), k);
                 final float[] a = scene.planeAxes;
                 SurfaceKernel.planeUV(local[0], local[1], local[2], 0f, 0f, 0f, a[k], a[k + 1], a[k + 2], a[k + 3],
                         a[k + 4], a[k + 5], surface);
+                return;
             }
+            default:
+                throw new IllegalStateException("a hit of no kind the tracer knows: " + q.kind);
         }
     }
 

@@ -31,6 +31,15 @@ public enum SamplePattern {
         for (final SamplePattern p : values())
             if (p.id().equalsIgnoreCase(id))
                 return p;
-        throw new IllegalArgumentException("unknown sampler '" + id + "' (course, jitter or sobol)");
+        throw new IllegalArgumentException("unknown sampler '" + id + "' (" + names() + ")");
+    }
+
+    /** The names, for messages: "course, jitter or sobol". */
+    public static String names() {
+        final SamplePattern[] all = values();
+        final StringBuilder b = new StringBuilder();
+        for (int i = 0; i < all.length; i++)
+            b.append(i == 0 ? "" : i == all.length - 1 ? " or " : ", ").append(all[i].id());
+        return b.toString();
     }
 }

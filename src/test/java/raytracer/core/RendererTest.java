@@ -151,9 +151,9 @@ class RendererTest {
     }
 
     @Test
-    void sampler_jitterAndSobol_sameImageForAnyThreadCountAndWorkUnit() throws Exception {
+    void sampler_everyPattern_sameImageForAnyThreadCountAndWorkUnit() throws Exception {
         final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
-        for (final SamplePattern pattern : List.of(SamplePattern.JITTER, SamplePattern.SOBOL)) {
+        for (final SamplePattern pattern : SamplePattern.values()) {
             final Renderer renderer = new Renderer(scene, 48, 32, 3).sampler(pattern, 11);
 
             final int[] whole = renderer.render(0, 0, 48, 32).call().pixels;

@@ -21,7 +21,6 @@ import raytracer.core.def.PointLightSource;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
-import raytracer.geom.GeomFactory;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
@@ -38,11 +37,10 @@ import raytracer.scene.MeshStats;
  * with the course's classes. Paths resolve relative to the scene file. Every mistake (YAML syntax,
  * an unknown key, a wrong type, a missing field or model, a value the course's factories reject)
  * is a {@link SceneFileException} naming the file, the line and the key. The format is described in
- * the README.
+ * docs/scenes.md; the kinds of material and shape are {@link SceneKinds}.
  */
 public final class SceneFile {
 
-    /** A loaded scene and how it wants to be rendered. */
     /**
      * A loaded scene and how it wants to be rendered; maxError is the error-driven threshold in levels
      * (null: all samples), minSamples the fewest an error-driven pixel takes (null: the default).
@@ -159,7 +157,7 @@ public final class SceneFile {
         try {
             return SamplePattern.byId(id);
         } catch (final IllegalArgumentException e) {
-            throw image.error("sampler", "should be course, jitter or sobol, found '" + id + "'");
+            throw image.error("sampler", "should be " + SamplePattern.names() + ", found '" + id + "'");
         }
     }
 
@@ -199,16 +197,16 @@ public final class SceneFile {
     }
 
     private void add(final Accelerator to, final YamlNode node, final String path) {
-        final Section o = new Section(name, path, node, "sphere", "plane", "triangle", "mesh", "group", "material");
-        final List<String> shapes = new ArrayList<>();
-        for (final String k : List.of("sphere", "plane", "triangle", "mesh", "group"))
-            if (o.has(k))
-                shapes.add(k);
-        if (shapes.size() != 1)
-            throw o.error(o.node, "", "an object needs exactly one of sphere, plane, triangle, mesh, group; found "
-                    + (shapes.isEmpty() ? "none" : String.join(", ", shapes)), null);
-        final String shape = shapes.get(0);
-        if (shape.equals("group")) {
+        final List<String> entries = new ArrayList<>(SceneKinds.shapeKeys());
+        entries.add("group");
+        final List<String> keys = new ArrayList<>(entries);
+        keys.add("material");
+        final Section o = new Section(name, path, node, keys.toArray(String[]::new));
+        final List<String> found = entries.stream().filter(o::has).toList();
+        if (found.size() != 1)
+            throw o.error(o.node, "", "an object needs exactly one of " + String.join(", ", entries) + "; found "
+                    + (found.isEmpty() ? "none" : String.join(", ", found)), null);
+        if (found.get(0).equals("group")) {
             final Section g = o.section("group", "accelerator", "objects");
             final Accelerator inner = accelerator(g, "accelerator");
             for (final YamlNode child : g.list("objects"))
@@ -220,55 +218,20 @@ public final class SceneFile {
             to.add(inner);
             return;
         }
-        final YamlNode shapeNode = o.get(shape);
+        final ShapeKind kind = SceneKinds.SHAPES.stream().filter(k -> k.key().equals(found.get(0))).findFirst()
+                .orElseThrow();
         final Primitive primitive;
         try {
-            primitive = primitive(o, shape, shapeNode);
+            primitive = kind.read(o, meshes);
         } catch (final IllegalArgumentException e) {
             if (e instanceof SceneFileException)
                 throw e;
-            throw o.error(shapeNode, shape, e.getMessage(), e);
+            throw o.error(o.get(kind.key()), kind.key(), e.getMessage(), e);
         }
         final Shader shader = materials.material(o, "material");
         o.done();
         to.add(new StandardObj(primitive, shader));
         objects++;
-    }
-
-    private Primitive primitive(final Section o, final String shape, final YamlNode node) {
-        switch (shape) {
-            case "sphere": {
-                final Section s = o.section("sphere", "center", "radius");
-                final Primitive p = GeomFactory.createSphere(s.point("center"), s.number("radius"));
-                s.done();
-                return p;
-            }
-            case "plane": {
-                final Section s = o.section("plane", "normal", "point", "points");
-                final Primitive p;
-                if (s.has("points")) {
-                    final List<YamlNode> ps = s.list("points");
-                    if (ps.size() != 3)
-                        throw s.error("points", "should be 3 points, found " + ps.size());
-                    p = GeomFactory.createPlane(s.point(ps.get(0), "points"), s.point(ps.get(1), "points"),
-                            s.point(ps.get(2), "points"));
-                } else {
-                    p = GeomFactory.createPlane(s.vector("normal"), s.point("point"));
-                }
-                s.done();
-                return p;
-            }
-            case "triangle": {
-                final List<YamlNode> ps = o.list("triangle");
-                if (ps.size() != 3)
-                    throw o.error(node, "triangle", "should be 3 points, found " + ps.size(), null);
-                return GeomFactory.createTriangle(o.point(ps.get(0), "triangle"), o.point(ps.get(1), "triangle"),
-                        o.point(ps.get(2), "triangle"));
-            }
-            default:
-                return meshes.mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "rotate",
-                        "fit", "translate", "model", "two-sided", "smooth"));
-        }
     }
 
     /** The course's scene with the background the file asks for; traced and compiled like any. */

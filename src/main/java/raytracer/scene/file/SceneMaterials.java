@@ -2,12 +2,12 @@ package raytracer.scene.file;
 
 import java.util.HashMap;
 import java.util.HashSet;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
-import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 
 /**
@@ -51,32 +51,26 @@ final class SceneMaterials {
                 throw s.error(node, key, "no material is named '" + ref + "'", null);
             if (!resolving.add(ref))
                 throw s.error(node, key, "material '" + ref + "' refers to itself", null);
-            final Shader shader = define(new Section(file, "materials." + ref, def, "color", "checkerboard", "phong"));
+            final Shader shader = define(new Section(file, "materials." + ref, def, materialKeys()));
             resolving.remove(ref);
             made.put(ref, shader);
             return shader;
         }
-        return define(new Section(file, s.qualified(key), node, "color", "checkerboard", "phong"));
+        return define(new Section(file, s.qualified(key), node, materialKeys()));
+    }
+
+    private static String[] materialKeys() {
+        return SceneKinds.materialKeys().toArray(String[]::new);
     }
 
     private Shader define(final Section m) {
         try {
-            final Shader shader;
-            if (m.has("color")) {
-                shader = new SingleColor(m.color("color"));
-            } else if (m.has("checkerboard")) {
-                final Section c = m.section("checkerboard", "a", "b", "scale");
-                shader = ShaderFactory.createCheckerBoard(material(c, "a"), material(c, "b"), c.number("scale", 1));
-                c.done();
-            } else if (m.has("phong")) {
-                final Section p = m.section("phong", "inner", "ambient", "diffuse", "specular", "shininess");
-                shader = ShaderFactory.createPhong(material(p, "inner"),
-                        p.has("ambient") ? p.color("ambient") : Color.BLACK, p.number("diffuse", 1),
-                        p.number("specular", 0), p.number("shininess", 1));
-                p.done();
-            } else {
-                throw m.error(m.node, "", "a material needs one of color, checkerboard, phong", null);
-            }
+            final List<MaterialKind> kinds = SceneKinds.MATERIALS.stream().filter(k -> m.has(k.key())).toList();
+            if (kinds.size() != 1)
+                throw m.error(m.node, "", "a material needs exactly one of " + String.join(", ", SceneKinds.materialKeys())
+                        + (kinds.isEmpty() ? "" : "; found " + String.join(", ", kinds.stream().map(MaterialKind::key).toList())),
+                        null);
+            final Shader shader = kinds.get(0).read(m, this);
             m.done();
             return shader;
         } catch (final UnsupportedOperationException e) {

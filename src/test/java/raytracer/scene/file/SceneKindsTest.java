@@ -1,0 +1,82 @@
+package raytracer.scene.file;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestFactory;
+import org.junit.jupiter.api.io.TempDir;
+
+import raytracer.compile.CompiledScene;
+import raytracer.core.Renderer;
+import raytracer.core.Scene;
+
+/** Every registered kind of material and shape: documented, and rendered alike by both engines. */
+class SceneKindsTest {
+
+    private static final int W = 40, H = 30;
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void kinds_haveKeysOfTheirOwn() {
+        final List<String> keys = new ArrayList<>(SceneKinds.materialKeys());
+        keys.addAll(SceneKinds.shapeKeys());
+
+        assertEquals(keys.size(), new HashSet<>(keys).size(), keys.toString());
+    }
+
+    @Test
+    void kinds_areInTheSceneFileReference() throws IOException {
+        final String reference = Files.readString(Path.of("docs", "scenes.md"));
+        final List<String> missing = new ArrayList<>();
+        for (final String key : SceneKinds.materialKeys())
+            if (!reference.contains(key + ":"))
+                missing.add(key);
+        for (final String key : SceneKinds.shapeKeys())
+            if (!reference.contains(key + ":"))
+                missing.add(key);
+
+        assertEquals(List.of(), missing);
+    }
+
+    @TestFactory
+    Stream<DynamicTest> everyMaterialOnEveryShape_rendersTheSameOnBothEngines() {
+        final List<DynamicTest> tests = new ArrayList<>();
+        for (final MaterialKind material : SceneKinds.MATERIALS)
+            for (final ShapeKind shape : SceneKinds.SHAPES)
+                tests.add(DynamicTest.dynamicTest(material.key() + " on " + shape.key(), () -> {
+                    final Path file = dir.resolve(material.key() + "-" + shape.key() + ".yaml");
+                    Files.writeString(file, "image: { width: " + W + ", height: " + H + ", supersample: 2 }\n"
+                            + "camera: { position: [0, 4, -10], lookAt: [0, 1, 0], up: [0, 1, 0], fov: 30 }\n"
+                            + "lights:\n  - { position: [-10, 10, -10] }\n"
+                            + "objects:\n  - { " + shape.example() + ", material: " + material.example() + " }\n");
+                    final Scene scene = SceneFile.load(file, null).scene();
+                    assertEquals(Set.of(), CompiledScene.uncompiled(scene), "the engine should trace it itself");
+                    final float[] compiled = new Renderer(scene, W, H, 2, Renderer.Engine.COMPILED)
+                            .renderLinear(0, 0, W, H).call();
+                    final float[] course = new Renderer(scene, W, H, 2, Renderer.Engine.COURSE)
+                            .renderLinear(0, 0, W, H).call();
+
+                    for (int i = 0; i < course.length; i++)
+                        assertEquals(Float.floatToRawIntBits(course[i]), Float.floatToRawIntBits(compiled[i]),
+                                "channel " + i);
+                    boolean seen = false;
+                    for (final float c : course)
+                        seen |= c != 0;
+                    assertTrue(seen, "the object is not in the picture");
+                }));
+        return tests.stream();
+    }
+}
