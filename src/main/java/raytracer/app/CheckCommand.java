@@ -20,7 +20,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import raytracer.check.BatchReport;
 import raytracer.check.Checker;
-import raytracer.check.Report;
+import raytracer.check.CheckReport;
 import raytracer.check.Points;
 import raytracer.check.Result;
 import raytracer.check.Submission;
@@ -123,15 +123,15 @@ final class CheckCommand implements Callable<Integer> {
                             + " s for all") + ")");
             final long t0 = System.nanoTime();
             final List<Result> results = run(submission, chosen, pictures, table);
-            table.print(Report.table(results, strict));
-            table.println(Report.summary(results) + (weights == null ? ""
-                    : String.format(Locale.ROOT, "; %s of %s points", Report.number(Report.earned(weights, results)),
-                            Report.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
+            table.print(CheckReport.table(results, strict));
+            table.println(CheckReport.summary(results) + (weights == null ? ""
+                    : String.format(Locale.ROOT, "; %s of %s points", CheckReport.number(CheckReport.earned(weights, results)),
+                            CheckReport.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
                     + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
             table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
                     + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
                     + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
-            table.print(Report.cutShort(results));
+            table.print(CheckReport.cutShort(results));
             if (results.stream().anyMatch(r -> r.status() == Status.TIMEOUT))
                 table.println("a check that times out may only be slow: give it more time with --timeout SECONDS (now "
                         + seconds(timeout) + ")");
@@ -145,19 +145,19 @@ final class CheckCommand implements Callable<Integer> {
                 else
                     table.println("no pictures kept in " + pictures + ": " + (picture == null
                             ? "the fidelity section did not run"
-                            : "the course scene was not rendered (" + Report.word(picture.status()) + ")"));
+                            : "the course scene was not rendered (" + CheckReport.word(picture.status()) + ")"));
             }
-            final Map<String, Object> report = Report.header();
-            report.putAll(Report.json(new Report.Run(given == null ? null : given.toString(), timeout, strict, weights),
+            final Map<String, Object> report = CheckReport.header();
+            report.putAll(CheckReport.json(new CheckReport.Run(given == null ? null : given.toString(), timeout, strict, weights),
                     results));
             if (jsonOut)
-                Report.writeJson(out, report);
+                CheckReport.writeJson(out, report);
             else if (json != null)
-                Report.writeJson(json, report);
+                CheckReport.writeJson(json, report);
             if (csv != null)
                 BatchReport.writeCsv(csv, List.of(new BatchReport.Row(given == null ? "this project" : given.toString(),
                         results, null)), weights);
-            return Report.exitCode(results, strict);
+            return CheckReport.exitCode(results, strict);
         } catch (final Submission.CompileException e) {
             throw new UsageException(e.found() ? "cannot compile " + given + ":\n" + e.getMessage() : e.getMessage());
         }
@@ -202,9 +202,9 @@ final class CheckCommand implements Callable<Integer> {
                 final List<Result> results = run(submission, chosen,
                         pictures == null ? null : pictures.resolve(name), new PrintStream(OutputStream.nullOutputStream()));
                 row = new BatchReport.Row(name, results, null);
-                worst = Math.max(worst, Report.exitCode(results, strict));
+                worst = Math.max(worst, CheckReport.exitCode(results, strict));
                 table.printf(Locale.ROOT, "[%d/%d] %s: %s (%.1f s)%n", i + 1, entries.size(), name,
-                        Report.summary(results).substring("check: ".length()), (System.nanoTime() - t0) / 1e9);
+                        CheckReport.summary(results).substring("check: ".length()), (System.nanoTime() - t0) / 1e9);
             } catch (final Submission.CompileException e) {
                 row = new BatchReport.Row(name, List.of(), e.getMessage());
                 worst = Math.max(worst, RenderCommand.FAILED);
@@ -215,12 +215,12 @@ final class CheckCommand implements Callable<Integer> {
         }
         table.print(BatchReport.table(rows, weights));
         if (json != null) {
-            final Map<String, Object> all = Report.header();
-            all.put("submissions", BatchReport.json(rows, new Report.Run(null, timeout, strict, weights)));
+            final Map<String, Object> all = CheckReport.header();
+            all.put("submissions", BatchReport.json(rows, new CheckReport.Run(null, timeout, strict, weights)));
             if (jsonOut)
-                Report.writeJson(out, all);
+                CheckReport.writeJson(out, all);
             else
-                Report.writeJson(json, all);
+                CheckReport.writeJson(json, all);
         }
         if (csv != null)
             BatchReport.writeCsv(csv, rows, weights);

@@ -154,10 +154,10 @@ public final class Bench {
         final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
         System.err.println("bench: whole command-line renders, each in a fresh JVM");
         final ProcessTimes processes = ProcessTimes.measure(out, quick);
-        final String md = Report.markdown(results, truthErrors, kernels, objSpeed, processes, quick, bench.width, bench.height,
+        final String md = ResultTables.markdown(results, truthErrors, kernels, objSpeed, processes, quick, bench.width, bench.height,
                 bench.runs, (System.nanoTime() - start) / 1e9);
         Files.writeString(out.resolve("results.md"), md);
-        Files.writeString(out.resolve("results.csv"), Report.csv(results));
+        Files.writeString(out.resolve("results.csv"), ResultTables.csv(results));
         TimeErrorPlot.write(results, out.resolve("time-vs-error.png"));
         System.out.println(md);
         System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");

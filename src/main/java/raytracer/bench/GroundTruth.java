@@ -16,7 +16,7 @@ import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
-import raytracer.compile.Sampler;
+import raytracer.compile.Tracer;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
 import raytracer.image.AtomicFile;
@@ -72,11 +72,11 @@ final class GroundTruth {
     /** The mean of s × s jittered samples per pixel, in double. */
     private static double[] half(final Scene scene, final int width, final int height, final int s, final int threads,
             final long seed) {
-        final Supplier<Sampler> samplers = Sampler.compiled(scene);
+        final Supplier<Tracer> tracers = Tracer.compiled(scene);
         final double[] rgb = new double[3 * width * height];
         final AtomicInteger nextRow = new AtomicInteger();
         final Runnable worker = () -> {
-            final Sampler sampler = samplers.get();
+            final Tracer tracer = tracers.get();
             final float[] c = new float[3];
             for (int y = nextRow.getAndIncrement(); y < height; y = nextRow.getAndIncrement()) {
                 final SamplePositions positions = new SamplePositions(SamplePattern.JITTER, seed, width, height, s, 0, y,
@@ -84,7 +84,7 @@ final class GroundTruth {
                 for (int x = 0; x < width; x++, positions.nextPixel()) {
                     double r = 0, g = 0, b = 0;
                     for (int k = 0; k < positions.count(); k++) {
-                        sampler.sample(positions.x(k), positions.y(k), c, 0);
+                        tracer.sample(positions.x(k), positions.y(k), c, 0);
                         r += c[0];
                         g += c[1];
                         b += c[2];

@@ -96,11 +96,11 @@ final class TimeErrorPlot {
             final Color colour = SCENE_COLOURS[e.getKey().ordinal() % SCENE_COLOURS.length];
             final List<Bench.Result> rs = e.getValue();
             line(chart, e.getKey().id + " (solid: front of jitter and sobol)",
-                    Report.pareto(only(rs, r -> r.config().sampler() != SamplePattern.COURSE)), colour, SeriesLines.SOLID,
+                    ResultTables.pareto(only(rs, r -> r.config().sampler() != SamplePattern.COURSE)), colour, SeriesLines.SOLID,
                     true);
             final boolean first = e.getKey() == byScene.keySet().iterator().next();
             line(chart, first ? "dashed: the course grid's front" : e.getKey().id + " course grid front",
-                    Report.pareto(only(rs, r -> r.config().sampler() == SamplePattern.COURSE)), colour,
+                    ResultTables.pareto(only(rs, r -> r.config().sampler() == SamplePattern.COURSE)), colour,
                     SeriesLines.DASH_DASH, first);
             for (final Kind kind : Kind.values()) {
                 final List<Bench.Result> of = only(rs, r -> Kind.of(r.config()) == kind);

@@ -32,12 +32,12 @@ public final class BatchReport {
         b.append(points == null ? String.format(Locale.ROOT, format, "submission", "course", "beyond", "exit")
                 : String.format(Locale.ROOT, format, "submission", "course", "beyond", "points", "exit"));
         for (final Row r : rows) {
-            final String exit = r.compileError() != null ? "does not compile" : Integer.toString(Report.exitCode(r.results(), false));
-            final String course = r.compileError() != null ? "-" : Report.passed(r.results(), true);
-            final String beyond = r.compileError() != null ? "-" : Report.passed(r.results(), false);
+            final String exit = r.compileError() != null ? "does not compile" : Integer.toString(CheckReport.exitCode(r.results(), false));
+            final String course = r.compileError() != null ? "-" : CheckReport.passed(r.results(), true);
+            final String beyond = r.compileError() != null ? "-" : CheckReport.passed(r.results(), false);
             b.append(points == null ? String.format(Locale.ROOT, format, r.name(), course, beyond, exit)
                     : String.format(Locale.ROOT, format, r.name(), course, beyond,
-                            r.compileError() != null ? "0" : Report.number(Report.earned(points, r.results())), exit));
+                            r.compileError() != null ? "0" : CheckReport.number(CheckReport.earned(points, r.results())), exit));
         }
         return b.toString();
     }
@@ -62,20 +62,20 @@ public final class BatchReport {
             final long beyondChecks = r.results().size() - courseChecks;
             b.append(cell(r.name())).append(',').append(coursePassed).append(',').append(courseChecks).append(',')
                     .append(beyondPassed).append(',').append(beyondChecks).append(',')
-                    .append(points == null ? "" : Report.number(Report.earned(points, r.results()))).append(',')
-                    .append(r.compileError() != null ? "" : Integer.toString(Report.exitCode(r.results(), false))).append(',')
+                    .append(points == null ? "" : CheckReport.number(CheckReport.earned(points, r.results()))).append(',')
+                    .append(r.compileError() != null ? "" : Integer.toString(CheckReport.exitCode(r.results(), false))).append(',')
                     .append(r.compileError() == null ? "" : cell(r.compileError()));
             for (final String c : checks)
                 b.append(',').append(r.results().stream().filter(x -> x.name().equals(c)).findFirst()
-                        .map(x -> Report.word(x.status())).orElse(""));
+                        .map(x -> CheckReport.word(x.status())).orElse(""));
             b.append('\n');
         }
         final byte[] bytes = b.toString().getBytes(StandardCharsets.UTF_8);
         AtomicFile.write(file, out -> out.write(bytes));
     }
 
-    /** Every submission's report, as {@link Report#json} has one, with its name; a compile error instead of results. */
-    public static List<Map<String, Object>> json(final List<Row> rows, final Report.Run run) {
+    /** Every submission's report, as {@link CheckReport#json} has one, with its name; a compile error instead of results. */
+    public static List<Map<String, Object>> json(final List<Row> rows, final CheckReport.Run run) {
         final List<Map<String, Object>> all = new ArrayList<>();
         for (final Row r : rows) {
             final Map<String, Object> one = new LinkedHashMap<>();
@@ -83,7 +83,7 @@ public final class BatchReport {
             if (r.compileError() != null)
                 one.put("compileError", r.compileError());
             else
-                one.putAll(Report.json(new Report.Run(r.name(), run.timeoutSeconds(), run.strict(), run.points()), r.results()));
+                one.putAll(CheckReport.json(new CheckReport.Run(r.name(), run.timeoutSeconds(), run.strict(), run.points()), r.results()));
             all.add(one);
         }
         return all;

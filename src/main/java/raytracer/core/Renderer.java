@@ -6,7 +6,7 @@ import java.util.concurrent.Callable;
 import java.util.function.Supplier;
 
 import raytracer.compile.CompiledScene;
-import raytracer.compile.Sampler;
+import raytracer.compile.Tracer;
 import raytracer.compile.SearchTests;
 import raytracer.math.Color;
 import raytracer.pixels.PixelLoop;
@@ -44,10 +44,10 @@ public class Renderer {
     private final int xRes, yRes, superSample;
     private final Engine engine;
     private final Sampling sampling;
-    private volatile Supplier<Sampler> samplers;
-    private final ThreadLocal<Sampler> sampler = ThreadLocal.withInitial(this::newSampler);
-    /** Every thread's sampler, for the ray counts. */
-    private final List<Sampler> made = new ArrayList<>();
+    private volatile Supplier<Tracer> tracers;
+    private final ThreadLocal<Tracer> tracer = ThreadLocal.withInitial(this::newTracer);
+    /** Every thread's tracer, for the ray counts. */
+    private final List<Tracer> made = new ArrayList<>();
 
     public Renderer(final Scene scene, final int xRes, final int yRes, final int superSample) {
         this(scene, xRes, yRes, superSample, Engine.COMPILED);
@@ -110,35 +110,35 @@ public class Renderer {
     /** Nearest-hit rays traced so far by this renderer's threads (camera rays, and any shaders spawn). */
     public long primaryRays() {
         synchronized (made) {
-            return made.stream().mapToLong(Sampler::primaryRays).sum();
+            return made.stream().mapToLong(Tracer::primaryRays).sum();
         }
     }
 
     /** Shadow rays traced so far by this renderer's threads. */
     public long shadowRays() {
         synchronized (made) {
-            return made.stream().mapToLong(Sampler::shadowRays).sum();
+            return made.stream().mapToLong(Tracer::shadowRays).sum();
         }
     }
 
     /** The engine's box and triangle tests so far, by this renderer's threads (see {@link SearchTests}). */
     public SearchTests searchTests() {
         synchronized (made) {
-            return made.stream().map(Sampler::searchTests).reduce(SearchTests.NONE, SearchTests::plus);
+            return made.stream().map(Tracer::searchTests).reduce(SearchTests.NONE, SearchTests::plus);
         }
     }
 
-    /** This thread's sampler; the scene is compiled by the first thread that asks. */
-    private Sampler newSampler() {
-        Supplier<Sampler> s = samplers;
+    /** This thread's tracer; the scene is compiled by the first thread that asks. */
+    private Tracer newTracer() {
+        Supplier<Tracer> s = tracers;
         if (s == null) {
             synchronized (this) {
-                if (samplers == null)
-                    samplers = engine == Engine.COMPILED ? Sampler.compiled(scene) : Sampler.course(scene);
-                s = samplers;
+                if (tracers == null)
+                    tracers = engine == Engine.COMPILED ? Tracer.compiled(scene) : Tracer.course(scene);
+                s = tracers;
             }
         }
-        final Sampler made = s.get();
+        final Tracer made = s.get();
         synchronized (this.made) {
             this.made.add(made);
         }
@@ -187,6 +187,6 @@ public class Renderer {
     }
 
     private float[] linear(final int sx, final int sy, final int w, final int h) {
-        return new PixelLoop(sampling, xRes, yRes, superSample).linear(sampler.get(), sx, sy, w, h);
+        return new PixelLoop(sampling, xRes, yRes, superSample).linear(tracer.get(), sx, sy, w, h);
     }
 }

@@ -1,6 +1,6 @@
 package raytracer.pixels;
 
-import raytracer.compile.Sampler;
+import raytracer.compile.Tracer;
 import raytracer.math.Color;
 import raytracer.pixels.StopRule.Corners;
 import raytracer.pixels.StopRule.ErrorBelow;
@@ -23,7 +23,7 @@ public final class PixelLoop {
     }
 
     /** The w × h pixels from (sx, sy) as three floats (r, g, b in [0, 1]) each, row-major. */
-    public float[] linear(final Sampler sampler, final int sx, final int sy, final int w, final int h) {
+    public float[] linear(final Tracer tracer, final int sx, final int sy, final int w, final int h) {
         final float[] rgb = new float[3 * w * h];
         final float[] samples = new float[3 * 5];
         final StopRule stop = sampling.stop();
@@ -33,11 +33,11 @@ public final class PixelLoop {
             for (int x = 0; x < w; x++, positions.nextPixel()) {
                 final int at = 3 * (y * w + x);
                 if (stop instanceof ErrorBelow e)
-                    errorDriven(e, sampler, positions, samples, rgb, at);
+                    errorDriven(e, tracer, positions, samples, rgb, at);
                 else if (stop instanceof Corners c && superSample >= 3)
-                    cornerRule(c, sampler, positions, samples, rgb, at);
+                    cornerRule(c, tracer, positions, samples, rgb, at);
                 else
-                    all(sampler, positions, samples, rgb, at);
+                    all(tracer, positions, samples, rgb, at);
             }
         return rgb;
     }
@@ -46,21 +46,21 @@ public final class PixelLoop {
     private static final int CORNERS = 0, CURRENT = 12;
 
     /** The running mean of all the pixel's samples, into out[at .. at+2]. */
-    private static void all(final Sampler sampler, final SamplePositions positions, final float[] samples,
+    private static void all(final Tracer tracer, final SamplePositions positions, final float[] samples,
             final float[] out, final int at) {
         out[at] = out[at + 1] = out[at + 2] = 0;
         for (int k = 0; k < positions.count(); k++) {
-            sampler.sample(positions.x(k), positions.y(k), samples, CURRENT);
+            tracer.sample(positions.x(k), positions.y(k), samples, CURRENT);
             accumulate(out, at, k, samples, CURRENT);
         }
     }
 
     /** The corner rule, on the course's grid (row by row). */
-    private void cornerRule(final Corners rule, final Sampler sampler, final SamplePositions positions,
+    private void cornerRule(final Corners rule, final Tracer tracer, final SamplePositions positions,
             final float[] samples, final float[] out, final int at) {
         final int s = superSample, last = s * s - 1;
         for (int c = 0; c < 4; c++)
-            sampler.sample(positions.x(corner(c, s)), positions.y(corner(c, s)), samples, CORNERS + 3 * c);
+            tracer.sample(positions.x(corner(c, s)), positions.y(corner(c, s)), samples, CORNERS + 3 * c);
         if (cornerSpread(samples) <= rule.threshold()) {
             mean(samples, CORNERS, 4, out, at);
             return;
@@ -70,7 +70,7 @@ public final class PixelLoop {
             if (c < 4 && k == corner(c, s)) {
                 accumulate(out, at, k, samples, CORNERS + 3 * c++);
             } else {
-                sampler.sample(positions.x(k), positions.y(k), samples, CURRENT);
+                tracer.sample(positions.x(k), positions.y(k), samples, CURRENT);
                 accumulate(out, at, k, samples, CURRENT);
             }
         }
@@ -86,7 +86,7 @@ public final class PixelLoop {
      * it the channels' variances (Welford's update, in double), looked at after the minimum count and
      * after each batch.
      */
-    private static void errorDriven(final ErrorBelow rule, final Sampler sampler, final SamplePositions positions,
+    private static void errorDriven(final ErrorBelow rule, final Tracer tracer, final SamplePositions positions,
             final float[] samples, final float[] out, final int at) {
         out[at] = out[at + 1] = out[at + 2] = 0;
         final int total = positions.count();
@@ -95,7 +95,7 @@ public final class PixelLoop {
         int n = 0;
         for (int next = Math.min(rule.minSamples(), total);; next = Math.min(total, n + ErrorBelow.BATCH)) {
             for (; n < next; n++) {
-                sampler.sample(positions.x(n), positions.y(n), samples, CURRENT);
+                tracer.sample(positions.x(n), positions.y(n), samples, CURRENT);
                 accumulate(out, at, n, samples, CURRENT);
                 final double r = samples[CURRENT], g = samples[CURRENT + 1], b = samples[CURRENT + 2];
                 final double dr = r - mr, dg = g - mg, db = b - mb;

@@ -75,7 +75,7 @@ public abstract class ModelSource {
 
     /** The OBJ file at path, named in messages without the ../ of its way there. */
     public static ModelSource file(final String path) {
-        return new Obj(Path.of(path).normalize().toString()) {
+        return new ObjText(Path.of(path).normalize().toString()) {
             @Override
             InputStream open() throws FileNotFoundException {
                 return new BufferedInputStream(new FileInputStream(path), 1 << 16);
@@ -89,7 +89,7 @@ public abstract class ModelSource {
     }
 
     public static ModelSource bundled() {
-        return new Obj(CourseScene.BUNDLED_MODEL + " (bundled)") {
+        return new ObjText(CourseScene.BUNDLED_MODEL + " (bundled)") {
             @Override
             InputStream open() throws FileNotFoundException {
                 final InputStream in = CourseScene.class.getResourceAsStream("/" + CourseScene.BUNDLED_MODEL);
@@ -172,10 +172,10 @@ public abstract class ModelSource {
     }
 
     /** An OBJ input, read by the flat parser, its errors naming the input. */
-    private abstract static class Obj extends ModelSource {
+    private abstract static class ObjText extends ModelSource {
         private final String name;
 
-        Obj(final String name) {
+        ObjText(final String name) {
             this.name = name;
         }
 

@@ -65,7 +65,7 @@ class BenchTest {
         final Config c = new Config(Config.Accelerator.COMPILED, 1, 1);
         final Bench.Result fastBad = result(c, 10, 5), slowGood = result(c, 100, 1), slowBad = result(c, 200, 6);
 
-        final var front = Report.pareto(java.util.List.of(slowBad, slowGood, fastBad));
+        final var front = ResultTables.pareto(java.util.List.of(slowBad, slowGood, fastBad));
 
         assertTrue(front.equals(java.util.List.of(fastBad, slowGood)), front.toString());
     }

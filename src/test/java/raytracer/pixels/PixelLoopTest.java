@@ -6,13 +6,13 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import org.junit.jupiter.api.Test;
 
-import raytracer.compile.Sampler;
+import raytracer.compile.Tracer;
 import raytracer.sampling.SamplePattern;
 
 class PixelLoopTest {
 
     /** A sampler that gives one colour everywhere, or black left of x = 0 (the course grid of a 1-pixel image spans −½ … ½), and counts its samples. */
-    private static final class Counting implements Sampler {
+    private static final class Counting implements Tracer {
         final boolean edge;
         long samples;
 

@@ -19,7 +19,7 @@ import raytracer.check.course.Protocol;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
 
-class ReportTest {
+class CheckReportTest {
 
     private static final Basis COURSE = Basis.course("the course says so"), BEYOND = Basis.beyond("a measure");
     private static final List<Result> RESULTS = List.of(new Result("api", "raytracer.math", COURSE, Status.PASS, "9 classes", 0.5),
@@ -31,37 +31,37 @@ class ReportTest {
     @Test
     void summary_countsTheCourseAndBeyondApart() {
         assertEquals("check: the course 1 passed, 1 failed, 1 timed out; beyond it 0 passed, 1 failed, 1 skipped",
-                Report.summary(RESULTS));
+                CheckReport.summary(RESULTS));
     }
 
     @Test
     void exitCode_skipsAreNoFailures() {
-        assertEquals(0, Report.exitCode(List.of(RESULTS.get(0), RESULTS.get(3)), false));
-        assertEquals(1, Report.exitCode(RESULTS, false));
+        assertEquals(0, CheckReport.exitCode(List.of(RESULTS.get(0), RESULTS.get(3)), false));
+        assertEquals(1, CheckReport.exitCode(RESULTS, false));
     }
 
     @Test
     void exitCode_failureBeyondTheCourse_countsOnlyWhenStrict() {
         final List<Result> beyondFails = List.of(RESULTS.get(0), RESULTS.get(4));
 
-        assertEquals(0, Report.exitCode(beyondFails, false));
-        assertEquals(1, Report.exitCode(beyondFails, true));
+        assertEquals(0, CheckReport.exitCode(beyondFails, false));
+        assertEquals(1, CheckReport.exitCode(beyondFails, true));
     }
 
     @Test
     void table_namesEachSectionOnceAndCutsLongFigures() {
         final List<Result> long_ = List.of(new Result("robustness", "x", BEYOND, Status.FAIL, "y".repeat(300), 0.5));
 
-        final String table = Report.table(RESULTS.subList(0, 3), false);
+        final String table = CheckReport.table(RESULTS.subList(0, 3), false);
 
         assertEquals(5, table.lines().count(), table);
         assertTrue(table.lines().skip(4).findFirst().orElseThrow().startsWith("           "), table);
-        assertTrue(Report.table(long_, false).lines().allMatch(l -> l.length() < 130));
+        assertTrue(CheckReport.table(long_, false).lines().allMatch(l -> l.length() < 130));
     }
 
     @Test
     void table_showsTheChecksBeyondTheCourseUnderTheirOwnHeading() {
-        final List<String> lines = Report.table(RESULTS, false).lines().toList();
+        final List<String> lines = CheckReport.table(RESULTS, false).lines().toList();
 
         assertEquals("what the course asks", lines.get(0));
         assertEquals("beyond the course (shown, counted only with --strict)", lines.get(5));
@@ -70,19 +70,19 @@ class ReportTest {
 
     @Test
     void table_strict_saysTheChecksBeyondTheCourseCount() {
-        assertEquals("beyond the course (counted: --strict)", Report.table(RESULTS, true).lines().toList().get(5));
+        assertEquals("beyond the course (counted: --strict)", CheckReport.table(RESULTS, true).lines().toList().get(5));
     }
 
     @Test
     void writeJson_escapesFiguresAndHoldsTheSummary(@TempDir final Path dir) throws Exception {
         final Path file = dir.resolve("r.json");
 
-        final Map<String, Object> report = Report.header();
-        report.putAll(Report.json(new Report.Run(null, 2.5, false, Map.of("phong", 2.0, "raytracer.math", 1.5)), RESULTS));
-        Report.writeJson(file, report);
+        final Map<String, Object> report = CheckReport.header();
+        report.putAll(CheckReport.json(new CheckReport.Run(null, 2.5, false, Map.of("phong", 2.0, "raytracer.math", 1.5)), RESULTS));
+        CheckReport.writeJson(file, report);
 
         final JsonNode json = new ObjectMapper().readTree(file.toFile());
-        assertEquals(Report.SCHEMA, json.get("schema").asText());
+        assertEquals(CheckReport.SCHEMA, json.get("schema").asText());
         assertTrue(json.get("tool").asText().startsWith("raytracer "));
         assertNull(json.get("implementation").textValue());
         assertEquals(1, json.get("exitCode").asInt());
@@ -115,7 +115,7 @@ class ReportTest {
         final List<Result> results = List.of(new Result("fidelity", "course-scene", COURSE, Status.ERROR, longFigure, 1),
                 new Result("behaviour", "phong", COURSE, Status.PASS, "y".repeat(200), 1));
 
-        assertEquals("in full:\n  course-scene: " + longFigure + "\n", Report.cutShort(results));
+        assertEquals("in full:\n  course-scene: " + longFigure + "\n", CheckReport.cutShort(results));
     }
 
     @Test
@@ -134,7 +134,7 @@ class ReportTest {
         final Result r = new Result("fidelity", "course-scene", COURSE, Status.PASS, "0 of 4 pixels", 0.1,
                 Map.of("pixels", 4.0, "ratio", 1.5));
 
-        Report.writeJson(file, Report.json(new Report.Run(null, 2.5, false, null), List.of(r)));
+        CheckReport.writeJson(file, CheckReport.json(new CheckReport.Run(null, 2.5, false, null), List.of(r)));
 
         final JsonNode numbers = new ObjectMapper().readTree(file.toFile()).get("checks").get(0).get("numbers");
         assertTrue(numbers.get("pixels").isIntegralNumber(), numbers.toString());

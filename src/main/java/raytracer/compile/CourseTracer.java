@@ -7,12 +7,12 @@ import raytracer.math.Color;
 import raytracer.math.Ray;
 
 /** Samples as the course's renderer takes them: the camera's ray traced and shaded by the scene's objects. */
-final class CourseSampler implements Sampler {
+final class CourseTracer implements Tracer {
 
     private final Camera camera;
     private final CountingView scene;
 
-    CourseSampler(final Scene scene) {
+    CourseTracer(final Scene scene) {
         this.camera = scene.getCamera();
         this.scene = new CountingView(scene);
     }

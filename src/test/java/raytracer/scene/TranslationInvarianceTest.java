@@ -10,7 +10,7 @@ import raytracer.math.Vec3;
 import raytracer.render.TileRenderer;
 
 /** The course scene renders the same wherever it is placed in the world. */
-class ScaleInvarianceTest {
+class TranslationInvarianceTest {
 
     private static int[] render(final Vec3 offset) throws Exception {
         final CourseScene scene = CourseScene.build((String) null, CourseScene.WIDTH, CourseScene.HEIGHT, offset,

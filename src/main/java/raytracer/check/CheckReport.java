@@ -18,12 +18,12 @@ import raytracer.image.AtomicFile;
 import raytracer.provenance.Release;
 
 /** The results as a table a person reads, a one-line summary, an exit code and JSON for scripts. */
-public final class Report {
+public final class CheckReport {
 
     /** Figures longer than this are cut in the table; the JSON has them whole. */
     private static final int FIGURE_WIDTH = 96;
 
-    private Report() {
+    private CheckReport() {
     }
 
     /** The word the table and the JSON use for a status. */

@@ -12,9 +12,9 @@ import raytracer.pixels.StopRule;
 import raytracer.sampling.SamplePattern;
 
 /** The benchmark's tables. */
-final class Report {
+final class ResultTables {
 
-    private Report() {
+    private ResultTables() {
     }
 
     static String markdown(final List<Bench.Result> results, final Map<BenchScene, Double> truthErrors,

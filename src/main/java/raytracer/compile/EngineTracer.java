@@ -10,17 +10,17 @@ import raytracer.math.Vec3;
  * Samples traced by the engine; a sample whose hit needs a shader or object the engine does not
  * know is shaded by the course's objects instead, through the compiled scene.
  */
-final class EngineSampler implements Sampler {
+final class EngineTracer implements Tracer {
 
     private final SampleTracer tracer;
     /** The scene's own camera, when the engine cannot cast its rays. */
     private final Camera camera;
-    private final CourseSampler fallback;
+    private final CourseTracer fallback;
 
-    EngineSampler(final CompiledScene scene) {
+    EngineTracer(final CompiledScene scene) {
         this.tracer = scene.engine().tracer();
         this.camera = scene.engine().hasCamera() ? null : scene.getCamera();
-        this.fallback = new CourseSampler(scene);
+        this.fallback = new CourseTracer(scene);
     }
 
     @Override
