@@ -35,10 +35,11 @@ final class InfoCommand implements Callable<Integer> {
     @Option(names = "--model", paramLabel = "FILE", description = "OBJ model in the bunny's place")
     Path model;
 
-    private final PrintStream out;
+    private final PrintStream out, err;
 
-    InfoCommand(final PrintStream out) {
+    InfoCommand(final PrintStream out, final PrintStream err) {
         this.out = out;
+        this.err = err;
     }
 
     @Override
@@ -47,22 +48,10 @@ final class InfoCommand implements Callable<Integer> {
         RenderCommand.readable(model, "model");
         if (sceneFile != null && sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
             return describeModel(sceneFile);
-        final Scene scene;
-        final List<MeshStats> meshes;
-        if (sceneFile != null) {
-            final SceneFile.Loaded loaded = SceneFile.load(sceneFile, model);
-            scene = loaded.scene();
-            meshes = loaded.meshes();
-        } else {
-            try {
-                final CourseScene course = CourseScene.build(model == null ? null : model.toString(), CourseScene.WIDTH, CourseScene.HEIGHT,
-                        Vec3.ZERO, CourseScene.ModelForm.MESH);
-                scene = course.scene();
-                meshes = List.of(course.modelStats());
-            } catch (final FileNotFoundException e) {
-                throw new UsageException("cannot read the model: " + e.getMessage());
-            }
-        }
+        final SceneLoading.Loaded loaded = SceneLoading.load(sceneFile, model, false, null, SceneFile.Image.AS_WRITTEN,
+                CourseScene.ModelForm.MESH, err);
+        final Scene scene = loaded.scene();
+        final List<MeshStats> meshes = loaded.meshes();
         final long t0 = System.nanoTime();
         final CompiledScene compiled = CompiledScene.of(scene);
         final long t1 = System.nanoTime();

@@ -1,6 +1,5 @@
 package raytracer.app;
 
-import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
@@ -16,7 +15,6 @@ import picocli.CommandLine.Spec;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
-import raytracer.math.Vec3;
 import raytracer.pixels.Sampling;
 import raytracer.pixels.StopRule;
 import raytracer.render.RenderException;
@@ -25,7 +23,6 @@ import raytracer.render.TileRenderer;
 import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
-import raytracer.scene.ModelSource;
 import raytracer.scene.file.SceneFile;
 
 /** {@code render [SCENE]}: renders a scene file, or the course scene, to an image file. */
@@ -275,59 +272,19 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UsageException("cannot read the " + what + " '" + file.normalize() + "': permission denied");
     }
 
-    private void warnIgnored(final MeshStats mesh) {
-        if (mesh.ignoredWarning() != null)
-            err.println("raytracer: warning: " + mesh.ignoredWarning());
-    }
-
+    /** The scene, with the command line's sampling in place of the scene's where it gives one. */
     private Job load(final boolean courseEngine) throws UsageException {
-        final long t0 = System.nanoTime();
-        if (sceneFile != null) {
-            if (sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
-                throw new UsageException("'" + sceneFile + "' is an OBJ model, not a scene: render it with --model "
-                        + sceneFile);
-            final SceneFile.Loaded s = SceneFile.load(sceneFile, model,
-                    new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth));
-            if (model != null && !s.modelReplaced())
-                err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
-                        + " is not used");
-            s.meshes().forEach(this::warnIgnored);
-            // The file's error-driven sampling, unless the command line chose how many samples to take.
-            if (maxError == null && !adaptive && s.maxError() != null) {
-                maxError = s.maxError();
-                minSamples = s.minSamples();
-            }
-            return new Job(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
-                    + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")",
-                    s.width(), s.height(), s.superSample(), sampler != null ? SamplePattern.byId(sampler) : s.sampler(),
-                    seed != null ? seed : s.seed(), System.nanoTime() - t0, 0,
-                    s.meshes().stream().mapToInt(MeshStats::skippedFaces).sum(),
-                    (int) s.meshes().stream().filter(m -> m.skippedFaces() > 0).count());
+        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit, smooth,
+                new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
+                courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
+        // The file's error-driven sampling, unless the command line chose how many samples to take.
+        if (maxError == null && !adaptive && s.maxError() != null) {
+            maxError = s.maxError();
+            minSamples = s.minSamples();
         }
-        final int w = width != null ? width : CourseScene.WIDTH, h = height != null ? height : CourseScene.HEIGHT;
-        try {
-            final ModelSource source = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
-            final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
-                    courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, smooth);
-            warnIgnored(scene.modelStats());
-            if (scene.modelWarning() != null)
-                err.println("raytracer: warning: " + scene.modelWarning());
-            if (!scene.userClasses().isEmpty() && smooth != null)
-                err.println("raytracer: warning: " + (smooth ? "--smooth" : "--no-smooth") + " changed nothing: the "
-                        + "scene is the course Main's, whose OBJReader makes flat triangles");
-            final int n = scene.modelTriangles();
-            final String users = scene.userClasses().isEmpty() ? ""
-                    : ", built as the course's Main builds it with the class path's own "
-                            + String.join(", ", scene.userClasses());
-            return new Job(scene.scene(), "course scene with " + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)"
-                    : model.toString()) + (n < 0 ? "" : " (" + n + " triangle" + (n == 1 ? "" : "s") + ")") + users, w, h,
-                    superSample != null ? superSample : CourseScene.SUPERSAMPLE,
-                    sampler != null ? SamplePattern.byId(sampler) : SamplePattern.COURSE,
-                    seed != null ? seed : Sampling.DEFAULT_SEED, scene.loadNanos(), scene.buildNanos(), scene.skippedFaces(),
-                    scene.skippedFaces() > 0 ? 1 : 0);
-        } catch (final FileNotFoundException e) {
-            throw new UsageException("cannot read the model: " + e.getMessage());
-        }
+        return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(),
+                sampler != null ? SamplePattern.byId(sampler) : s.sampler(), seed != null ? seed : s.seed(),
+                s.loadNanos(), s.buildNanos(), s.skippedFaces(), s.meshesSkipping());
     }
 
 }

@@ -6,8 +6,6 @@ import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.time.LocalDateTime;
-import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumMap;
@@ -16,7 +14,11 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.Callable;
 
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import raytracer.compile.CompiledScene;
 import raytracer.compile.SearchTests;
 import raytracer.core.Renderer;
@@ -87,58 +89,31 @@ public final class Bench {
         return height;
     }
 
-    public static void main(final String[] args) throws Exception {
-        final int code = run(args);
+    /** {@code java -cp raytracer.jar raytracer.bench.Bench [OPTIONS]}: the same as the command line's {@code bench}. */
+    public static void main(final String[] args) {
+        final int code = new CommandLine(new Main()).execute(args);
         if (code != 0)
             System.exit(code);
     }
 
-    /** Runs the benchmark; returns the exit code (2 for a bad command line). */
-    public static int run(final String[] args) throws Exception {
-        boolean quick = false, regenerate = false;
-        Path out = null;
-        final Set<BenchScene> scenes = EnumSet.noneOf(BenchScene.class);
-        for (int i = 0; i < args.length; i++) {
-            switch (args[i]) {
-                case "--quick":
-                    quick = true;
-                    break;
-                case "--regenerate-references":
-                    regenerate = true;
-                    break;
-                case "--out":
-                case "--scene":
-                    if (i + 1 >= args.length) {
-                        System.err.println("bench: option '" + args[i] + "' needs a value");
-                        return 2;
-                    }
-                    if (args[i].equals("--out")) {
-                        out = Path.of(args[++i]);
-                    } else {
-                        try {
-                            scenes.add(BenchScene.byId(args[++i]));
-                        } catch (final IllegalArgumentException e) {
-                            System.err.println("bench: " + e.getMessage());
-                            return 2;
-                        }
-                    }
-                    break;
-                case "-h":
-                case "--help":
-                    System.out.println("usage: bench [--quick] [--out DIR] [--scene course|bigmesh|far|horizon]..."
-                            + " [--regenerate-references]");
-                    return 0;
-                default:
-                    System.err.println("bench: unknown option '" + args[i] + "' (see --help)");
-                    return 2;
-            }
+    @Command(name = "bench", mixinStandardHelpOptions = true, description = BenchOptions.DESCRIPTION)
+    private static final class Main implements Callable<Integer> {
+        @Mixin
+        BenchOptions options;
+
+        @Override
+        public Integer call() throws Exception {
+            return run(options);
         }
-        if (scenes.isEmpty())
-            scenes.addAll(EnumSet.allOf(BenchScene.class));
-        if (out == null)
-            out = Path.of("bench-results", LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
+    }
+
+    /** Runs the benchmark; returns the exit code. */
+    public static int run(final BenchOptions options) throws Exception {
+        final boolean quick = options.quick;
+        final Set<BenchScene> scenes = options.scenes();
+        final Path out = options.out();
         final Bench bench = new Bench(quick);
-        if (regenerate) {
+        if (options.regenerate) {
             bench.regenerate(scenes);
             return 0;
         }

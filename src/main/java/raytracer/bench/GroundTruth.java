@@ -17,7 +17,6 @@ import java.util.function.Supplier;
 import javax.imageio.ImageIO;
 
 import raytracer.compile.Tracer;
-import raytracer.core.Renderer;
 import raytracer.core.Scene;
 import raytracer.image.AtomicFile;
 import raytracer.pixels.Sampling;

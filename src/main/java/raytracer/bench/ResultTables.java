@@ -7,7 +7,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
-import raytracer.core.Renderer;
 import raytracer.pixels.StopRule;
 import raytracer.sampling.SamplePattern;
 

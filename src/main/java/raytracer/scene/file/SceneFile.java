@@ -12,7 +12,6 @@ import java.util.List;
 import raytracer.core.Camera;
 import raytracer.core.LightSource;
 import raytracer.core.PerspectiveCamera;
-import raytracer.core.Renderer;
 import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.def.Accelerator;

@@ -1,0 +1,100 @@
+package raytracer.app;
+
+import java.io.FileNotFoundException;
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+
+import raytracer.core.Scene;
+import raytracer.math.Vec3;
+import raytracer.pixels.Sampling;
+import raytracer.sampling.SamplePattern;
+import raytracer.scene.CourseScene;
+import raytracer.scene.MeshStats;
+import raytracer.scene.ModelSource;
+import raytracer.scene.file.SceneFile;
+
+/**
+ * The scene a command names, loaded the one way {@code render} and {@code info} share: a scene file,
+ * or the course scene with the model (or the bundled one) in the bunny's place. What the user should
+ * know about it (a model the file does not use, statements left out of a model, a model read by the
+ * class path's own reader) goes to err as warnings.
+ */
+final class SceneLoading {
+
+    private SceneLoading() {
+    }
+
+    /**
+     * A loaded scene, how it wants to be rendered (maxError and minSamples: its error-driven
+     * sampling, null where it says nothing) and what it took to load and build.
+     */
+    record Loaded(Scene scene, String description, int width, int height, int superSample, SamplePattern sampler,
+            long seed, Float maxError, Integer minSamples, List<MeshStats> meshes, long loadNanos, long buildNanos) {
+
+        /** Faces of the meshes skipped for having no area. */
+        int skippedFaces() {
+            return meshes.stream().mapToInt(MeshStats::skippedFaces).sum();
+        }
+
+        /** The meshes that skipped some. */
+        int meshesSkipping() {
+            return (int) meshes.stream().filter(m -> m.skippedFaces() > 0).count();
+        }
+    }
+
+    /**
+     * The scene file, or the course scene (sceneFile null) with model (null: the bundled one), fitted
+     * to the bunny's place with fit, its meshes shaded smooth, flat or as their files say (smooth
+     * null), for the image asked for; the course scene's model held in the given form.
+     */
+    static Loaded load(final Path sceneFile, final Path model, final boolean fit, final Boolean smooth,
+            final SceneFile.Image image, final CourseScene.ModelForm form, final PrintStream err) throws UsageException {
+        final long t0 = System.nanoTime();
+        if (sceneFile != null) {
+            if (sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
+                throw new UsageException("'" + sceneFile + "' is an OBJ model, not a scene: render it with --model "
+                        + sceneFile);
+            final SceneFile.Loaded s = SceneFile.load(sceneFile, model, image);
+            if (model != null && !s.modelReplaced())
+                err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
+                        + " is not used");
+            s.meshes().forEach(m -> warnIgnored(m, err));
+            return new Loaded(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
+                    + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")", s.width(), s.height(),
+                    s.superSample(), s.sampler(), s.seed(), s.maxError(), s.minSamples(), s.meshes(),
+                    System.nanoTime() - t0, 0);
+        }
+        final int w = image.width() != null ? image.width() : CourseScene.WIDTH;
+        final int h = image.height() != null ? image.height() : CourseScene.HEIGHT;
+        try {
+            final ModelSource source = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
+            final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
+                    form, smooth);
+            warnIgnored(scene.modelStats(), err);
+            if (scene.modelWarning() != null)
+                err.println("raytracer: warning: " + scene.modelWarning());
+            if (!scene.userClasses().isEmpty() && smooth != null)
+                err.println("raytracer: warning: " + (smooth ? "--smooth" : "--no-smooth") + " changed nothing: the "
+                        + "scene is the course Main's, whose OBJReader makes flat triangles");
+            final int n = scene.modelTriangles();
+            final String users = scene.userClasses().isEmpty() ? ""
+                    : ", built as the course's Main builds it with the class path's own "
+                            + String.join(", ", scene.userClasses());
+            return new Loaded(scene.scene(), "course scene with "
+                    + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : model.toString())
+                    + (n < 0 ? "" : " (" + n + " triangle" + (n == 1 ? "" : "s") + ")") + users, w, h,
+                    image.superSample() != null ? image.superSample() : CourseScene.SUPERSAMPLE, SamplePattern.COURSE,
+                    Sampling.DEFAULT_SEED, null, null, List.of(scene.modelStats()), scene.loadNanos(),
+                    scene.buildNanos());
+        } catch (final FileNotFoundException e) {
+            throw new UsageException("cannot read the model: " + e.getMessage());
+        }
+    }
+
+    private static void warnIgnored(final MeshStats mesh, final PrintStream err) {
+        if (mesh.ignoredWarning() != null)
+            err.println("raytracer: warning: " + mesh.ignoredWarning());
+    }
+}
