@@ -107,36 +107,49 @@ public final class Bench {
         }
     }
 
+    /** Everything one run measured. */
+    record Run(List<Result> results, Map<BenchScene, Double> truthErrors, List<KernelAccuracy.Row> kernels,
+            ObjSpeed objSpeed, ProcessTimes processes, double seconds) {
+    }
+
     /** Runs the benchmark; returns the exit code. */
     public static int run(final BenchOptions options) throws Exception {
-        final boolean quick = options.quick;
-        final Set<BenchScene> scenes = options.scenes();
-        final Path out = options.out();
-        final Bench bench = new Bench(quick);
+        final Bench bench = new Bench(options.quick);
         if (options.regenerate) {
-            bench.regenerate(scenes);
+            bench.regenerate(options.scenes());
             return 0;
         }
+        final Path out = options.out();
+        System.out.println(bench.write(bench.measure(options.scenes(), out), out));
+        System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");
+        return 0;
+    }
+
+    /** Writes results.md, results.csv and time-vs-error.png into out; returns the markdown. */
+    String write(final Run run, final Path out) throws IOException {
+        final String md = ResultTables.markdown(run.results, run.truthErrors, run.kernels, run.objSpeed, run.processes,
+                quick, width, height, runs, run.seconds);
+        Files.writeString(out.resolve("results.md"), md);
+        Files.writeString(out.resolve("results.csv"), ResultTables.csv(run.results));
+        TimeErrorPlot.write(run.results, out.resolve("time-vs-error.png"));
+        return md;
+    }
+
+    /** Measures the scenes' configurations, the kernels, OBJ reading and whole renders; scratch files go to out. */
+    Run measure(final Set<BenchScene> scenes, final Path out) throws Exception {
         final long start = System.nanoTime();
         final List<Result> results = new ArrayList<>();
         final Map<BenchScene, Double> truthErrors = new EnumMap<>(BenchScene.class);
         System.err.println("bench: counting the searches' box and triangle tests, in a JVM of their own");
         final Map<String, SearchTests> tests = SearchCounts.measure(scenes, quick);
         for (final BenchScene scene : scenes)
-            results.addAll(bench.measure(scene, truthErrors, tests));
+            results.addAll(measure(scene, truthErrors, tests));
         final List<KernelAccuracy.Row> kernels = KernelAccuracy.measure(quick ? 2000 : 20000, 20261213);
         Files.createDirectories(out);
         final ObjSpeed objSpeed = ObjSpeed.measure(out, quick);
         System.err.println("bench: whole command-line renders, each in a fresh JVM");
         final ProcessTimes processes = ProcessTimes.measure(out, quick);
-        final String md = ResultTables.markdown(results, truthErrors, kernels, objSpeed, processes, quick, bench.width, bench.height,
-                bench.runs, (System.nanoTime() - start) / 1e9);
-        Files.writeString(out.resolve("results.md"), md);
-        Files.writeString(out.resolve("results.csv"), ResultTables.csv(results));
-        TimeErrorPlot.write(results, out.resolve("time-vs-error.png"));
-        System.out.println(md);
-        System.out.println("wrote " + out.resolve("results.md") + ", results.csv and time-vs-error.png");
-        return 0;
+        return new Run(results, truthErrors, kernels, objSpeed, processes, (System.nanoTime() - start) / 1e9);
     }
 
     /** The configurations worth measuring on a scene (a linear search over a million triangles is not). */

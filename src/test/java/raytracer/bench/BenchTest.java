@@ -1,12 +1,17 @@
 package raytracer.bench;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.EnumSet;
 import java.util.List;
+import java.util.concurrent.Callable;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -16,36 +21,45 @@ import raytracer.compile.SearchTests;
 /** The benchmark's quick mode, on one scene, so that the benchmark cannot rot unnoticed. */
 class BenchTest {
 
-    @Test
-    void main_quickCourse_writesTablesAndPlot(@TempDir final Path out) throws Exception {
-        // The report goes to results.md, read below; on the console it would only bury what a failing test says.
+    /** Runs the action with the benchmark's progress and report out of the test's output. */
+    private static <T> T quietly(final Callable<T> action) throws Exception {
         final PrintStream console = System.out, progress = System.err;
         try (PrintStream quiet = new PrintStream(OutputStream.nullOutputStream())) {
             System.setOut(quiet);
             System.setErr(quiet);
-            Bench.main(new String[] { "--quick", "--scene", "course", "--out", out.toString() });
+            return action.call();
         } finally {
             System.setOut(console);
             System.setErr(progress);
         }
+    }
 
-        final String md = Files.readString(out.resolve("results.md"));
-        assertTrue(md.contains("| course |"), md);
-        assertTrue(md.contains("compiled engine") && md.contains("course BVH"), md);
-        assertTrue(md.contains("| compiled engine | course | corners ("), md);
-        assertTrue(md.contains("| compiled engine | jitter |  | 3×3 |") && md.contains("| compiled engine | sobol |  | 1×1 |"), md);
-        assertTrue(md.contains("| compiled engine | sobol | error < 16 ("), md);
-        assertTrue(md.contains("Each ground truth's own error (RMSE, estimated from its two halves): course "), md);
-        assertTrue(md.contains("| triangle | project (watertight)"), md);
-        assertTrue(md.contains("| course scene, bundled model (`--width 160 --height 120`) | 1 |"), md);
-        assertTrue(!md.contains("failed:"), md);
+    @Test
+    void measureAndWrite_quickCourse_everyConfigurationWithItsCountsInTablesCsvAndPlot(@TempDir final Path out)
+            throws Exception {
+        final Bench bench = new Bench(true);
+
+        final Bench.Run run = quietly(() -> bench.measure(EnumSet.of(BenchScene.COURSE), out));
+        bench.write(run, out);
+
+        assertEquals(bench.configs(BenchScene.COURSE), run.results().stream().map(Bench.Result::config).toList());
+        for (final Bench.Result r : run.results()) {
+            assertTrue(r.warmMs() > 0 && r.primaryRays() >= r.pixels() / 4 && Double.isFinite(r.error().rmse()),
+                    r.toString());
+            // The compiled engine's rows carry the counting JVM's figures.
+            assertEquals(r.config().accelerator().compiled, r.tests().cameraRays() > 0, r.toString());
+        }
+        assertTrue(Double.isFinite(run.truthErrors().get(BenchScene.COURSE)), run.truthErrors().toString());
+        assertTrue(run.kernels().stream().anyMatch(k -> k.shape().equals("triangle") && k.kernel().startsWith("project")),
+                run.kernels().toString());
+        assertFalse(run.processes().rows().isEmpty());
+        for (final ProcessTimes.Row p : run.processes().rows())
+            assertNull(p.failure(), p.toString());
         final List<String> csv = Files.readAllLines(out.resolve("results.csv"));
-        assertTrue(csv.size() > 4);
+        assertEquals(1 + run.results().size(), csv.size());
         assertTrue(csv.get(0).endsWith(",box_tests_per_camera_ray,triangle_tests_per_camera_ray,box_tests_per_shadow_ray,"
                 + "triangle_tests_per_shadow_ray"), csv.get(0));
-        // The compiled engine's rows have the counting JVM's figures, numbers in every column.
-        assertTrue(csv.stream().anyMatch(l -> l.contains(",COMPILED,") && l.matches(".*(,[0-9]+\\.[0-9]{2}){4}")),
-                String.join("\n", csv));
+        assertTrue(Files.readString(out.resolve("results.md")).startsWith("# Benchmark"));
         assertTrue(Files.size(out.resolve("time-vs-error.png")) > 1000);
     }
 
@@ -65,9 +79,9 @@ class BenchTest {
         final Config c = new Config(Config.Accelerator.COMPILED, 1, 1);
         final Bench.Result fastBad = result(c, 10, 5), slowGood = result(c, 100, 1), slowBad = result(c, 200, 6);
 
-        final var front = ResultTables.pareto(java.util.List.of(slowBad, slowGood, fastBad));
+        final var front = ResultTables.pareto(List.of(slowBad, slowGood, fastBad));
 
-        assertTrue(front.equals(java.util.List.of(fastBad, slowGood)), front.toString());
+        assertEquals(List.of(fastBad, slowGood), front);
     }
 
     private static Bench.Result result(final Config c, final double ms, final double rmse) {

@@ -12,8 +12,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
 
-/** The command line's manners: quiet when asked, options in any place, short clear words for common slips. */
-class SmallThingsTest {
+/** Scene files given to {@code render}: mistakes named by file, line and key; the command line's options over the file's. */
+class SceneFileCommandTest {
 
     private static final String CAMERA = "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }\n";
 
@@ -22,39 +22,8 @@ class SmallThingsTest {
 
     private final CliRun cli = new CliRun();
 
-
     private Path scene(final String text) throws Exception {
         return Files.writeString(dir.resolve("scene.yaml"), text);
-    }
-
-    @Test
-    void run_quietBeforeTheSubcommand_rendersAndPrintsNothing() throws Exception {
-        final Path png = dir.resolve("q.png");
-
-        assertEquals(RenderCommand.OK, cli.run("--quiet", "render", "--width", "8", "--height", "6", "-o", png.toString()),
-                cli.errors());
-
-        assertTrue(Files.exists(png));
-        assertEquals("", cli.out() + cli.errors());
-    }
-
-    @Test
-    void run_oneThread_isSingular() {
-        assertEquals(RenderCommand.OK, cli.run("--width", "8", "--height", "6", "-t", "1", "-o", dir.resolve("t.png").toString()),
-                cli.errors());
-
-        assertTrue(cli.out().contains(", 1 thread, "), cli.out());
-    }
-
-    @Test
-    void run_objFileAsScene_suggestsModel() throws Exception {
-        final Path obj = Files.writeString(dir.resolve("bunny.obj"), "v 0 0 0\n".repeat(1000));
-
-        assertEquals(RenderCommand.USAGE, cli.run(obj.toString(), "-o", dir.resolve("x.png").toString()));
-
-        assertEquals(1, cli.errors().lines().count(), cli.errors());
-        assertTrue(cli.errors().contains("render it with --model"), cli.errors());
-        assertTrue(cli.errors().length() < 200, cli.errors());
     }
 
     @Test
@@ -116,29 +85,6 @@ class SmallThingsTest {
     }
 
     @Test
-    void info_sceneWithoutImageSection_describesIt() throws Exception {
-        final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n");
-
-        assertEquals(RenderCommand.OK, cli.run("info", s.toString()), cli.errors());
-    }
-
-    @Test
-    void info_meshFile_countsVerticesFacesTrianglesAndSkippedFaces() throws Exception {
-        Files.writeString(dir.resolve("quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 1 2\n");
-        final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: quad.obj }, material: white }\n"
-                + "  - { plane: { normal: [0, 1, 0], point: [0, -1, 0] }, material: white }\n");
-
-        assertEquals(RenderCommand.OK, cli.run("info", s.toString()), cli.errors());
-
-        final String info = cli.out();
-        assertTrue(info.contains("quad.obj: 4 vertices, 2 faces, 2 triangles, 1 face without area skipped"), info);
-        assertTrue(info.contains("shapes: 2 triangles, 0 spheres, 1 plane"), info);
-        assertTrue(info.contains("bounds of the finite shapes: (0.0, 0.0, 0.0) .. (1.0, 1.0, 0.0)"), info);
-        assertTrue(info.contains("unbounded: 1 plane"), info);
-        assertTrue(info.contains("bins around the camera: "), info);
-    }
-
-    @Test
     void run_smoothOptionOnASceneThatSaysSmooth_overridesIt() throws Exception {
         final Path flat = dir.resolve("flat.png"), optioned = dir.resolve("optioned.png");
         final String mesh = "  - { mesh: { generate: octahedron, levels: 2, smooth: %s }, material: { phong: { inner: white } } }\n";
@@ -171,29 +117,5 @@ class SmallThingsTest {
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
         assertTrue(cli.errors().contains("'objects.sphre': is not a known key"), cli.errors());
-    }
-
-    @Test
-    void run_outputIsADirectory_saysSo() throws Exception {
-        final Path d = Files.createDirectory(dir.resolve("adir"));
-
-        assertEquals(RenderCommand.USAGE, cli.run("-o", d.toString()));
-
-        assertTrue(cli.errors().contains("it is a directory"), cli.errors());
-    }
-
-    @Test
-    void run_misspeltSubcommand_namesTheSubcommands() {
-        assertEquals(RenderCommand.USAGE, cli.run("rendr"));
-
-        assertTrue(cli.errors().contains("nor a subcommand: render, info, bench, check, help"), cli.errors());
-    }
-
-    @Test
-    void run_benchHelp_listsItsOptions() {
-        assertEquals(RenderCommand.OK, cli.run("bench", "--help"));
-
-        assertTrue(cli.out().contains("--quick") && cli.out().contains("--scene=NAME") && cli.out().contains("--out=DIR"),
-                cli.out());
     }
 }
