@@ -16,6 +16,7 @@ import java.util.Map;
 import java.util.stream.Stream;
 
 import raytracer.check.course.Catalog;
+import raytracer.check.course.Check.Need;
 import raytracer.check.course.Check;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
@@ -93,15 +94,15 @@ public final class Checker {
             args.addAll(List.of("--model", model.toAbsolutePath().toString()));
         int[] picture = null;
         final int[] size = new int[2];
-        if (reference == null && options.model() != null && chosen.stream().anyMatch(c -> c.name().equals(Catalog.PICTURE))) {
+        String noPicture = null;
+        if (reference == null && options.model() != null && chosen.stream().anyMatch(c -> c.needs(Need.EXPECTED_PICTURE))) {
             size[0] = CourseScene.WIDTH;
             size[1] = CourseScene.HEIGHT;
             try {
                 picture = ownPicture(options.model(), size[0], size[1]);
             } catch (final ObjSyntaxException e) {
                 // The implementation's reader may take it; there is just nothing to compare its picture with.
-                skipped.put(Catalog.PICTURE, "no expected picture: the project's reader rejects " + e.getMessage()
-                        + " (give --reference)");
+                noPicture = "no expected picture: the project's reader rejects " + e.getMessage() + " (give --reference)";
             }
             args.addAll(List.of("--size", size[0] + "x" + size[1]));
         } else if (reference != null) {
@@ -113,42 +114,43 @@ public final class Checker {
             }
             args.addAll(List.of("--size", size[0] + "x" + size[1]));
         }
-        if (model == null) {
-            skipped.put(Catalog.PICTURE, "no model: " + Bundled.MODEL + " is neither in the jar nor here");
-            skipped.put(Catalog.RENDER, skipped.get(Catalog.PICTURE));
-        } else if (picture == null && !skipped.containsKey(Catalog.PICTURE)) {
-            skipped.put(Catalog.PICTURE, "no picture: " + Bundled.PICTURE + " is neither in the jar nor here");
-        }
-        if (chosen.stream().anyMatch(c -> c.name().equals(Catalog.READ_LARGE) || c.name().equals(Catalog.BUILD_LARGE))) {
+        if (picture == null && noPicture == null)
+            noPicture = "no picture: " + Bundled.PICTURE + " is neither in the jar nor here";
+        for (final Check c : chosen)
+            if (c.needs(Need.MODEL) && model == null)
+                skipped.put(c.name(), "no model: " + Bundled.MODEL + " is neither in the jar nor here");
+            else if (c.needs(Need.EXPECTED_PICTURE) && picture == null)
+                skipped.put(c.name(), noPicture);
+        if (chosen.stream().anyMatch(c -> c.needs(Need.LARGE_OBJ))) {
             final Path large = work.resolve("large-200k.obj");
             LargeObj.write(large);
             args.addAll(List.of("--large-obj", large.toAbsolutePath().toString()));
         }
 
-        final List<String> first = new ArrayList<>(), speed = new ArrayList<>();
+        final List<String> first = new ArrayList<>(), timed = new ArrayList<>();
         for (final Check c : chosen)
             if (!skipped.containsKey(c.name()))
-                (c.section().equals(Catalog.SPEED) ? speed : first).add(c.name());
+                (c.needs(Need.TIMED) ? timed : first).add(c.name());
         final long deadline = Double.isInfinite(options.totalSeconds()) ? Long.MAX_VALUE
                 : System.nanoTime() + (long) (options.totalSeconds() * 1e9);
         final ChildJvm impl = new ChildJvm(options.impl(), options.timeoutSeconds(), args, work.resolve("impl-cwd"),
                 deadline);
         final Map<String, Verdict> got = new HashMap<>(impl.run(first));
         // A fresh JVM for the times, as the project's own get: neither is warmed by the other checks.
-        got.putAll(impl.run(speed));
+        got.putAll(impl.run(timed));
         final Map<String, Verdict> own = options.impl() == null ? null
-                : new ChildJvm(null, options.timeoutSeconds(), args, work.resolve("project-cwd"), Long.MAX_VALUE).run(speed);
+                : new ChildJvm(null, options.timeoutSeconds(), args, work.resolve("project-cwd"), Long.MAX_VALUE).run(timed);
 
         final List<Result> results = new ArrayList<>();
         for (final Check c : chosen) {
             final String name = c.name();
             Verdict v = skipped.containsKey(name) ? Verdict.skip(skipped.get(name)) : got.get(name);
-            if (name.equals(Catalog.PICTURE) && v.status() == Status.PASS) {
+            if (c.needs(Need.EXPECTED_PICTURE) && v.status() == Status.PASS) {
                 v = compare(Catalog.picture(work), picture);
                 if (options.pictures() != null)
                     keep(Catalog.picture(work), picture, size, options.pictures());
             }
-            else if (c.section().equals(Catalog.SPEED) && !skipped.containsKey(name))
+            else if (c.needs(Need.TIMED) && !skipped.containsKey(name))
                 v = beside(v, own == null ? null : own.get(name));
             results.add(new Result(c.section(), name, c.basis(), v.status(), v.figure(), impl.seconds(name), v.numbers()));
         }

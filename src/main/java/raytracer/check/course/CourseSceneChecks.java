@@ -4,9 +4,11 @@ import java.awt.image.BufferedImage;
 import java.io.FileNotFoundException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Set;
 import java.util.Locale;
 import javax.imageio.ImageIO;
 
+import raytracer.check.course.Check.Need;
 import raytracer.core.OBJReader;
 import raytracer.core.Scene;
 import raytracer.core.def.BVH;
@@ -31,16 +33,17 @@ final class CourseSceneChecks {
 
     static List<Check> fidelity() {
         return List.of(new Check(Catalog.FIDELITY, Catalog.PICTURE, Basis.course(CourseText.PICTURE),
-                CourseSceneChecks::picture));
+                Set.of(Need.MODEL, Need.EXPECTED_PICTURE), CourseSceneChecks::picture));
     }
 
     static List<Check> speed() {
         final Basis beyond = Basis.beyond("time beside the project's own, measured the same way; the course asks "
                 + "for no speed, and its scenes have 5,000 triangles, not 200,000");
         final String s = Catalog.SPEED;
-        return List.of(new Check(s, Catalog.READ_LARGE, beyond, CourseSceneChecks::readLarge),
-                new Check(s, Catalog.BUILD_LARGE, beyond, CourseSceneChecks::buildLarge),
-                new Check(s, Catalog.RENDER, beyond, CourseSceneChecks::renderWarm));
+        return List.of(new Check(s, Catalog.READ_LARGE, beyond, Set.of(Need.LARGE_OBJ, Need.TIMED),
+                CourseSceneChecks::readLarge),
+                new Check(s, Catalog.BUILD_LARGE, beyond, Set.of(Need.LARGE_OBJ, Need.TIMED), CourseSceneChecks::buildLarge),
+                new Check(s, Catalog.RENDER, beyond, Set.of(Need.MODEL, Need.TIMED), CourseSceneChecks::renderWarm));
     }
 
     /** The course's scene with the model in the bunny's place, for an image of the given aspect ratio. */
