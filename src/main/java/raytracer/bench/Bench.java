@@ -166,10 +166,10 @@ public final class Bench {
         for (final int s : samples)
             if (s >= 3)
                 configs.add(Config.cornerRule(s, cores));
-        for (final SamplePattern p : randomPatterns())
+        for (final SamplePattern p : SamplePattern.seeded())
             for (final int s : samples)
                 configs.add(Config.sampled(p, s, cores, StopRule.ALL));
-        for (final SamplePattern p : randomPatterns())
+        for (final SamplePattern p : SamplePattern.seeded())
             for (final float e : quick ? QUICK_MAX_ERRORS : MAX_ERRORS)
                 configs.add(Config.sampled(p, ERROR_DRIVEN_SAMPLES, cores,
                         new StopRule.ErrorBelow(e, StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES)));
@@ -179,11 +179,6 @@ public final class Bench {
                 configs.add(new Config(Config.Accelerator.COURSE_BVH, 2, 1));
         }
         return configs;
-    }
-
-    /** Every pattern but the course's grid: those whose samples a seed places. */
-    private static List<SamplePattern> randomPatterns() {
-        return Arrays.stream(SamplePattern.values()).filter(p -> p != SamplePattern.COURSE).toList();
     }
 
     private List<Result> measure(final BenchScene scene, final Map<BenchScene, Double> truthErrors,

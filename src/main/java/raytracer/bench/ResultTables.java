@@ -102,16 +102,20 @@ final class ResultTables {
         final List<Bench.Result> engine = results.stream().filter(r -> r.config().threads() == cores
                 && r.config().accelerator() == Config.Accelerator.COMPILED).toList();
         b.append("\n## Samplers at equal samples per pixel (compiled engine, all cores)\n\n");
-        b.append("| scene | spp | course grid RMSE | jitter RMSE | sobol RMSE |\n| --- | --- | ---: | ---: | ---: |\n");
+        final List<SamplePattern> seeded = SamplePattern.seeded();
+        b.append("| scene | spp | course grid RMSE |");
+        seeded.forEach(p -> b.append(' ').append(p.id()).append(" RMSE |"));
+        b.append("\n| --- | --- | ---: |").append(" ---: |".repeat(seeded.size())).append('\n');
         for (final Bench.Result grid : engine) {
             if (grid.config().sampler() != SamplePattern.COURSE || grid.config().adaptive())
                 continue;
-            final Bench.Result jitter = fixed(engine, grid, SamplePattern.JITTER), sobol = fixed(engine, grid, SamplePattern.SOBOL);
-            if (jitter == null || sobol == null)
+            final List<Bench.Result> others = seeded.stream().map(p -> fixed(engine, grid, p)).toList();
+            if (others.contains(null))
                 continue;
-            b.append(String.format(Locale.ROOT, "| %s | %d | %.3f | %s | %s |%n", grid.scene().id,
-                    grid.config().superSample() * grid.config().superSample(), grid.error().rmse(),
-                    relative(jitter, grid), relative(sobol, grid)));
+            b.append(String.format(Locale.ROOT, "| %s | %d | %.3f |", grid.scene().id,
+                    grid.config().superSample() * grid.config().superSample(), grid.error().rmse()));
+            others.forEach(o -> b.append(' ').append(relative(o, grid)).append(" |"));
+            b.append('\n');
         }
         b.append("\n## The course grid's Pareto front against jitter and Sobol in no more time\n\n");
         b.append("| scene | course grid config | its ms | its RMSE | best jitter/sobol config within that time | its ms |"

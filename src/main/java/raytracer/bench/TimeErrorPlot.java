@@ -39,21 +39,30 @@ final class TimeErrorPlot {
             new Color(0x9467bd) };
 
     /** What a point's marker stands for. */
-    private enum Kind {
-        COURSE_PATH("course's own objects (list, course BVH)", SeriesMarkers.CROSS),
-        GRID("compiled, course grid", SeriesMarkers.CIRCLE),
-        GRID_CORNERS("compiled, course grid, corner rule", SeriesMarkers.OVAL),
-        JITTER("compiled, jitter", SeriesMarkers.SQUARE),
-        SOBOL("compiled, sobol", SeriesMarkers.TRIANGLE_UP),
-        JITTER_ERROR("compiled, jitter, error-driven", SeriesMarkers.RECTANGLE),
-        SOBOL_ERROR("compiled, sobol, error-driven", SeriesMarkers.TRIANGLE_DOWN);
+    private record Kind(String label, Marker marker) {
 
-        final String label;
-        final Marker marker;
+        static final Kind COURSE_PATH = new Kind("course's own objects (list, course BVH)", SeriesMarkers.CROSS),
+                GRID = new Kind("compiled, course grid", SeriesMarkers.CIRCLE),
+                GRID_CORNERS = new Kind("compiled, course grid, corner rule", SeriesMarkers.OVAL);
+        /** The markers of the seeded patterns, in their order, taking all samples and error-driven. */
+        private static final Marker[] ALL_SAMPLES = { SeriesMarkers.SQUARE, SeriesMarkers.TRIANGLE_UP,
+                SeriesMarkers.DIAMOND }, ERROR_DRIVEN = { SeriesMarkers.RECTANGLE, SeriesMarkers.TRIANGLE_DOWN,
+                        SeriesMarkers.TRAPEZOID };
 
-        Kind(final String label, final Marker marker) {
-            this.label = label;
-            this.marker = marker;
+        /** Every kind, in the legend's order. */
+        static List<Kind> all() {
+            final List<Kind> all = new ArrayList<>(List.of(COURSE_PATH, GRID, GRID_CORNERS));
+            for (final SamplePattern p : SamplePattern.seeded())
+                all.add(seeded(p, false));
+            for (final SamplePattern p : SamplePattern.seeded())
+                all.add(seeded(p, true));
+            return all;
+        }
+
+        private static Kind seeded(final SamplePattern p, final boolean errorDriven) {
+            final int i = SamplePattern.seeded().indexOf(p) % ALL_SAMPLES.length;
+            return errorDriven ? new Kind("compiled, " + p.id() + ", error-driven", ERROR_DRIVEN[i])
+                    : new Kind("compiled, " + p.id(), ALL_SAMPLES[i]);
         }
 
         static Kind of(final Config c) {
@@ -61,9 +70,7 @@ final class TimeErrorPlot {
                 return COURSE_PATH;
             if (c.sampler() == SamplePattern.COURSE)
                 return c.adaptive() ? GRID_CORNERS : GRID;
-            if (c.sampler() == SamplePattern.JITTER)
-                return c.errorDriven() ? JITTER_ERROR : JITTER;
-            return c.errorDriven() ? SOBOL_ERROR : SOBOL;
+            return seeded(c.sampler(), c.errorDriven());
         }
     }
 
@@ -102,11 +109,11 @@ final class TimeErrorPlot {
             line(chart, first ? "dashed: the course grid's front" : e.getKey().id + " course grid front",
                     ResultTables.pareto(only(rs, r -> r.config().sampler() == SamplePattern.COURSE)), colour,
                     SeriesLines.DASH_DASH, first);
-            for (final Kind kind : Kind.values()) {
-                final List<Bench.Result> of = only(rs, r -> Kind.of(r.config()) == kind);
+            for (final Kind kind : Kind.all()) {
+                final List<Bench.Result> of = only(rs, r -> Kind.of(r.config()).equals(kind));
                 if (of.isEmpty())
                     continue;
-                final XYSeries points = chart.addSeries(e.getKey().id + " " + kind, times(of), errors(of));
+                final XYSeries points = chart.addSeries(e.getKey().id + " " + kind.label, times(of), errors(of));
                 points.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
                 points.setMarker(kind.marker);
                 points.setMarkerColor(colour);
@@ -125,8 +132,8 @@ final class TimeErrorPlot {
      * kind and is drawn first, hidden under that point's coloured marker.
      */
     private static void legendOfMarkers(final XYChart chart, final Map<BenchScene, List<Bench.Result>> byScene) {
-        for (final Kind kind : Kind.values())
-            byScene.values().stream().flatMap(List::stream).filter(r -> Kind.of(r.config()) == kind).findFirst()
+        for (final Kind kind : Kind.all())
+            byScene.values().stream().flatMap(List::stream).filter(r -> Kind.of(r.config()).equals(kind)).findFirst()
                     .ifPresent(r -> {
                         final XYSeries s = chart.addSeries(kind.label, new double[] { r.warmMs() },
                                 new double[] { r.error().rmse() });

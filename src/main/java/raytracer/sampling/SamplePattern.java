@@ -1,5 +1,7 @@
 package raytracer.sampling;
 
+import java.util.Arrays;
+import java.util.List;
 import java.util.Locale;
 
 /**
@@ -32,6 +34,11 @@ public enum SamplePattern {
             if (p.id().equalsIgnoreCase(id))
                 return p;
         throw new IllegalArgumentException("unknown sampler '" + id + "' (" + names() + ")");
+    }
+
+    /** The patterns whose samples a seed places: every one but the course's grid. */
+    public static List<SamplePattern> seeded() {
+        return Arrays.stream(values()).filter(p -> p != COURSE).toList();
     }
 
     /** The names, for messages: "course, jitter or sobol". */

@@ -97,6 +97,7 @@ public final class SamplePositions {
             case COURSE -> placeGrid();
             case JITTER -> placeJitter();
             case SOBOL -> placeSobol();
+            default -> throw new IllegalStateException("no placement for the " + pattern.id() + " sampler");
         }
     }
 

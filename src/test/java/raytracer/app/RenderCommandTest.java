@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Arrays;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -159,8 +158,7 @@ class RenderCommandTest {
     @Test
     void run_samplers_renderAndSayWhichInTheReport() throws Exception {
         // Every sampler that a seed moves; the course's grid, the default, is in every other test.
-        for (final String sampler : Arrays.stream(SamplePattern.values()).filter(p -> p != SamplePattern.COURSE)
-                .map(SamplePattern::id).toList()) {
+        for (final String sampler : SamplePattern.seeded().stream().map(SamplePattern::id).toList()) {
             cli.reset();
             final Path png = dir.resolve(sampler + ".png");
 
