@@ -25,8 +25,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The layers as the compiled classes have them (read by jdeps). The engine's packages know nothing
- * of the course's, and the course's packages reach the engine only through the adapter,
- * {@code raytracer.compile}. The kernels (plain-number ray tests) and {@code raytracer.math}
+ * of the course's, and the course's packages reach the engine only through the adapters,
+ * {@code raytracer.compile} and {@code raytracer.mesh}. The kernels (plain-number ray tests) and {@code raytracer.math}
  * (immutable values) are shared by both sides. The checks of {@code check} see nothing but the
  * course's packages. No packages depend on each other in a circle, except the course's own
  * {@code core}, {@code core.def} and {@code geom}, whose API refers both ways; the course classes

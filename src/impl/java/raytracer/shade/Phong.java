@@ -54,7 +54,7 @@ class Phong implements CompilableShader {
             if (scene.occluded(new Ray(origin, l), light.getLocation().sub(origin).norm()))
                 continue;
             final Color lc = light.getColor();
-            ShadingKernel.addPhongLight(c, 0, base.x(), base.y(), base.z(), lc.x(), lc.y(), lc.z(), diffuse * cos,
+            ShadingKernel.addPhongLight(c, base.x(), base.y(), base.z(), lc.x(), lc.y(), lc.z(), diffuse * cos,
                     specular, shininess, r.dot(l));
         }
         return new Color(c[0], c[1], c[2]);

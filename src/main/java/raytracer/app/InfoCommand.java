@@ -1,6 +1,7 @@
 package raytracer.app;
 
 import java.io.FileNotFoundException;
+import java.io.OutputStream;
 import java.io.PrintStream;
 import java.math.BigDecimal;
 import java.math.MathContext;
@@ -35,21 +36,23 @@ final class InfoCommand implements Callable<Integer> {
     @Option(names = "--model", paramLabel = "FILE", description = "OBJ model in the bunny's place")
     Path model;
 
-    private final PrintStream out, err;
+    private final PrintStream out;
 
-    InfoCommand(final PrintStream out, final PrintStream err) {
+    InfoCommand(final PrintStream out) {
         this.out = out;
-        this.err = err;
     }
 
     @Override
     public Integer call() throws UsageException {
-        RenderCommand.readable(sceneFile, "scene");
+        final boolean obj = sceneFile != null
+                && sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj");
+        RenderCommand.readable(sceneFile, obj ? "model" : "scene");
         RenderCommand.readable(model, "model");
-        if (sceneFile != null && sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))
+        if (obj)
             return describeModel(sceneFile);
-        final SceneLoading.Loaded loaded = SceneLoading.load(sceneFile, model, false, null, SceneFile.Image.AS_WRITTEN,
-                CourseScene.ModelForm.MESH, err);
+        // info describes; the warnings are render's, where they change what is rendered.
+        final SceneLoading.Loaded loaded = SceneLoading.load(sceneFile, model, false, SceneFile.Image.AS_WRITTEN,
+                CourseScene.ModelForm.MESH, new PrintStream(OutputStream.nullOutputStream()));
         final Scene scene = loaded.scene();
         final List<MeshStats> meshes = loaded.meshes();
         final long t0 = System.nanoTime();

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
@@ -33,7 +34,7 @@ public final class RenderCommand implements Callable<Integer> {
     public static final int OK = 0, FAILED = 1, USAGE = 2;
 
 
-    @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (see the README)")
+    @Parameters(arity = "0..1", paramLabel = "SCENE", description = "a YAML scene file (docs/scenes.md)")
     Path sceneFile;
     @Option(names = "--model", paramLabel = "FILE",
             description = "OBJ model in the bunny's place (in a scene file: the mesh marked model: true)")
@@ -156,8 +157,8 @@ public final class RenderCommand implements Callable<Integer> {
                     + job.sampler.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
                     + "; use --max-error LEVELS with it");
         if (seed != null && job.sampler == SamplePattern.COURSE)
-            err.println("raytracer: warning: --seed moves only the jitter and sobol samplers' samples; the course"
-                    + " sampler has none to move");
+            err.println("raytracer: warning: --seed moves only the " + seededNames() + " samplers' samples; the"
+                    + " course sampler has none to move");
         final StopRule stop = adaptive ? new StopRule.Corners(StopRule.Corners.DEFAULT_THRESHOLD)
                 : maxError != null ? new StopRule.ErrorBelow(maxError, minSamples()) : StopRule.ALL;
         return new Renderer(scene, job.width, job.height, job.superSample,
@@ -255,6 +256,13 @@ public final class RenderCommand implements Callable<Integer> {
         return chosenEngine.equals("course");
     }
 
+    /** The samplers a seed moves, for messages: "jitter and sobol". */
+    private static String seededNames() {
+        final List<String> ids = SamplePattern.seeded().stream().map(SamplePattern::id).toList();
+        return ids.size() == 1 ? ids.get(0)
+                : String.join(", ", ids.subList(0, ids.size() - 1)) + " and " + ids.get(ids.size() - 1);
+    }
+
     private static void range(final String option, final Integer value, final int max) throws UsageException {
         if (value != null && (value <= 0 || value > max))
             throw new UsageException("option '" + option + "' must be between 1 and " + max + ", got " + value);
@@ -274,7 +282,7 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** The scene, with the command line's sampling in place of the scene's where it gives one. */
     private Job load(final boolean courseEngine) throws UsageException {
-        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit, smooth,
+        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit,
                 new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
                 courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
         // The file's error-driven sampling, unless the command line chose how many samples to take.

@@ -46,11 +46,12 @@ final class SceneLoading {
 
     /**
      * The scene file, or the course scene (sceneFile null) with model (null: the bundled one), fitted
-     * to the bunny's place with fit, its meshes shaded smooth, flat or as their files say (smooth
-     * null), for the image asked for; the course scene's model held in the given form.
+     * to the bunny's place with fit, for the image asked for (its meshes shaded smooth, flat or as
+     * their files say: {@link SceneFile.Image#smooth()}); the course scene's model held in the given form.
      */
-    static Loaded load(final Path sceneFile, final Path model, final boolean fit, final Boolean smooth,
-            final SceneFile.Image image, final CourseScene.ModelForm form, final PrintStream err) throws UsageException {
+    static Loaded load(final Path sceneFile, final Path model, final boolean fit, final SceneFile.Image image,
+            final CourseScene.ModelForm form, final PrintStream err) throws UsageException {
+        final Boolean smooth = image.smooth();
         final long t0 = System.nanoTime();
         if (sceneFile != null) {
             if (sceneFile.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj"))

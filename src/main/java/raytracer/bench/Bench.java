@@ -18,6 +18,7 @@ import java.util.concurrent.Callable;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.IVersionProvider;
 import picocli.CommandLine.Mixin;
 import raytracer.compile.CompiledScene;
 import raytracer.compile.SearchTests;
@@ -25,6 +26,7 @@ import raytracer.core.Renderer;
 import raytracer.core.Scene;
 import raytracer.engine.Shapes;
 import raytracer.pixels.StopRule;
+import raytracer.provenance.Release;
 import raytracer.render.TileRenderer;
 import raytracer.sampling.SamplePattern;
 
@@ -91,13 +93,25 @@ public final class Bench {
 
     /** {@code java -cp raytracer.jar raytracer.bench.Bench [OPTIONS]}: the same as the command line's {@code bench}. */
     public static void main(final String[] args) {
-        final int code = new CommandLine(new Main()).execute(args);
+        final CommandLine cli = new CommandLine(new Main());
+        // One line naming the mistake, as the command line's own messages are.
+        cli.setParameterExceptionHandler((e, arguments) -> {
+            System.err.println("bench: " + e.getMessage().strip() + " (see --help)");
+            return 2;
+        });
+        final int code = cli.execute(args);
         if (code != 0)
             System.exit(code);
     }
 
-    @Command(name = "bench", mixinStandardHelpOptions = true, description = BenchOptions.DESCRIPTION)
-    private static final class Main implements Callable<Integer> {
+    @Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = Main.class,
+            description = BenchOptions.DESCRIPTION)
+    private static final class Main implements Callable<Integer>, IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] { Release.version() };
+        }
+
         @Mixin
         BenchOptions options;
 

@@ -173,7 +173,7 @@ public final class SampleTracer {
             if (shapes.any(shadow.set(origin[0], origin[1], origin[2], lx, ly, lz), 0, Math.nextDown(distance),
                     scene.lightBins[i / 6]))
                 continue;
-            ShadingKernel.addPhongLight(c, 0, br, bg, bb, lights[i + 3], lights[i + 4], lights[i + 5], diffuse * cos,
+            ShadingKernel.addPhongLight(c, br, bg, bb, lights[i + 3], lights[i + 4], lights[i + 5], diffuse * cos,
                     specular, shininess, rx * lx + ry * ly + rz * lz);
         }
         r = c[0];

@@ -118,4 +118,37 @@ class SceneFileCommandTest {
 
         assertTrue(cli.errors().contains("'objects.sphre': is not a known key"), cli.errors());
     }
+
+    @Test
+    void run_materialOfTwoKinds_namesBoth() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 },"
+                + " material: { color: [1, 0, 0], phong: { inner: white } } }\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(cli.errors().contains("scene.yaml:3: 'objects.material': a material needs exactly one of color,"
+                + " checkerboard, phong; found color, phong"), cli.errors());
+    }
+
+    @Test
+    void run_materialOfNoKind_saysWhichThereAre() throws Exception {
+        final Path s = scene(CAMERA + "materials:\n  empty: {}\n"
+                + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: empty }\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(cli.errors().contains("'materials.empty': a material needs exactly one of color, checkerboard,"
+                + " phong; found none"), cli.errors());
+    }
+
+    @Test
+    void run_objectOfTwoShapes_namesBoth() throws Exception {
+        final Path s = scene(CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 },"
+                + " plane: { normal: [0, 1, 0], point: [0, 0, 0] }, material: white }\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(cli.errors().contains("an object needs exactly one of sphere, plane, triangle, mesh, group; found"
+                + " sphere, plane"), cli.errors());
+    }
 }

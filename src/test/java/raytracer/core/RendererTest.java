@@ -151,9 +151,10 @@ class RendererTest {
     }
 
     @Test
-    void sampler_everyPattern_sameImageForAnyThreadCountAndWorkUnit() throws Exception {
+    void sampler_everySeededPattern_sameImageForAnyThreadCountAndWorkUnit() throws Exception {
+        // Not the course's grid: its positions are summed from each work unit's corner, as the course's are.
         final Scene scene = CourseScene.build((String) null, 48, 32, Vec3.ZERO, CourseScene.ModelForm.MESH).scene();
-        for (final SamplePattern pattern : SamplePattern.values()) {
+        for (final SamplePattern pattern : SamplePattern.seeded()) {
             final Renderer renderer = new Renderer(scene, 48, 32, 3).sampler(pattern, 11);
 
             final int[] whole = renderer.render(0, 0, 48, 32).call().pixels;

@@ -19,7 +19,7 @@ class ShadingKernelTest {
     @Test
     void addPhongLight_diffuse_isLightTimesBaseTimesFactorClamped() {
         final float[] c = { 0.1f, 0.9f, 0 };
-        ShadingKernel.addPhongLight(c, 0, 0.5f, 1, 1, 1, 1, 0.5f, 0.4f, 0, 1, 1);
+        ShadingKernel.addPhongLight(c, 0.5f, 1, 1, 1, 1, 0.5f, 0.4f, 0, 1, 1);
 
         assertArrayEquals(new float[] { 0.1f + 0.4f * 0.5f, 1, 0.4f * 0.5f }, c);
     }
@@ -27,23 +27,23 @@ class ShadingKernelTest {
     @Test
     void addPhongLight_mirrorAwayFromTheLight_addsNoSpecular() {
         final float[] c = { 0, 0, 0 };
-        ShadingKernel.addPhongLight(c, 0, 0, 0, 0, 1, 1, 1, 0, 1, 10, -0.5f);
+        ShadingKernel.addPhongLight(c, 0, 0, 0, 1, 1, 1, 0, 1, 10, -0.5f);
 
         assertArrayEquals(new float[] { 0, 0, 0 }, c);
     }
 
     @Test
     void addPhongLight_mirrorTowardTheLight_addsSpecularPower() {
-        final float[] c = { 0, 0, 0, 0 };
-        ShadingKernel.addPhongLight(c, 1, 0, 0, 0, 1, 0.5f, 1, 0, 0.5f, 2, 0.5f);
+        final float[] c = { 0, 0, 0 };
+        ShadingKernel.addPhongLight(c, 0, 0, 0, 1, 0.5f, 1, 0, 0.5f, 2, 0.5f);
 
-        assertArrayEquals(new float[] { 0, 0.125f, 0.0625f, 0.125f }, c);
+        assertArrayEquals(new float[] { 0.125f, 0.0625f, 0.125f }, c);
     }
 
     @Test
     void addPhongLight_nanMirror_keepsTheNanAsTheCourseDoes() {
         final float[] c = { 0, 0, 0 };
-        ShadingKernel.addPhongLight(c, 0, 0, 0, 0, 1, 1, 1, 0, 1, 10, Float.NaN);
+        ShadingKernel.addPhongLight(c, 0, 0, 0, 1, 1, 1, 0, 1, 10, Float.NaN);
 
         assertTrue(Float.isNaN(c[0]) && Float.isNaN(c[1]) && Float.isNaN(c[2]));
     }

@@ -13,7 +13,7 @@ interface MaterialKind {
     /** The key that introduces a material of this kind ({@code phong}). */
     String key();
 
-    /** A material of this kind in YAML's flow style, as the reference shows one. */
+    /** A material of this kind in YAML's flow style: what SceneKindsTest renders on every shape kind. */
     String example();
 
     /** The shader that the material m describes under {@link #key()}; its inner materials are read through materials. */

@@ -2,7 +2,7 @@ package raytracer.scene.file;
 
 import java.util.List;
 
-/** Every kind of material and shape a scene file can hold, in the order the reference lists them. */
+/** Every kind of material and shape a scene file can hold, in the order error messages list them. */
 final class SceneKinds {
 
     private SceneKinds() {

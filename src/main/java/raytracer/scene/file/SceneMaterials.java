@@ -68,8 +68,8 @@ final class SceneMaterials {
             final List<MaterialKind> kinds = SceneKinds.MATERIALS.stream().filter(k -> m.has(k.key())).toList();
             if (kinds.size() != 1)
                 throw m.error(m.node, "", "a material needs exactly one of " + String.join(", ", SceneKinds.materialKeys())
-                        + (kinds.isEmpty() ? "" : "; found " + String.join(", ", kinds.stream().map(MaterialKind::key).toList())),
-                        null);
+                        + "; found " + (kinds.isEmpty() ? "none"
+                                : String.join(", ", kinds.stream().map(MaterialKind::key).toList())), null);
             final Shader shader = kinds.get(0).read(m, this);
             m.done();
             return shader;

@@ -12,7 +12,7 @@ interface ShapeKind {
     /** The key that introduces an object of this kind ({@code sphere}). */
     String key();
 
-    /** The shape's entry of an object, in YAML's flow style ({@code sphere: {...}}), as the reference shows one. */
+    /** The shape's entry of an object in YAML's flow style ({@code sphere: {...}}): what SceneKindsTest renders. */
     String example();
 
     /** The primitive that the object o describes under {@link #key()}; meshes read model files. */
