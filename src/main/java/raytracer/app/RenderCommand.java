@@ -4,6 +4,8 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -56,12 +58,11 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = { "-s", "--supersample" }, paramLabel = "N",
             description = "N x N samples per pixel, the most an adaptive pixel takes (default: 2, or the scene's)")
     Integer superSample;
-    @Option(names = "--sampler", paramLabel = "NAME", description = "where a pixel's samples go: course (the course's"
-            + " grid), jitter (one random sample per cell) or sobol (scrambled Sobol points); default: course, or the"
-            + " scene's")
+    @Option(names = "--sampler", paramLabel = "NAME", completionCandidates = SamplerNames.class,
+            description = "where a pixel's samples go: ${COMPLETION-CANDIDATES}; default: course, or the scene's")
     String sampler;
     @Option(names = "--seed", paramLabel = "N", description = "0 to " + RenderLimits.MAX_SEED
-            + ": where the jitter and sobol samplers put their samples (default: 1, or the scene's)")
+            + ": where the samplers other than course put their samples (default: 1, or the scene's)")
     Long seed;
     @Option(names = "--adaptive", description = "course sampler only: take a pixel's 4 corner samples first and the"
             + " others only where those differ by more than 2 of 255 levels; not with --max-error")
@@ -254,6 +255,14 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UsageException("option '--fit' frames --model in the course scene; in a scene file give the mesh "
                     + "'fit: SIZE'");
         return chosenEngine.equals("course");
+    }
+
+    /** Every sampler with what it does, for --sampler's help. */
+    static final class SamplerNames implements Iterable<String> {
+        @Override
+        public Iterator<String> iterator() {
+            return Arrays.stream(SamplePattern.values()).map(p -> p.id() + " (" + p.description() + ")").iterator();
+        }
     }
 
     /** The samplers a seed moves, for messages: "jitter and sobol". */

@@ -11,17 +11,108 @@ import java.util.Locale;
  */
 public enum SamplePattern {
     /** The course's regular grid ({@link SampleGrid}): the course's picture, exactly. */
-    COURSE,
+    COURSE("the course's grid") {
+        @Override
+        Placement placement(final SamplePositions at, final boolean progressive) {
+            final float[] column = new float[at.s], row = new float[at.s];
+            final int[][] spread = progressive ? at.spreadCells() : null;
+            return () -> {
+                for (int i = 0; i < at.s; i++) {
+                    column[i] = at.grid.x(i);
+                    row[i] = at.grid.y(i);
+                }
+                if (spread == null) {
+                    for (int j = 0, k = 0; j < at.s; j++)
+                        for (int i = 0; i < at.s; i++, k++)
+                            at.set(k, column[i], row[j]);
+                    return;
+                }
+                for (int k = 0; k < spread[0].length; k++)
+                    at.set(k, column[spread[0][k]], row[spread[1][k]]);
+            };
+        }
+    },
     /**
      * Stratified jitter: one uniformly random sample in each of the s × s cells. Turns the grid's
      * aliasing into noise, and its expected error on an edge falls as s⁻³ᐟ² instead of s⁻¹.
      */
-    JITTER,
+    JITTER("one random sample per cell") {
+        @Override
+        Placement placement(final SamplePositions at, final boolean progressive) {
+            final int[][] spread = progressive ? at.spreadCells() : null;
+            return () -> {
+                final long key = at.pixelKey();
+                if (spread == null) {
+                    // Cell by cell, row by row: neighbouring rays in turn, as on the grid.
+                    for (int j = 0, k = 0; j < at.s; j++)
+                        for (int i = 0; i < at.s; i++, k++)
+                            jitter(at, k, i, j, Hash.at(key, k));
+                    return;
+                }
+                // The spread order, rotated by a random amount per pixel: each sample's cell is then
+                // uniformly distributed, so that every prefix is an unbiased estimate, and still spread.
+                final int n = spread[0].length, shift = Hash.below(key, n);
+                for (int k = 0; k < n; k++) {
+                    final int c = k + shift < n ? k + shift : k + shift - n;
+                    jitter(at, k, spread[0][c], spread[1][c], Hash.at(key, k));
+                }
+            };
+        }
+
+        /** Sample k uniformly in cell (i, j), from the two halves of the hash h. */
+        private void jitter(final SamplePositions at, final int k, final int i, final int j, final long h) {
+            at.place(k, (i + Hash.unit(h)) / at.s, (j + Hash.secondUnit(h)) / at.s);
+        }
+    },
     /**
      * Owen-scrambled Sobol points: stratified like jitter at every power of two at once, so that
      * any prefix of the samples (what adaptive sampling takes) is spread over the pixel too.
      */
-    SOBOL;
+    SOBOL("scrambled Sobol points") {
+        @Override
+        Placement placement(final SamplePositions at, final boolean progressive) {
+            final int s = at.s;
+            final int[] sobol = OwenSobol.reversedPoints(s * s);
+            // With s a power of two, the s² points hold one cell each: taken row by row, as the grid's,
+            // unless progressive, where the sequence's own order spreads every prefix.
+            final int cellBits = !progressive && s > 1 && Integer.bitCount(s) == 1 ? Integer.numberOfTrailingZeros(s)
+                    : 0;
+            return () -> {
+                final long key = at.pixelKey();
+                final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
+                for (int k = 0; k < s * s; k++) {
+                    final int x = OwenSobol.scrambleReversed(sobol[2 * k], seed0),
+                            y = OwenSobol.scrambleReversed(sobol[2 * k + 1], seed1);
+                    final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : k;
+                    at.place(slot, OwenSobol.unit(x), OwenSobol.unit(y));
+                }
+            };
+        }
+    };
+
+    private final String description;
+
+    SamplePattern(final String description) {
+        this.description = description;
+    }
+
+    /** Places the current pixel's samples of one {@link SamplePositions}. */
+    @FunctionalInterface
+    interface Placement {
+        void place();
+    }
+
+    /**
+     * The placement of the samples of at's pixels: row by row, or, when progressive, in an order
+     * whose every prefix is spread over the pixel (and, for the seeded patterns, an unbiased
+     * estimate of it).
+     */
+    abstract Placement placement(SamplePositions at, boolean progressive);
+
+    /** What the pattern is, in a few words, for the command line's help. */
+    public String description() {
+        return description;
+    }
 
     /** The name the command line and scene files use. */
     public String id() {

@@ -17,51 +17,52 @@ import java.util.Arrays;
  */
 public final class SamplePositions {
 
-    private final SamplePattern pattern;
     /** The seed's key ({@link Hash#pixel}). */
     private final long seedKey;
-    private final int s;
+    final int s;
     private final double invX, invY;
-    private final SampleGrid grid;
-    /**
-     * When progressive (course grid, jitter), the cells in an order that spreads every prefix, as
-     * column and row; else null (row by row).
-     */
-    private final int[] spreadColumn, spreadRow;
-    /** log₂ s for Sobol points placed row by row (s a power of two, not progressive), else 0. */
-    private final int cellBits;
-    private final float[] xs, ys, column, row;
-    /** The plain Sobol points 0 … s²−1 as {@link OwenSobol#reversedPoints}; null for the other patterns. */
-    private final int[] sobol;
+    final SampleGrid grid;
+    private final float[] xs, ys;
+    private final SamplePattern.Placement placement;
     private final int startX;
     private int px, py;
 
     public SamplePositions(final SamplePattern pattern, final long seed, final int xRes, final int yRes,
             final int superSample, final int sx, final int sy, final boolean progressive) {
-        this.pattern = pattern;
         this.seedKey = Hash.mix(seed);
         this.invX = 1.0 / xRes;
         this.invY = 1.0 / yRes;
         this.s = superSample;
         this.grid = new SampleGrid(xRes, yRes, superSample, sx, sy);
-        final int[] order = progressive && pattern != SamplePattern.SOBOL ? spreadOrder(superSample) : null;
-        this.spreadColumn = order == null ? null : new int[order.length];
-        this.spreadRow = order == null ? null : new int[order.length];
-        for (int k = 0; order != null && k < order.length; k++) {
-            spreadColumn[k] = order[k] % superSample;
-            spreadRow[k] = order[k] / superSample;
-        }
-        this.cellBits = pattern == SamplePattern.SOBOL && !progressive && superSample > 1
-                && Integer.bitCount(superSample) == 1 ? Integer.numberOfTrailingZeros(superSample) : 0;
         this.xs = new float[s * s];
         this.ys = new float[s * s];
-        this.column = new float[s];
-        this.row = new float[s];
-        this.sobol = pattern == SamplePattern.SOBOL ? OwenSobol.reversedPoints(s * s) : null;
         this.startX = sx;
         this.px = sx;
         this.py = sy;
-        place();
+        this.placement = pattern.placement(this, progressive);
+        placement.place();
+    }
+
+    /** The cells in an order that spreads every prefix ({@link #spreadOrder}), as columns and rows. */
+    int[][] spreadCells() {
+        final int[] order = spreadOrder(s);
+        final int[][] cells = new int[2][order.length];
+        for (int k = 0; k < order.length; k++) {
+            cells[0][k] = order[k] % s;
+            cells[1][k] = order[k] / s;
+        }
+        return cells;
+    }
+
+    /** The current pixel's key for the seeded patterns' hashes. */
+    long pixelKey() {
+        return Hash.pixel(seedKey, px, py);
+    }
+
+    /** Sample k of the current pixel at image fractions (x, y). */
+    void set(final int k, final float x, final float y) {
+        xs[k] = x;
+        ys[k] = y;
     }
 
     /** Samples per pixel: s². */
@@ -82,81 +83,18 @@ public final class SamplePositions {
     public void nextPixel() {
         grid.nextPixel();
         px++;
-        place();
+        placement.place();
     }
 
     public void nextRow() {
         grid.nextRow();
         px = startX;
         py++;
-        place();
-    }
-
-    private void place() {
-        switch (pattern) {
-            case COURSE -> placeGrid();
-            case JITTER -> placeJitter();
-            case SOBOL -> placeSobol();
-            default -> throw new IllegalStateException("no placement for the " + pattern.id() + " sampler");
-        }
-    }
-
-    private void placeGrid() {
-        for (int i = 0; i < s; i++) {
-            column[i] = grid.x(i);
-            row[i] = grid.y(i);
-        }
-        if (spreadColumn == null) {
-            for (int j = 0, k = 0; j < s; j++)
-                for (int i = 0; i < s; i++, k++) {
-                    xs[k] = column[i];
-                    ys[k] = row[j];
-                }
-            return;
-        }
-        for (int k = 0; k < xs.length; k++) {
-            xs[k] = column[spreadColumn[k]];
-            ys[k] = row[spreadRow[k]];
-        }
-    }
-
-    private void placeJitter() {
-        final long key = Hash.pixel(seedKey, px, py);
-        if (spreadColumn == null) {
-            // Cell by cell, row by row: neighbouring rays in turn, as on the grid.
-            for (int j = 0, k = 0; j < s; j++)
-                for (int i = 0; i < s; i++, k++)
-                    jitter(k, i, j, Hash.at(key, k));
-            return;
-        }
-        // The spread order, rotated by a random amount per pixel: each sample's cell is then
-        // uniformly distributed, so that every prefix is an unbiased estimate, and still spread.
-        final int n = spreadColumn.length, shift = Hash.below(key, n);
-        for (int k = 0; k < n; k++) {
-            final int at = k + shift < n ? k + shift : k + shift - n;
-            jitter(k, spreadColumn[at], spreadRow[at], Hash.at(key, k));
-        }
-    }
-
-    /** Sample k uniformly in cell (i, j), from the two halves of the hash h. */
-    private void jitter(final int k, final int i, final int j, final long h) {
-        place(k, (i + Hash.unit(h)) / s, (j + Hash.secondUnit(h)) / s);
-    }
-
-    private void placeSobol() {
-        final long key = Hash.pixel(seedKey, px, py);
-        final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
-        for (int k = 0; k < xs.length; k++) {
-            final int x = OwenSobol.scrambleReversed(sobol[2 * k], seed0),
-                    y = OwenSobol.scrambleReversed(sobol[2 * k + 1], seed1);
-            // With s a power of two, the s² points hold one cell each: taken row by row, as the grid's.
-            final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : k;
-            place(slot, OwenSobol.unit(x), OwenSobol.unit(y));
-        }
+        placement.place();
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */
-    private void place(final int k, final float u, final float v) {
+    void place(final int k, final float u, final float v) {
         xs[k] = (float) ((px - 0.5 + u) * invX);
         ys[k] = (float) ((py - 0.5 + v) * invY);
     }

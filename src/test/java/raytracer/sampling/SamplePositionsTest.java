@@ -50,7 +50,7 @@ class SamplePositionsTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = SamplePattern.class, names = { "JITTER", "SOBOL" })
+    @EnumSource(value = SamplePattern.class, names = "COURSE", mode = EnumSource.Mode.EXCLUDE)
     void randomised_samples_stayInsideTheCoursePixel(final SamplePattern pattern) {
         final SamplePositions p = new SamplePositions(pattern, 3, X_RES, Y_RES, 5, 10, 20, false);
 
@@ -75,7 +75,7 @@ class SamplePositionsTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = SamplePattern.class, names = { "JITTER", "SOBOL" })
+    @EnumSource(value = SamplePattern.class, names = "COURSE", mode = EnumSource.Mode.EXCLUDE)
     void randomised_notProgressive_comeCellByCellRowByRow(final SamplePattern pattern) {
         final int s = 4;
         final SamplePositions p = new SamplePositions(pattern, 2, X_RES, Y_RES, s, 5, 6, false);
@@ -116,7 +116,7 @@ class SamplePositionsTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = SamplePattern.class, names = { "JITTER", "SOBOL" })
+    @EnumSource(value = SamplePattern.class, names = "COURSE", mode = EnumSource.Mode.EXCLUDE)
     void randomised_positions_dependOnThePixelNotTheWorkUnit(final SamplePattern pattern) {
         // Pixel (18, 9) reached from a work unit at (16, 8) and from one at (0, 0).
         final SamplePositions near = new SamplePositions(pattern, 4, X_RES, Y_RES, 3, 16, 8, false);
@@ -136,7 +136,7 @@ class SamplePositionsTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = SamplePattern.class, names = { "JITTER", "SOBOL" })
+    @EnumSource(value = SamplePattern.class, names = "COURSE", mode = EnumSource.Mode.EXCLUDE)
     void randomised_otherSeed_movesTheSamples(final SamplePattern pattern) {
         final SamplePositions a = new SamplePositions(pattern, 1, X_RES, Y_RES, 2, 0, 0, false);
         final SamplePositions b = new SamplePositions(pattern, 2, X_RES, Y_RES, 2, 0, 0, false);
