@@ -1,5 +1,8 @@
 package raytracer.scene.file;
 
+import java.util.ArrayList;
+import java.util.List;
+
 import raytracer.geom.Primitive;
 
 /**
@@ -20,7 +23,9 @@ final class MeshShape implements ShapeKind {
 
     @Override
     public Primitive read(final Section o, final SceneMeshes meshes) {
-        return meshes.mesh(o.section("mesh", "file", "generate", "levels", "rings", "segments", "scale", "rotate", "fit",
-                "translate", "model", "two-sided", "smooth"));
+        final List<String> keys = new ArrayList<>(List.of("file", "generate", "scale", "rotate", "fit", "translate",
+                "model", "two-sided", "smooth"));
+        keys.addAll(SceneKinds.generatorKeys());
+        return meshes.mesh(o.section("mesh", keys.toArray(String[]::new)));
     }
 }

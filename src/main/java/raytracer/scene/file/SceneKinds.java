@@ -2,7 +2,7 @@ package raytracer.scene.file;
 
 import java.util.List;
 
-/** Every kind of material and shape a scene file can hold, in the order error messages list them. */
+/** Every kind of material, shape and generated mesh a scene file can hold, in the order error messages list them. */
 final class SceneKinds {
 
     private SceneKinds() {
@@ -13,6 +13,21 @@ final class SceneKinds {
 
     static final List<ShapeKind> SHAPES = List.of(new SphereShape(), new PlaneShape(), new TriangleShape(),
             new MeshShape());
+
+    static final List<MeshGenerator> GENERATORS = List.of(new BumpyBallGenerator(), new PebbleGenerator(),
+            new OctahedronGenerator());
+
+    /** The generators' names, for messages: "bumpy-ball, pebble or octahedron". */
+    static String generatorNames() {
+        final List<String> names = GENERATORS.stream().map(MeshGenerator::name).toList();
+        return names.size() == 1 ? names.get(0)
+                : String.join(", ", names.subList(0, names.size() - 1)) + " or " + names.get(names.size() - 1);
+    }
+
+    /** Every key a generator reads. */
+    static List<String> generatorKeys() {
+        return GENERATORS.stream().flatMap(g -> g.keys().stream()).distinct().toList();
+    }
 
     static List<String> materialKeys() {
         return MATERIALS.stream().map(MaterialKind::key).toList();

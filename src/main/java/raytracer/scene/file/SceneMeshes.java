@@ -11,13 +11,11 @@ import raytracer.geom.Primitive;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.ObjParser;
-import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
 import raytracer.scene.ModelSource;
-import raytracer.scene.Models;
 
 /**
  * A scene file's meshes: read from OBJ files (relative to the scene; the one marked
@@ -27,7 +25,6 @@ import raytracer.scene.Models;
 final class SceneMeshes {
 
     /** A generated ball of at most this many quads (two triangles each): 4 million triangles. */
-    private static final long MAX_BALL_QUADS = 2_000_000;
 
     private final Path dir;
     private final Path modelOverride;
@@ -78,7 +75,8 @@ final class SceneMeshes {
             // Messages name the file without the ../ of its way there; it is read as it was given.
             final String shown = file.normalize().toString();
             // The override replaces whatever the scene names as its model.
-            m.skip("file", "generate", "levels", "rings", "segments");
+            m.skip("file", "generate");
+            m.skip(SceneKinds.generatorKeys().toArray(String[]::new));
             if (Files.isDirectory(file))
                 throw m.error("file", "the model file " + shown + " is a directory, not a file");
             final ObjParser.Result read;
@@ -94,24 +92,10 @@ final class SceneMeshes {
             stats.add(MeshStats.of(shown, read));
         } else {
             final String generator = m.string("generate");
-            final TriangleMesh generated;
-            switch (generator) {
-                case "bumpy-ball":
-                    final int rings = m.bounded("rings", 100, 3, 4096), segments = m.bounded("segments", 100, 3, 4096);
-                    if ((long) rings * segments > MAX_BALL_QUADS)
-                        throw m.error("segments", rings + " rings of " + segments + " segments make "
-                                + 2L * rings * segments + " triangles, more than the limit of " + 2 * MAX_BALL_QUADS);
-                    generated = Models.bumpyBall(rings, segments);
-                    break;
-                case "pebble":
-                    generated = Models.pebble();
-                    break;
-                case "octahedron":
-                    generated = SubdividedOctahedron.generate(m.bounded("levels", 4, 0, 8), d -> 1);
-                    break;
-                default:
-                    throw m.error("generate", "should be bumpy-ball, pebble or octahedron, found '" + generator + "'");
-            }
+            final TriangleMesh generated = SceneKinds.GENERATORS.stream().filter(g -> g.name().equals(generator))
+                    .findFirst().orElseThrow(() -> m.error("generate", "should be " + SceneKinds.generatorNames()
+                            + ", found '" + generator + "'"))
+                    .generate(m);
             mesh = placed ? place(generated, scale, rotate, fit, translate, m)
                     : generated.transformed(scale[0], translate.x(), translate.y(), translate.z());
             stats.add(new MeshStats("generated " + generator, mesh.vertexCount(), mesh.triangleCount(),

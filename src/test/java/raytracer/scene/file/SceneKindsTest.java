@@ -21,7 +21,7 @@ import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
 
-/** Every registered kind of material and shape: documented, and rendered alike by both engines. */
+/** Every registered kind of material, shape and generated mesh: documented, and rendered alike by both engines. */
 class SceneKindsTest {
 
     private static final int W = 40, H = 30;
@@ -51,32 +51,48 @@ class SceneKindsTest {
         assertEquals(List.of(), missing);
     }
 
+    @Test
+    void generators_areInTheSceneFileReference() throws IOException {
+        final String reference = Files.readString(Path.of("docs", "scenes.md"));
+
+        assertEquals(List.of(), SceneKinds.GENERATORS.stream().map(MeshGenerator::name)
+                .filter(n -> !reference.contains(n)).toList());
+    }
+
+    @TestFactory
+    Stream<DynamicTest> everyGenerator_rendersTheSameOnBothEngines() {
+        return SceneKinds.GENERATORS.stream().map(g -> DynamicTest.dynamicTest(g.name(),
+                () -> bothEngines(g.name(), "mesh: { generate: " + g.name() + ", fit: 2, translate: [0, 0, 0] }",
+                        SceneKinds.MATERIALS.get(SceneKinds.MATERIALS.size() - 1).example())));
+    }
+
+    /** Renders one object with both engines and compares every channel's bits. */
+    private void bothEngines(final String name, final String shape, final String material) throws Exception {
+        final Path file = dir.resolve(name + ".yaml");
+        Files.writeString(file, "image: { width: " + W + ", height: " + H + ", supersample: 2 }\n"
+                + "camera: { position: [0, 4, -10], lookAt: [0, 1, 0], up: [0, 1, 0], fov: 30 }\n"
+                + "lights:\n  - { position: [-10, 10, -10] }\n"
+                + "objects:\n  - { " + shape + ", material: " + material + " }\n");
+        final Scene scene = SceneFile.load(file, null).scene();
+        assertEquals(Set.of(), CompiledScene.uncompiled(scene), "the engine should trace it itself");
+        final float[] compiled = new Renderer(scene, W, H, 2, Renderer.Engine.COMPILED).renderLinear(0, 0, W, H).call();
+        final float[] course = new Renderer(scene, W, H, 2, Renderer.Engine.COURSE).renderLinear(0, 0, W, H).call();
+
+        for (int i = 0; i < course.length; i++)
+            assertEquals(Float.floatToRawIntBits(course[i]), Float.floatToRawIntBits(compiled[i]), "channel " + i);
+        boolean seen = false;
+        for (final float c : course)
+            seen |= c != 0;
+        assertTrue(seen, "the object is not in the picture");
+    }
+
     @TestFactory
     Stream<DynamicTest> everyMaterialOnEveryShape_rendersTheSameOnBothEngines() {
         final List<DynamicTest> tests = new ArrayList<>();
         for (final MaterialKind material : SceneKinds.MATERIALS)
             for (final ShapeKind shape : SceneKinds.SHAPES)
-                tests.add(DynamicTest.dynamicTest(material.key() + " on " + shape.key(), () -> {
-                    final Path file = dir.resolve(material.key() + "-" + shape.key() + ".yaml");
-                    Files.writeString(file, "image: { width: " + W + ", height: " + H + ", supersample: 2 }\n"
-                            + "camera: { position: [0, 4, -10], lookAt: [0, 1, 0], up: [0, 1, 0], fov: 30 }\n"
-                            + "lights:\n  - { position: [-10, 10, -10] }\n"
-                            + "objects:\n  - { " + shape.example() + ", material: " + material.example() + " }\n");
-                    final Scene scene = SceneFile.load(file, null).scene();
-                    assertEquals(Set.of(), CompiledScene.uncompiled(scene), "the engine should trace it itself");
-                    final float[] compiled = new Renderer(scene, W, H, 2, Renderer.Engine.COMPILED)
-                            .renderLinear(0, 0, W, H).call();
-                    final float[] course = new Renderer(scene, W, H, 2, Renderer.Engine.COURSE)
-                            .renderLinear(0, 0, W, H).call();
-
-                    for (int i = 0; i < course.length; i++)
-                        assertEquals(Float.floatToRawIntBits(course[i]), Float.floatToRawIntBits(compiled[i]),
-                                "channel " + i);
-                    boolean seen = false;
-                    for (final float c : course)
-                        seen |= c != 0;
-                    assertTrue(seen, "the object is not in the picture");
-                }));
+                tests.add(DynamicTest.dynamicTest(material.key() + " on " + shape.key(),
+                        () -> bothEngines(material.key() + "-" + shape.key(), shape.example(), material.example())));
         return tests.stream();
     }
 }
