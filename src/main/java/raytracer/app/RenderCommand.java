@@ -107,9 +107,8 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     /** What is rendered, ready, with how it was made. */
-    private record Job(Scene scene, String what, int width, int height, int superSample, SamplePattern sampler,
-            long seed, long loadNanos,
-            long buildNanos, int skippedFaces, int meshesSkipping) {
+    private record Job(Scene scene, String what, int width, int height, int superSample, Sampling sampling,
+            long loadNanos, long buildNanos, int skippedFaces, int meshesSkipping) {
     }
 
     @Override
@@ -152,37 +151,44 @@ public final class RenderCommand implements Callable<Integer> {
         return OK;
     }
 
-    private Renderer renderer(final Job job, final Scene scene, final boolean courseEngine) throws UsageException {
-        if (adaptive && job.sampler != SamplePattern.COURSE)
+    private Renderer renderer(final Job job, final Scene scene, final boolean courseEngine) {
+        return new Renderer(scene, job.width, job.height, job.superSample,
+                courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED).sampling(job.sampling);
+    }
+
+    /**
+     * The scene's sampling with the command line's in its place where it gives one: --sampler and
+     * --seed each, --adaptive or --max-error (with --min-samples) for the stop rule.
+     */
+    private Sampling sampling(final Sampling scene) throws UsageException {
+        final SamplePattern pattern = sampler != null ? SamplePattern.byId(sampler) : scene.pattern();
+        if (adaptive && pattern != SamplePattern.COURSE)
             throw new UsageException("option '--adaptive' (the corner rule) needs the course sampler, not "
-                    + job.sampler.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
+                    + pattern.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
                     + "; use --max-error LEVELS with it");
-        if (seed != null && job.sampler == SamplePattern.COURSE)
+        if (seed != null && pattern == SamplePattern.COURSE)
             err.println("raytracer: warning: --seed moves only the " + seededNames() + " samplers' samples; the"
                     + " course sampler has none to move");
         final StopRule stop = adaptive ? new StopRule.Corners(StopRule.Corners.DEFAULT_THRESHOLD)
-                : maxError != null ? new StopRule.ErrorBelow(maxError, minSamples()) : StopRule.ALL;
-        return new Renderer(scene, job.width, job.height, job.superSample,
-                courseEngine ? Renderer.Engine.COURSE : Renderer.Engine.COMPILED)
-                .sampling(new Sampling(job.sampler, job.seed, stop));
-    }
-
-    private int minSamples() {
-        return minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES;
+                : maxError != null ? new StopRule.ErrorBelow(maxError,
+                        minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES)
+                : scene.stop();
+        return new Sampling(pattern, seed != null ? seed : scene.seed(), stop);
     }
 
     /** How the samples were taken, for the report: the sampler, and what an adaptive rule took. */
-    private String sampling(final Job job, final Renderer renderer) {
+    private static String sampling(final Job job, final Renderer renderer) {
         final StringBuilder b = new StringBuilder();
-        if (job.sampler != SamplePattern.COURSE)
-            b.append(", ").append(job.sampler.id()).append(" sampler, seed ").append(job.seed);
+        final Sampling s = job.sampling;
+        if (s.pattern() != SamplePattern.COURSE)
+            b.append(", ").append(s.pattern().id()).append(" sampler, seed ").append(s.seed());
         final double perPixel = (double) renderer.primaryRays() / ((long) job.width * job.height);
         final int most = job.superSample * job.superSample;
-        if (adaptive)
+        if (s.stop() instanceof StopRule.Corners)
             b.append(String.format(Locale.ROOT, ", corner rule: %.1f samples per pixel", perPixel));
-        if (maxError != null)
+        if (s.stop() instanceof StopRule.ErrorBelow e)
             b.append(String.format(Locale.ROOT, ", error-driven below %s level%s: %.1f samples per pixel (%d to %d)",
-                    maxError, maxError == 1 ? "" : "s", perPixel, Math.min(minSamples(), most), most));
+                    e.levels(), e.levels() == 1 ? "" : "s", perPixel, Math.min(e.minSamples(), most), most));
         return b.toString();
     }
 
@@ -294,13 +300,7 @@ public final class RenderCommand implements Callable<Integer> {
         final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit,
                 new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
                 courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
-        // The file's error-driven sampling, unless the command line chose how many samples to take.
-        if (maxError == null && !adaptive && s.maxError() != null) {
-            maxError = s.maxError();
-            minSamples = s.minSamples();
-        }
-        return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(),
-                sampler != null ? SamplePattern.byId(sampler) : s.sampler(), seed != null ? seed : s.seed(),
+        return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(), sampling(s.sampling()),
                 s.loadNanos(), s.buildNanos(), s.skippedFaces(), s.meshesSkipping());
     }
 

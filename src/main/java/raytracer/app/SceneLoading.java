@@ -9,7 +9,6 @@ import java.util.Locale;
 import raytracer.core.Scene;
 import raytracer.math.Vec3;
 import raytracer.pixels.Sampling;
-import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
 import raytracer.scene.ModelSource;
@@ -26,12 +25,9 @@ final class SceneLoading {
     private SceneLoading() {
     }
 
-    /**
-     * A loaded scene, how it wants to be rendered (maxError and minSamples: its error-driven
-     * sampling, null where it says nothing) and what it took to load and build.
-     */
-    record Loaded(Scene scene, String description, int width, int height, int superSample, SamplePattern sampler,
-            long seed, Float maxError, Integer minSamples, List<MeshStats> meshes, long loadNanos, long buildNanos) {
+    /** A loaded scene, how it wants to be rendered, and what it took to load and build. */
+    record Loaded(Scene scene, String description, int width, int height, int superSample, Sampling sampling,
+            List<MeshStats> meshes, long loadNanos, long buildNanos) {
 
         /** Faces of the meshes skipped for having no area. */
         int skippedFaces() {
@@ -64,8 +60,7 @@ final class SceneLoading {
             s.meshes().forEach(m -> warnIgnored(m, err));
             return new Loaded(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
                     + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")", s.width(), s.height(),
-                    s.superSample(), s.sampler(), s.seed(), s.maxError(), s.minSamples(), s.meshes(),
-                    System.nanoTime() - t0, 0);
+                    s.superSample(), s.sampling(), s.meshes(), System.nanoTime() - t0, 0);
         }
         final int w = image.width() != null ? image.width() : CourseScene.WIDTH;
         final int h = image.height() != null ? image.height() : CourseScene.HEIGHT;
@@ -86,9 +81,8 @@ final class SceneLoading {
             return new Loaded(scene.scene(), "course scene with "
                     + (model == null ? CourseScene.BUNDLED_MODEL + " (bundled)" : model.toString())
                     + (n < 0 ? "" : " (" + n + " triangle" + (n == 1 ? "" : "s") + ")") + users, w, h,
-                    image.superSample() != null ? image.superSample() : CourseScene.SUPERSAMPLE, SamplePattern.COURSE,
-                    Sampling.DEFAULT_SEED, null, null, List.of(scene.modelStats()), scene.loadNanos(),
-                    scene.buildNanos());
+                    image.superSample() != null ? image.superSample() : CourseScene.SUPERSAMPLE, Sampling.COURSE,
+                    List.of(scene.modelStats()), scene.loadNanos(), scene.buildNanos());
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());
         }

@@ -25,6 +25,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
 import raytracer.pixels.Sampling;
+import raytracer.pixels.StopRule;
 import raytracer.provenance.Own;
 import raytracer.render.RenderLimits;
 import raytracer.sampling.SamplePattern;
@@ -40,12 +41,9 @@ import raytracer.scene.MeshStats;
  */
 public final class SceneFile {
 
-    /**
-     * A loaded scene and how it wants to be rendered; maxError is the error-driven threshold in levels
-     * (null: all samples), minSamples the fewest an error-driven pixel takes (null: the default).
-     */
-    public record Loaded(Scene scene, int width, int height, int superSample, SamplePattern sampler, long seed,
-            Float maxError, Integer minSamples, int objects, int triangles, boolean modelReplaced, List<MeshStats> meshes) {
+    /** A loaded scene and how it wants to be rendered. */
+    public record Loaded(Scene scene, int width, int height, int superSample, Sampling sampling, int objects,
+            int triangles, boolean modelReplaced, List<MeshStats> meshes) {
     }
 
     private final String name;
@@ -145,8 +143,10 @@ public final class SceneFile {
         if (accel instanceof BVH)
             ((BVH) accel).buildBVH();
         root.done();
-        return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample, sampler, seed,
-                maxError, minSamples, objects, meshes.triangles(), meshes.modelReplaced(), meshes.stats());
+        final StopRule stop = maxError == null ? StopRule.ALL
+                : new StopRule.ErrorBelow(maxError, minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES);
+        return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample,
+                new Sampling(sampler, seed, stop), objects, meshes.triangles(), meshes.modelReplaced(), meshes.stats());
     }
 
     private static SamplePattern sampler(final Section image) {

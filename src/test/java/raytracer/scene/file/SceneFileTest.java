@@ -22,6 +22,8 @@ import raytracer.core.Hit;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.pixels.Sampling;
+import raytracer.pixels.StopRule;
 import raytracer.sampling.SamplePattern;
 
 class SceneFileTest {
@@ -76,15 +78,14 @@ class SceneFileTest {
         final SceneFile.Loaded s = SceneFile.load(write(HEAD.replace("supersample: 1", "supersample: 1, sampler: sobol, seed: 7")
                 + "objects: []\n"), null);
 
-        assertEquals(SamplePattern.SOBOL, s.sampler());
-        assertEquals(7, s.seed());
+        assertEquals(new Sampling(SamplePattern.SOBOL, 7, StopRule.ALL), s.sampling());
     }
 
     @Test
     void load_noSampler_isTheCourseGrid() throws Exception {
         final SceneFile.Loaded s = SceneFile.load(write(HEAD + "objects: []\n"), null);
 
-        assertEquals(SamplePattern.COURSE, s.sampler());
+        assertEquals(Sampling.COURSE, s.sampling());
     }
 
     @Test
@@ -254,8 +255,7 @@ class SceneFileTest {
         final SceneFile.Loaded s = SceneFile.load(write("image: { width: 64, height: 48, max-error: 3, min-samples: 16 }\n"
                 + "camera: { position: [0, 1, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 50 }\nobjects: []\n"), null);
 
-        assertEquals(3f, s.maxError());
-        assertEquals(16, s.minSamples());
+        assertEquals(new StopRule.ErrorBelow(3, 16), s.sampling().stop());
         assertTrue(rejected("image: { min-samples: 16 }\n").getMessage().contains("only counts with max-error"));
     }
 
