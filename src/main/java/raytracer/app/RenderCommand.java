@@ -4,9 +4,6 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Arrays;
-import java.util.Iterator;
-import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
@@ -58,11 +55,13 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = { "-s", "--supersample" }, paramLabel = "N",
             description = "N x N samples per pixel, the most an adaptive pixel takes (default: 2, or the scene's)")
     Integer superSample;
-    @Option(names = "--sampler", paramLabel = "NAME", completionCandidates = SamplerNames.class,
-            description = "where a pixel's samples go: ${COMPLETION-CANDIDATES}; default: course, or the scene's")
+    // RenderCommandTest holds this help to naming every SamplePattern.
+    @Option(names = "--sampler", paramLabel = "NAME", description = "where a pixel's samples go: course (the course's"
+            + " grid), jitter (one random sample per cell) or sobol (scrambled Sobol points); default: course, or the"
+            + " scene's")
     String sampler;
     @Option(names = "--seed", paramLabel = "N", description = "0 to " + RenderLimits.MAX_SEED
-            + ": where the samplers other than course put their samples (default: 1, or the scene's)")
+            + ": where the jitter and sobol samplers put their samples (default: 1, or the scene's)")
     Long seed;
     @Option(names = "--adaptive", description = "course sampler only: take a pixel's 4 corner samples first and the"
             + " others only where those differ by more than 2 of 255 levels; not with --max-error")
@@ -167,17 +166,15 @@ public final class RenderCommand implements Callable<Integer> {
                     + pattern.id() + (sampler == null ? " (the scene's; give --sampler course)" : "")
                     + "; use --max-error LEVELS with it");
         if (seed != null && pattern == SamplePattern.COURSE)
-            err.println("raytracer: warning: --seed moves only the " + seededNames() + " samplers' samples; the"
-                    + " course sampler has none to move");
+            err.println("raytracer: warning: --seed moves only the " + SamplePattern.listed(SamplePattern.seeded(), "and")
+                    + " samplers' samples; the course sampler has none to move");
         final StopRule stop = adaptive ? new StopRule.Corners(StopRule.Corners.DEFAULT_THRESHOLD)
-                : maxError != null ? new StopRule.ErrorBelow(maxError,
-                        minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES)
-                : scene.stop();
+                : maxError != null ? StopRule.ErrorBelow.of(maxError, minSamples) : scene.stop();
         return new Sampling(pattern, seed != null ? seed : scene.seed(), stop);
     }
 
     /** How the samples were taken, for the report: the sampler, and what an adaptive rule took. */
-    private static String sampling(final Job job, final Renderer renderer) {
+    private static String samplingReport(final Job job, final Renderer renderer) {
         final StringBuilder b = new StringBuilder();
         final Sampling s = job.sampling;
         if (s.pattern() != SamplePattern.COURSE)
@@ -209,7 +206,7 @@ public final class RenderCommand implements Callable<Integer> {
         final PrintStream report = output.toStdout() ? err : out;
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
-                sampling(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
+                samplingReport(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
         if (job.skippedFaces > 0)
             report.printf(Locale.ROOT, "skipped %s that %s no area, in %s%n",
                     MeshStats.count(job.skippedFaces, "face", "faces"), job.skippedFaces == 1 ? "has" : "have",
@@ -261,21 +258,6 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UsageException("option '--fit' frames --model in the course scene; in a scene file give the mesh "
                     + "'fit: SIZE'");
         return chosenEngine.equals("course");
-    }
-
-    /** Every sampler with what it does, for --sampler's help. */
-    static final class SamplerNames implements Iterable<String> {
-        @Override
-        public Iterator<String> iterator() {
-            return Arrays.stream(SamplePattern.values()).map(p -> p.id() + " (" + p.description() + ")").iterator();
-        }
-    }
-
-    /** The samplers a seed moves, for messages: "jitter and sobol". */
-    private static String seededNames() {
-        final List<String> ids = SamplePattern.seeded().stream().map(SamplePattern::id).toList();
-        return ids.size() == 1 ? ids.get(0)
-                : String.join(", ", ids.subList(0, ids.size() - 1)) + " and " + ids.get(ids.size() - 1);
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {

@@ -117,8 +117,10 @@ final class ResultTables {
             others.forEach(o -> b.append(' ').append(relative(o, grid)).append(" |"));
             b.append('\n');
         }
-        b.append("\n## The course grid's Pareto front against jitter and Sobol in no more time\n\n");
-        b.append("| scene | course grid config | its ms | its RMSE | best jitter/sobol config within that time | its ms |"
+        b.append("\n## The course grid's Pareto front against " + SamplePattern.listed(seeded, "and")
+                + " in no more time\n\n");
+        b.append("| scene | course grid config | its ms | its RMSE | best "
+                + String.join("/", seeded.stream().map(SamplePattern::id).toList()) + " config within that time | its ms |"
                 + " its RMSE |\n| --- | --- | ---: | ---: | --- | ---: | ---: |\n");
         final Map<BenchScene, List<Bench.Result>> byScene = new LinkedHashMap<>();
         for (final Bench.Result r : engine)

@@ -102,7 +102,7 @@ final class TimeErrorPlot {
         for (final Map.Entry<BenchScene, List<Bench.Result>> e : byScene.entrySet()) {
             final Color colour = SCENE_COLOURS[e.getKey().ordinal() % SCENE_COLOURS.length];
             final List<Bench.Result> rs = e.getValue();
-            line(chart, e.getKey().id + " (solid: front of jitter and sobol)",
+            line(chart, e.getKey().id + " (solid: front of " + SamplePattern.listed(SamplePattern.seeded(), "and") + ")",
                     ResultTables.pareto(only(rs, r -> r.config().sampler() != SamplePattern.COURSE)), colour, SeriesLines.SOLID,
                     true);
             final boolean first = e.getKey() == byScene.keySet().iterator().next();

@@ -48,6 +48,11 @@ public sealed interface StopRule permits StopRule.AllSamples, StopRule.Corners, 
         /** Samples taken between two looks at the error. */
         public static final int BATCH = 4;
 
+        /** Below levels, after at least minSamples, or {@link #DEFAULT_MIN_SAMPLES} where that is null. */
+        public static ErrorBelow of(final float levels, final Integer minSamples) {
+            return new ErrorBelow(levels, minSamples != null ? minSamples : DEFAULT_MIN_SAMPLES);
+        }
+
         public ErrorBelow {
             if (!(levels >= 0 && levels <= 255))
                 throw new IllegalArgumentException("the error threshold " + levels + " is not between 0 and 255 levels");

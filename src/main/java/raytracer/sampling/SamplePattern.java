@@ -11,7 +11,7 @@ import java.util.Locale;
  */
 public enum SamplePattern {
     /** The course's regular grid ({@link SampleGrid}): the course's picture, exactly. */
-    COURSE("the course's grid") {
+    COURSE {
         @Override
         Placement placement(final SamplePositions at, final boolean progressive) {
             final float[] column = new float[at.s], row = new float[at.s];
@@ -24,11 +24,11 @@ public enum SamplePattern {
                 if (spread == null) {
                     for (int j = 0, k = 0; j < at.s; j++)
                         for (int i = 0; i < at.s; i++, k++)
-                            at.set(k, column[i], row[j]);
+                            at.inImage(k, column[i], row[j]);
                     return;
                 }
                 for (int k = 0; k < spread[0].length; k++)
-                    at.set(k, column[spread[0][k]], row[spread[1][k]]);
+                    at.inImage(k, column[spread[0][k]], row[spread[1][k]]);
             };
         }
     },
@@ -36,7 +36,7 @@ public enum SamplePattern {
      * Stratified jitter: one uniformly random sample in each of the s × s cells. Turns the grid's
      * aliasing into noise, and its expected error on an edge falls as s⁻³ᐟ² instead of s⁻¹.
      */
-    JITTER("one random sample per cell") {
+    JITTER {
         @Override
         Placement placement(final SamplePositions at, final boolean progressive) {
             final int[][] spread = progressive ? at.spreadCells() : null;
@@ -61,14 +61,14 @@ public enum SamplePattern {
 
         /** Sample k uniformly in cell (i, j), from the two halves of the hash h. */
         private void jitter(final SamplePositions at, final int k, final int i, final int j, final long h) {
-            at.place(k, (i + Hash.unit(h)) / at.s, (j + Hash.secondUnit(h)) / at.s);
+            at.inPixel(k, (i + Hash.unit(h)) / at.s, (j + Hash.secondUnit(h)) / at.s);
         }
     },
     /**
      * Owen-scrambled Sobol points: stratified like jitter at every power of two at once, so that
      * any prefix of the samples (what adaptive sampling takes) is spread over the pixel too.
      */
-    SOBOL("scrambled Sobol points") {
+    SOBOL {
         @Override
         Placement placement(final SamplePositions at, final boolean progressive) {
             final int s = at.s;
@@ -84,35 +84,27 @@ public enum SamplePattern {
                     final int x = OwenSobol.scrambleReversed(sobol[2 * k], seed0),
                             y = OwenSobol.scrambleReversed(sobol[2 * k + 1], seed1);
                     final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : k;
-                    at.place(slot, OwenSobol.unit(x), OwenSobol.unit(y));
+                    at.inPixel(slot, OwenSobol.unit(x), OwenSobol.unit(y));
                 }
             };
         }
     };
 
-    private final String description;
-
-    SamplePattern(final String description) {
-        this.description = description;
-    }
-
     /** Places the current pixel's samples of one {@link SamplePositions}. */
     @FunctionalInterface
     interface Placement {
-        void place();
+        void placePixel();
     }
 
     /**
-     * The placement of the samples of at's pixels: row by row, or, when progressive, in an order
-     * whose every prefix is spread over the pixel (and, for the seeded patterns, an unbiased
-     * estimate of it).
+     * The placement of the samples of at's pixels. Not progressive, they come cell by cell, row by
+     * row, where the pattern has cells in rows (the grid, jitter, Sobol with s a power of two; other
+     * Sobol points in their sequence's order): neighbouring rays in turn trace faster. Progressive,
+     * for adaptive sampling, every prefix is spread over the pixel and, for the seeded patterns, an
+     * unbiased estimate of it (jitter: a spread order of the cells, rotated at random per pixel;
+     * Sobol: the sequence's own order; the grid: the spread order as it is).
      */
     abstract Placement placement(SamplePositions at, boolean progressive);
-
-    /** What the pattern is, in a few words, for the command line's help. */
-    public String description() {
-        return description;
-    }
 
     /** The name the command line and scene files use. */
     public String id() {
@@ -134,10 +126,15 @@ public enum SamplePattern {
 
     /** The names, for messages: "course, jitter or sobol". */
     public static String names() {
-        final SamplePattern[] all = values();
+        return listed(List.of(values()), "or");
+    }
+
+    /** The patterns' names as a list in words: "jitter and sobol" with conjunction "and". */
+    public static String listed(final List<SamplePattern> patterns, final String conjunction) {
         final StringBuilder b = new StringBuilder();
-        for (int i = 0; i < all.length; i++)
-            b.append(i == 0 ? "" : i == all.length - 1 ? " or " : ", ").append(all[i].id());
+        for (int i = 0; i < patterns.size(); i++)
+            b.append(i == 0 ? "" : i == patterns.size() - 1 ? " " + conjunction + " " : ", ")
+                    .append(patterns.get(i).id());
         return b.toString();
     }
 }

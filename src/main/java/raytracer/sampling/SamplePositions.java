@@ -5,15 +5,10 @@ import java.util.Arrays;
 /**
  * The sample positions of each pixel of a work unit, in image fractions, walked pixel by pixel like
  * {@link SampleGrid}: {@link #nextPixel()}, {@link #nextRow()}. For the current pixel,
- * {@link #x(int)} and {@link #y(int)} give sample k = 0 … s²−1.
- *
- * <p>The course's grid keeps the course's order (row by row) and float arithmetic. Jitter and Sobol
- * positions depend only on the seed, the pixel and k, so a render is the same for any thread count
- * and work unit size. They come cell by cell, row by row, as the grid's do (neighbouring rays in
- * turn trace faster), except with {@code progressive}, for adaptive sampling: then every prefix of
- * the samples is spread over the pixel and, for jitter and Sobol, an unbiased estimate of it
- * (jitter: a spread order of the cells, rotated at random per pixel; Sobol: the sequence's own
- * order; the course's grid: the spread order as it is).
+ * {@link #x(int)} and {@link #y(int)} give sample k = 0 … s²−1, placed by the pattern (see
+ * {@link SamplePattern}, which also says in which order). The course's grid keeps the course's
+ * order and float arithmetic; the seeded patterns' positions depend only on the seed, the pixel and
+ * k, so a render is the same for any thread count and work unit size.
  */
 public final class SamplePositions {
 
@@ -40,7 +35,7 @@ public final class SamplePositions {
         this.px = sx;
         this.py = sy;
         this.placement = pattern.placement(this, progressive);
-        placement.place();
+        placement.placePixel();
     }
 
     /** The cells in an order that spreads every prefix ({@link #spreadOrder}), as columns and rows. */
@@ -60,7 +55,7 @@ public final class SamplePositions {
     }
 
     /** Sample k of the current pixel at image fractions (x, y). */
-    void set(final int k, final float x, final float y) {
+    void inImage(final int k, final float x, final float y) {
         xs[k] = x;
         ys[k] = y;
     }
@@ -83,18 +78,18 @@ public final class SamplePositions {
     public void nextPixel() {
         grid.nextPixel();
         px++;
-        placement.place();
+        placement.placePixel();
     }
 
     public void nextRow() {
         grid.nextRow();
         px = startX;
         py++;
-        placement.place();
+        placement.placePixel();
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */
-    void place(final int k, final float u, final float v) {
+    void inPixel(final int k, final float u, final float v) {
         xs[k] = (float) ((px - 0.5 + u) * invX);
         ys[k] = (float) ((py - 0.5 + v) * invY);
     }

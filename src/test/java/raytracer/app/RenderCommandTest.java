@@ -200,4 +200,19 @@ class RenderCommandTest {
         assertEquals(RenderCommand.OK, code, cli.errors());
         assertTrue(cli.errors().contains("warning: --seed moves only the jitter and sobol samplers' samples"), cli.errors());
     }
+
+    @Test
+    void help_samplerAndSeed_nameEveryPattern() {
+        assertEquals(RenderCommand.OK, cli.run("render", "--help"));
+
+        final String help = cli.out().replaceAll("\\s+", " ");
+        // The options' descriptions, after the synopsis that names them too.
+        final String sampler = help.substring(help.lastIndexOf("--sampler=NAME"), help.lastIndexOf("--seed=N"));
+        final String seed = help.substring(help.lastIndexOf("--seed=N"));
+        for (final SamplePattern p : SamplePattern.values())
+            assertTrue(sampler.contains(p.id()), p.id() + " is not in --sampler's help: " + sampler);
+        for (final SamplePattern p : SamplePattern.seeded())
+            assertTrue(seed.startsWith("--seed=N") && seed.substring(0, 120).contains(p.id()),
+                    p.id() + " is not in --seed's help: " + seed.substring(0, 120));
+    }
 }

@@ -151,4 +151,14 @@ class SceneFileCommandTest {
         assertTrue(cli.errors().contains("an object needs exactly one of sphere, plane, triangle, mesh, group; found"
                 + " sphere, plane"), cli.errors());
     }
+
+    @Test
+    void run_generatorKeyBesideAFile_isNamed() throws Exception {
+        Files.writeString(dir.resolve("t.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        final Path s = scene(CAMERA + "objects:\n  - { mesh: { file: t.obj, rings: 20 }, material: white }\n");
+
+        assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
+
+        assertTrue(cli.errors().contains("'objects.mesh.rings'"), cli.errors());
+    }
 }

@@ -7,7 +7,7 @@ import raytracer.mesh.TriangleMesh;
 /**
  * A generated mesh a scene file can ask for ({@code mesh: { generate: NAME, ... }}): its name, its
  * own keys, and how it is made. Each is a file of its own and a line of {@link SceneKinds};
- * SceneKindsTest renders every one and fails while docs/scenes.md does not name it.
+ * SceneKindsTest renders every one and fails while docs/scenes.md does not name it in backticks.
  */
 interface MeshGenerator {
 

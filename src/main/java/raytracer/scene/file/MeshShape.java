@@ -11,6 +11,16 @@ import raytracer.geom.Primitive;
  */
 final class MeshShape implements ShapeKind {
 
+    /** The mesh section's keys: its own and every generator's. */
+    private static final String[] KEYS = keys();
+
+    private static String[] keys() {
+        final List<String> keys = new ArrayList<>(List.of("file", "generate", "scale", "rotate", "fit", "translate",
+                "model", "two-sided", "smooth"));
+        keys.addAll(SceneKinds.generatorKeys());
+        return keys.toArray(String[]::new);
+    }
+
     @Override
     public String key() {
         return "mesh";
@@ -23,9 +33,6 @@ final class MeshShape implements ShapeKind {
 
     @Override
     public Primitive read(final Section o, final SceneMeshes meshes) {
-        final List<String> keys = new ArrayList<>(List.of("file", "generate", "scale", "rotate", "fit", "translate",
-                "model", "two-sided", "smooth"));
-        keys.addAll(SceneKinds.generatorKeys());
-        return meshes.mesh(o.section("mesh", keys.toArray(String[]::new)));
+        return meshes.mesh(o.section("mesh", KEYS));
     }
 }

@@ -37,7 +37,7 @@ import raytracer.scene.MeshStats;
  * with the course's classes. Paths resolve relative to the scene file. Every mistake (YAML syntax,
  * an unknown key, a wrong type, a missing field or model, a value the course's factories reject)
  * is a {@link SceneFileException} naming the file, the line and the key. The format is described in
- * docs/scenes.md; the kinds of material and shape are {@link SceneKinds}.
+ * docs/scenes.md; the kinds of material, shape and generated mesh are {@link SceneKinds}.
  */
 public final class SceneFile {
 
@@ -143,8 +143,7 @@ public final class SceneFile {
         if (accel instanceof BVH)
             ((BVH) accel).buildBVH();
         root.done();
-        final StopRule stop = maxError == null ? StopRule.ALL
-                : new StopRule.ErrorBelow(maxError, minSamples != null ? minSamples : StopRule.ErrorBelow.DEFAULT_MIN_SAMPLES);
+        final StopRule stop = maxError == null ? StopRule.ALL : StopRule.ErrorBelow.of(maxError, minSamples);
         return new Loaded(new FileScene(camera, lights, accel, background), width, height, superSample,
                 new Sampling(sampler, seed, stop), objects, meshes.triangles(), meshes.modelReplaced(), meshes.stats());
     }

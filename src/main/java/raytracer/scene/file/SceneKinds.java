@@ -2,7 +2,10 @@ package raytracer.scene.file;
 
 import java.util.List;
 
-/** Every kind of material, shape and generated mesh a scene file can hold, in the order error messages list them. */
+/**
+ * Every kind of material, shape and generated mesh a scene file can hold, in the order error
+ * messages list them.
+ */
 final class SceneKinds {
 
     private SceneKinds() {
@@ -11,11 +14,12 @@ final class SceneKinds {
     static final List<MaterialKind> MATERIALS = List.of(new ColorMaterial(), new CheckerboardMaterial(),
             new PhongMaterial());
 
-    static final List<ShapeKind> SHAPES = List.of(new SphereShape(), new PlaneShape(), new TriangleShape(),
-            new MeshShape());
-
+    // Before SHAPES: the mesh shape's keys are read from it while SHAPES is made.
     static final List<MeshGenerator> GENERATORS = List.of(new BumpyBallGenerator(), new PebbleGenerator(),
             new OctahedronGenerator());
+
+    static final List<ShapeKind> SHAPES = List.of(new SphereShape(), new PlaneShape(), new TriangleShape(),
+            new MeshShape());
 
     /** The generators' names, for messages: "bumpy-ball, pebble or octahedron". */
     static String generatorNames() {

@@ -24,8 +24,6 @@ import raytracer.scene.ModelSource;
  */
 final class SceneMeshes {
 
-    /** A generated ball of at most this many quads (two triangles each): 4 million triangles. */
-
     private final Path dir;
     private final Path modelOverride;
     private final Boolean smoothOverride;
@@ -74,9 +72,12 @@ final class SceneMeshes {
             final Path file = model && modelOverride != null ? modelOverride : dir.resolve(m.string("file"));
             // Messages name the file without the ../ of its way there; it is read as it was given.
             final String shown = file.normalize().toString();
-            // The override replaces whatever the scene names as its model.
-            m.skip("file", "generate");
-            m.skip(SceneKinds.generatorKeys().toArray(String[]::new));
+            // The override replaces whatever the scene names as its model; elsewhere a generator's key
+            // beside a file is a mistake that done() names.
+            if (model && modelOverride != null) {
+                m.skip("file", "generate");
+                m.skip(SceneKinds.generatorKeys().toArray(String[]::new));
+            }
             if (Files.isDirectory(file))
                 throw m.error("file", "the model file " + shown + " is a directory, not a file");
             final ObjParser.Result read;

@@ -56,14 +56,16 @@ class SceneKindsTest {
         final String reference = Files.readString(Path.of("docs", "scenes.md"));
 
         assertEquals(List.of(), SceneKinds.GENERATORS.stream().map(MeshGenerator::name)
-                .filter(n -> !reference.contains(n)).toList());
+                .filter(n -> !reference.contains("`" + n + "`")).toList());
     }
 
     @TestFactory
     Stream<DynamicTest> everyGenerator_rendersTheSameOnBothEngines() {
+        // Under Phong, which is lit, so that the mesh's shape shows.
+        final String phong = SceneKinds.MATERIALS.stream().filter(m -> m.key().equals("phong")).findFirst().orElseThrow()
+                .example();
         return SceneKinds.GENERATORS.stream().map(g -> DynamicTest.dynamicTest(g.name(),
-                () -> bothEngines(g.name(), "mesh: { generate: " + g.name() + ", fit: 2, translate: [0, 0, 0] }",
-                        SceneKinds.MATERIALS.get(SceneKinds.MATERIALS.size() - 1).example())));
+                () -> bothEngines(g.name(), "mesh: { generate: " + g.name() + ", fit: 2, translate: [0, 0, 0] }", phong)));
     }
 
     /** Renders one object with both engines and compares every channel's bits. */
