@@ -3,11 +3,15 @@ package raytracer.app;
 import java.io.File;
 import java.io.IOException;
 import java.lang.management.ManagementFactory;
+import java.lang.reflect.Method;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import javax.management.DynamicMBean;
 import javax.management.JMException;
 import javax.management.ObjectName;
+
+import com.sun.management.HotSpotDiagnosticMXBean;
 
 /**
  * The JIT policy of a render run as its own process. HotSpot's optimising compiler (C2) spends about
@@ -19,8 +23,9 @@ import javax.management.ObjectName;
  * (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render keeps
  * the JIT's defaults. Java's float arithmetic is the same in every tier, so the pixels are too.
  *
- * <p>Asking starts the platform MBean server, which takes a while, so it starts with the process and
- * runs in the background while the command line is read and the scene loads. Where the MBean or a
+ * <p>Asking takes a while (the platform MBean server's start, where the jar's manifest does not open
+ * the MBean's factory), so it starts with the process and runs in the background while the command
+ * line is read and the scene loads. Where the MBean or a
  * temporary file is not to be had, the JIT keeps its defaults, which changes nothing but the time.
  */
 final class ShortRunJit {
@@ -109,9 +114,31 @@ final class ShortRunJit {
     /** The DiagnosticCommand operation's answer, or null where there is no such MBean or operation. */
     private static Object invoke(final String operation, final Object[] arguments, final String[] signature) {
         try {
+            final DynamicMBean direct = directDiagnosticCommand();
+            if (direct != null)
+                return direct.invoke(operation, arguments, signature);
             return ManagementFactory.getPlatformMBeanServer().invoke(
                     new ObjectName("com.sun.management:type=DiagnosticCommand"), operation, arguments, signature);
         } catch (final JMException | RuntimeException | LinkageError e) {
+            return null;
+        }
+    }
+
+    /**
+     * The DiagnosticCommand MBean without the platform MBean server, which takes about twice as long
+     * to start as the whole request otherwise does: reached through the JDK's own factory, which the
+     * jar's manifest opens to it ({@code Add-Opens}, honoured for {@code java -jar}). Null where that
+     * is not open or not there (another class path, another JDK); the caller then asks the server.
+     */
+    private static DynamicMBean directDiagnosticCommand() {
+        try {
+            // Loads the JDK's management library, which the factory's MBean needs.
+            ManagementFactory.getPlatformMXBean(HotSpotDiagnosticMXBean.class);
+            final Method factory = Class.forName("com.sun.management.internal.DiagnosticCommandImpl")
+                    .getDeclaredMethod("getDiagnosticCommandMBean");
+            factory.setAccessible(true);
+            return (DynamicMBean) factory.invoke(null);
+        } catch (final ReflectiveOperationException | RuntimeException | LinkageError e) {
             return null;
         }
     }

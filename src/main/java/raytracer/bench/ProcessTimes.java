@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 
 import raytracer.mesh.ObjWriter;
+import raytracer.provenance.Release;
 import raytracer.scene.Models;
 
 /**
@@ -62,8 +63,10 @@ record ProcessTimes(List<Row> rows) {
 
     private static Row time(final String what, final List<String> arguments, final Path out, final int runs)
             throws IOException, InterruptedException {
+        // As java -jar runs it: with the package the jar's manifest opens.
         final List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
-                .toString(), "-cp", System.getProperty("java.class.path"), "raytracer.core.def.Main"));
+                .toString(), "--add-opens", Release.OPENS + "=ALL-UNNAMED", "-cp", System.getProperty("java.class.path"),
+                "raytracer.core.def.Main"));
         command.addAll(arguments);
         command.addAll(List.of("--quiet", "-o", out.toString()));
         final double[] seconds = new double[runs];

@@ -88,7 +88,8 @@ final class ResultTables {
         b.append("\nNanoseconds per kernel call come from JMH: `mvn -B -ntp test-compile exec:exec@jmh`.\n");
         b.append(String.format(Locale.ROOT, "%n## OBJ reading%n%n%s%n", objSpeed.describe()));
         b.append(String.format(Locale.ROOT, "%n## Whole command-line renders%n%nEach a fresh JVM, "
-                + "`java -cp <this class path> raytracer.core.def.Main ARGS --quiet -o …`, timed from start to exit%s.%n%n%s",
+                + "`java --add-opens <what the jar's manifest opens> -cp <this class path> raytracer.core.def.Main ARGS --quiet"
+                + " -o …` (as `java -jar` runs it), timed from start to exit%s.%n%n%s",
                 quick ? " (quick mode: indicative only)" : "", processes.markdown()));
         return b.toString();
     }

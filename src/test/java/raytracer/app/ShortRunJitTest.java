@@ -11,6 +11,7 @@ import java.io.RandomAccessFile;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
@@ -19,6 +20,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
+import raytracer.provenance.Release;
 
 class ShortRunJitTest {
 
@@ -65,6 +67,23 @@ class ShortRunJitTest {
     }
 
     @Test
+    void jarManifest_opensWhatThePolicyReaches() throws IOException {
+        assertTrue(Files.readString(Path.of("pom.xml")).contains("<Add-Opens>" + Release.OPENS + "</Add-Opens>"),
+                "pom.xml's manifest entries should open " + Release.OPENS);
+    }
+
+    @Test
+    void main_withTheJarsOpens_asksWithoutThePlatformMBeanServer() throws Exception {
+        // What the jar's manifest (Add-Opens) gives java -jar, given here on the command line.
+        final String printed = main(dir.resolve("direct.png"), new String[] { "--width", "32", "--height", "24",
+                "--quiet" }, "--add-opens", Release.OPENS + "=ALL-UNNAMED",
+                "-XX:+PrintCompilation", "-verbose:class");
+
+        assertTrue(printed.contains("excluded by CompileCommand"), "no method was kept from C2");
+        assertFalse(printed.contains("com.sun.jmx.mbeanserver.JmxMBeanServer "), "the platform MBean server started");
+    }
+
+    @Test
     void main_usageErrorRightAway_leavesNoDirectiveFile() throws Exception {
         // The process exits while the policy's thread may still hold its temporary file.
         final Path tmp = Files.createDirectories(dir.resolve("tmp"));
@@ -84,18 +103,14 @@ class ShortRunJitTest {
     }
 
     /** Runs Main in a JVM of its own (the policy is a process's); returns what it printed. */
-    private static String main(final Path png, final String[] render, final String jvmOption)
+    private static String main(final Path png, final String[] render, final String... jvmOptions)
             throws IOException, InterruptedException {
-        final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        final String[] command = new String[render.length + 7];
-        command[0] = java;
-        command[1] = jvmOption;
-        command[2] = "-cp";
-        command[3] = System.getProperty("java.class.path");
-        command[4] = "raytracer.core.def.Main";
-        System.arraycopy(render, 0, command, 5, render.length);
-        command[render.length + 5] = "-o";
-        command[render.length + 6] = png.toString();
+        final List<String> command = new ArrayList<>();
+        command.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        command.addAll(List.of(jvmOptions));
+        command.addAll(List.of("-cp", System.getProperty("java.class.path"), "raytracer.core.def.Main"));
+        command.addAll(List.of(render));
+        command.addAll(List.of("-o", png.toString()));
         final Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
         final String printed = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
         assertTrue(p.waitFor(60, TimeUnit.SECONDS), "the render did not finish");
