@@ -23,10 +23,10 @@ import com.sun.management.HotSpotDiagnosticMXBean;
  * (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render keeps
  * the JIT's defaults. Java's float arithmetic is the same in every tier, so the pixels are too.
  *
- * <p>Asking takes a while (the platform MBean server's start, where the jar's manifest does not open
- * the MBean's factory), so it starts with the process and runs in the background while the command
- * line is read and the scene loads. Where the MBean or a
- * temporary file is not to be had, the JIT keeps its defaults, which changes nothing but the time.
+ * <p>Asking takes a while (the more where the platform MBean server has to start: where the jar's
+ * manifest does not open the MBean's factory), so it starts with the process and runs in the
+ * background while the command line is read and the scene loads. Where the MBean or a temporary
+ * file is not to be had, the JIT keeps its defaults, which changes nothing but the time.
  */
 final class ShortRunJit {
 
@@ -125,10 +125,11 @@ final class ShortRunJit {
     }
 
     /**
-     * The DiagnosticCommand MBean without the platform MBean server, which takes about twice as long
-     * to start as the whole request otherwise does: reached through the JDK's own factory, which the
-     * jar's manifest opens to it ({@code Add-Opens}, honoured for {@code java -jar}). Null where that
-     * is not open or not there (another class path, another JDK); the caller then asks the server.
+     * The DiagnosticCommand MBean without the platform MBean server, whose start is slower than the
+     * rest of the request: reached through the JDK's own factory, which the jar's manifest opens to
+     * the project ({@link raytracer.provenance.Release#OPENS}, honoured by {@code java -jar}). Null
+     * where that is not open or not there (another class path, another JDK); the caller then asks
+     * the server.
      */
     private static DynamicMBean directDiagnosticCommand() {
         try {
