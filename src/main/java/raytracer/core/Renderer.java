@@ -44,6 +44,7 @@ public class Renderer {
     private final int xRes, yRes, superSample;
     private final Engine engine;
     private final Sampling sampling;
+    private final PixelLoop pixels;
     private volatile Supplier<Tracer> tracers;
     private final ThreadLocal<Tracer> tracer = ThreadLocal.withInitial(this::newTracer);
     /** Every thread's tracer, for the ray counts. */
@@ -75,6 +76,7 @@ public class Renderer {
         this.superSample = superSample;
         this.engine = engine;
         this.sampling = sampling;
+        this.pixels = new PixelLoop(sampling, xRes, yRes, superSample);
     }
 
     /** A renderer that samples as given: where the samples go and when a pixel stops. */
@@ -187,6 +189,6 @@ public class Renderer {
     }
 
     private float[] linear(final int sx, final int sy, final int w, final int h) {
-        return new PixelLoop(sampling, xRes, yRes, superSample).linear(tracer.get(), sx, sy, w, h);
+        return pixels.linear(tracer.get(), sx, sy, w, h);
     }
 }
