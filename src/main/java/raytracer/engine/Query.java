@@ -26,8 +26,10 @@ public final class Query {
     final float[] entries;
     /** The cell range a search through {@link RadialBins} looks in. */
     final int[] cells = new int[4];
+    /** The inverse direction and the box sides it enters first, for box tests; see {@link #boxSetup}. */
     float ix, iy, iz;
     int nx, ny, nz;
+    private boolean boxReady;
 
     int kind = NONE, index;
     float t, u, v;
@@ -48,15 +50,26 @@ public final class Query {
     /** Prepares the ray o + t·d (d of unit length) for the next search. */
     public Query set(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz) {
         ray.set(ox, oy, oz, dx, dy, dz);
+        boxReady = false;
+        kind = NONE;
+        return this;
+    }
+
+    /**
+     * Prepares the box tests, at a search's first one: rays answered from bins (most camera and
+     * shadow rays) test no box, and three divisions are a tenth of such a ray's time.
+     */
+    void boxSetup() {
+        if (boxReady)
+            return;
+        boxReady = true;
         // As the course's Ray.invDir computes them, without making the vector.
-        ix = 1.0f / dx;
-        iy = 1.0f / dy;
-        iz = 1.0f / dz;
+        ix = 1.0f / ray.dx();
+        iy = 1.0f / ray.dy();
+        iz = 1.0f / ray.dz();
         nx = ix < 0 ? 3 : 0;
         ny = iy < 0 ? 4 : 1;
         nz = iz < 0 ? 5 : 2;
-        kind = NONE;
-        return this;
     }
 
     public float ox() {

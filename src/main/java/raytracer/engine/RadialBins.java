@@ -14,9 +14,10 @@ import java.util.Arrays;
  * a and b the other two axes. It is defined for every shape whose box lies beyond the centre on that
  * side; a box's image is within the box of its eight corners' images, since the projection maps
  * segments to segments where the denominator is positive. Every shape is binned into each cell its
- * image box meets, widened by a margin far above the rounding of these double computations (and of
- * the kernels' hit decisions, which are those of the exact shapes up to double rounding). Shapes
- * not beyond the centre (a box reaching the centre's side of the plane) are tested by every query.
+ * image box meets, a triangle only into those its image meets (the triangle of its vertices' images),
+ * each cell widened by a margin far above the rounding of these double computations (and of the
+ * kernels' hit decisions, which are those of the exact shapes up to double rounding). Shapes not
+ * beyond the centre (a box reaching the centre's side of the plane) are tested by every query.
  *
  * <p><b>Why the answer is the tree's.</b> A ray from the centre c with direction d reaches only
  * points X = c + t·d, whose image p(X) = p(d); a shape it hits has X in its box, so the shape is
@@ -36,6 +37,8 @@ final class RadialBins {
     private static final long MAX_ENTRIES = 1L << 23;
     /** Relative margin of the images, far above their rounding (about 10⁻¹⁵). */
     private static final double MARGIN = 1e-7;
+    /** A row's span of columns, packed into an int (at most 1024 columns). */
+    private static final int SPAN_SHIFT = 16, SPAN_MASK = (1 << SPAN_SHIFT) - 1;
     /** A shadow ray that would look in more cells than this is searched in the tree. */
     private static final int MAX_QUERY_CELLS = 16;
 
@@ -83,9 +86,12 @@ final class RadialBins {
     /**
      * Bins the items (leaf entries of {@link Shapes}: kind and index) whose boxes are
      * {@code boxes[6i .. 6i+5]} around the centre; null where that does not pay or cannot be done
-     * (no items, too many shapes around the centre, too many entries).
+     * (no items, too many shapes around the centre, too many entries). A triangle item's vertices are
+     * {@code corners[9i .. 9i+8]} (NaN for the other items): it is listed only in the cells its image
+     * meets, not in every cell of its image's box.
      */
-    static RadialBins build(final float cx, final float cy, final float cz, final int[] items, final float[] boxes) {
+    static RadialBins build(final float cx, final float cy, final float cz, final int[] items, final float[] boxes,
+            final float[] corners) {
         final int n = items.length;
         if (n == 0)
             return null;
@@ -119,6 +125,7 @@ final class RadialBins {
         final double[] image = new double[4 * n];
         final boolean[] binned = new boolean[n];
         final float[] lower = new float[n];
+        final double[] edges = new double[9 * n];
         double uLo = Double.POSITIVE_INFINITY, uHi = Double.NEGATIVE_INFINITY, vLo = Double.POSITIVE_INFINITY,
                 vHi = Double.NEGATIVE_INFINITY, nearK = Double.POSITIVE_INFINITY, farK = Double.NEGATIVE_INFINITY;
         int everywhereCount = 0;
@@ -145,6 +152,7 @@ final class RadialBins {
                 ivLo = Math.min(ivLo, v);
                 ivHi = Math.max(ivHi, v);
             }
+            edges(corners, i, k, a, b, side, c, edges);
             image[4 * i] = iuLo - margin(iuLo);
             image[4 * i + 1] = iuHi + margin(iuHi);
             image[4 * i + 2] = ivLo - margin(ivLo);
@@ -158,9 +166,10 @@ final class RadialBins {
         if (binnedCount == 0 || !(uHi > uLo) || !(vHi > vLo) || !Double.isFinite(uHi - uLo)
                 || !Double.isFinite(vHi - vLo))
             return null;
-        // About four cells per shape, as square as the image's box allows (two: 5 % slower here, eight: no faster).
+        // About sixteen cells per shape, as square as the image's box allows. On the course scene with the
+        // bunny a shadow ray then tests 2.1 triangles (four cells per shape: 3.4, 5 % slower; 64: 1.5, no faster).
         final double aspect = (uHi - uLo) / (vHi - vLo);
-        final double cells = 4.0 * binnedCount;
+        final double cells = 16.0 * binnedCount;
         final int nu = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells * aspect))));
         final int nv = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells / aspect))));
         final double su = nu / (uHi - uLo), sv = nv / (vHi - vLo);
@@ -169,14 +178,15 @@ final class RadialBins {
         for (int i = 0; i < n; i++) {
             if (!binned[i])
                 continue;
-            final int i0 = cell(image[4 * i], uLo, su, nu), i1 = cell(image[4 * i + 1], uLo, su, nu);
             final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
-            total += (long) (i1 - i0 + 1) * (j1 - j0 + 1);
+            for (int j = j0; j <= j1; j++) {
+                final int span = span(image, edges, i, j, uLo, vLo, su, sv, nu);
+                for (int u = span >> SPAN_SHIFT, last = span & SPAN_MASK; u <= last; u++)
+                    count[j * nu + u + 1]++;
+                total += Math.max(0, (span & SPAN_MASK) - (span >> SPAN_SHIFT) + 1);
+            }
             if (total > MAX_ENTRIES)
                 return null;
-            for (int j = j0; j <= j1; j++)
-                for (int u = i0; u <= i1; u++)
-                    count[j * nu + u + 1]++;
         }
         for (int cell = 0; cell < nu * nv; cell++)
             count[cell + 1] += count[cell];
@@ -193,14 +203,15 @@ final class RadialBins {
         final int[] fill = Arrays.copyOf(count, nu * nv);
         for (final long key : byBound) {
             final int i = (int) key;
-            final int i0 = cell(image[4 * i], uLo, su, nu), i1 = cell(image[4 * i + 1], uLo, su, nu);
             final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
-            for (int j = j0; j <= j1; j++)
-                for (int u = i0; u <= i1; u++) {
+            for (int j = j0; j <= j1; j++) {
+                final int span = span(image, edges, i, j, uLo, vLo, su, sv, nu);
+                for (int u = span >> SPAN_SHIFT, last = span & SPAN_MASK; u <= last; u++) {
                     final int e = fill[j * nu + u]++;
                     entries[e] = items[i];
                     lowerBounds[e] = lower[i];
                 }
+            }
         }
         final int[] everywhere = new int[everywhereCount];
         for (int i = 0, e = 0; i < n; i++)
@@ -209,6 +220,76 @@ final class RadialBins {
         final double slack = margin(farK);
         return new RadialBins(cx, cy, cz, k, side, nearK - slack, farK + slack, uLo, vLo, su, sv, nu, nv, start,
                 entries, lowerBounds, everywhere);
+    }
+
+    /**
+     * The three edge lines of a triangle item's image, as coefficients (A, B, C) of A·u + B·v + C,
+     * non-negative inside, into edges[9i .. 9i+8]; NaN where the item is no triangle or its image
+     * is too thin for its edges to say more than its box. The triangle lies beyond the centre, where
+     * the projection maps it onto the triangle of its vertices' images.
+     */
+    private static void edges(final float[] corners, final int i, final int k, final int a, final int b,
+            final double side, final double[] c, final double[] edges) {
+        edges[9 * i] = Double.NaN;
+        if (Float.isNaN(corners[9 * i]))
+            return;
+        final double[] u = new double[3], v = new double[3];
+        for (int j = 0; j < 3; j++) {
+            final double xk = side * (corners[9 * i + 3 * j + k] - c[k]);
+            u[j] = (corners[9 * i + 3 * j + a] - c[a]) / xk;
+            v[j] = (corners[9 * i + 3 * j + b] - c[b]) / xk;
+        }
+        final double area = (u[1] - u[0]) * (v[2] - v[0]) - (v[1] - v[0]) * (u[2] - u[0]);
+        final double extent = Math.max(Math.max(Math.abs(u[1] - u[0]), Math.abs(u[2] - u[0])),
+                Math.max(Math.abs(v[1] - v[0]), Math.abs(v[2] - v[0])));
+        if (!(Math.abs(area) > 1e-6 * extent * extent))
+            return;
+        final double orientation = Math.signum(area);
+        for (int j = 0; j < 3; j++) {
+            final int next = (j + 1) % 3;
+            final double ea = -(v[next] - v[j]) * orientation, eb = (u[next] - u[j]) * orientation;
+            edges[9 * i + 3 * j] = ea;
+            edges[9 * i + 3 * j + 1] = eb;
+            edges[9 * i + 3 * j + 2] = -(ea * u[j] + eb * v[j]);
+        }
+    }
+
+    /**
+     * The columns of row j that item i is listed in, as first &lt;&lt; SPAN_SHIFT | last (first &gt;
+     * last: none): those of its image's box, and of a triangle only those whose cells, widened by
+     * the margin, its image meets. Within the row's strip of v (widened), each edge line A·u + B·v + C
+     * ≥ 0 bounds u from one side by its value at the strip's end that favours it; the bounds are
+     * rounded outwards far beyond the rounding of their computation, so no cell the image meets is
+     * left out.
+     */
+    private static int span(final double[] image, final double[] edges, final int i, final int row, final double u0,
+            final double v0, final double su, final double sv, final int nu) {
+        int first = cell(image[4 * i], u0, su, nu), last = cell(image[4 * i + 1], u0, su, nu);
+        if (!Double.isNaN(edges[9 * i])) {
+            final double vA = v0 + row / sv, vB = v0 + (row + 1) / sv;
+            final double stripLo = vA - margin(vA), stripHi = vB + margin(vB);
+            double lo = Double.NEGATIVE_INFINITY, hi = Double.POSITIVE_INFINITY;
+            for (int e = 9 * i; e < 9 * i + 9; e += 3) {
+                final double ea = edges[e], eb = edges[e + 1], ec = edges[e + 2];
+                final double bv = eb * (eb > 0 ? stripHi : stripLo);
+                final double rest = bv + ec, slack = 1e-9 * (Math.abs(bv) + Math.abs(ec));
+                if (ea > 0)
+                    lo = Math.max(lo, -(rest + slack) / ea);
+                else if (ea < 0)
+                    hi = Math.min(hi, -(rest + slack) / ea);
+                else if (rest + slack < 0)
+                    return 1 << SPAN_SHIFT;
+            }
+            if (lo > Double.NEGATIVE_INFINITY) {
+                lo -= 2 * margin(lo) + 1e-9 * Math.abs(lo);
+                first = Math.max(first, cell(lo, u0, su, nu));
+            }
+            if (hi < Double.POSITIVE_INFINITY) {
+                hi += 2 * margin(hi) + 1e-9 * Math.abs(hi);
+                last = Math.min(last, cell(hi, u0, su, nu));
+            }
+        }
+        return first << SPAN_SHIFT | last;
     }
 
     /** σ·(the box's nearest k-coordinate on side σ − c): positive when the box lies wholly beyond c. */

@@ -226,11 +226,13 @@ public final class Shapes {
         // Binning a million triangles takes longer than most renders of them gain.
         if (items.length > MAX_BINNED)
             return null;
-        final float[] boxes = new float[6 * items.length];
+        final float[] boxes = new float[6 * items.length], corners = new float[9 * items.length];
         for (int i = 0; i < items.length; i++) {
             final int index = items[i] & INDEX_MASK;
+            corners[9 * i] = Float.NaN;
             if (items[i] >>> KIND_SHIFT == TRIANGLE) {
                 final int v = 9 * index;
+                System.arraycopy(triangles, v, corners, 9 * i, 9);
                 for (int axis = 0; axis < 3; axis++) {
                     final float p = triangles[v + axis], q = triangles[v + 3 + axis], r = triangles[v + 6 + axis];
                     boxes[6 * i + axis] = Math.min(p, Math.min(q, r));
@@ -246,7 +248,7 @@ public final class Shapes {
                 }
             }
         }
-        return RadialBins.build(cx, cy, cz, items, boxes);
+        return RadialBins.build(cx, cy, cz, items, boxes, corners);
     }
 
     private void search(final Query q, final float tmin, float tmax, final boolean any, final RadialBins bins) {
@@ -366,6 +368,7 @@ public final class Shapes {
     private void searchTree(final Query q, final float tmin, float tmax, final boolean any) {
         final int[] stack = q.stack;
         final float[] entries = q.entries;
+        q.boxSetup();
         if (entry(0, q, tmin, tmax) == BoxKernel.MISS)
             return;
         // Every node on the stack (and the current one) has a box the ray enters; children are tested

@@ -131,6 +131,102 @@ class RadialBinsTest {
         }
     }
 
+    /** Long thin triangles across the view in every direction: their boxes hold many cells their images miss. */
+    private static Shapes slivers(final SplittableRandom random, final int count) {
+        final ShapesBuilder b = new ShapesBuilder();
+        b.source();
+        for (int n = 0; n < count; n++) {
+            final double angle = random.nextDouble(0, Math.PI), cos = Math.cos(angle), sin = Math.sin(angle);
+            final double x = random.nextDouble(-5, 5), y = random.nextDouble(-5, 5), z = random.nextDouble(8, 12);
+            final double length = random.nextDouble(3, 10), width = random.nextDouble(0.01, 0.3);
+            b.triangle((float) (x - length * cos), (float) (y - length * sin), (float) z, (float) (x + length * cos),
+                    (float) (y + length * sin), (float) (z + random.nextDouble(-1, 1)), (float) (x - width * sin),
+                    (float) (y + width * cos), (float) (z + random.nextDouble(-1, 1)));
+        }
+        return b.build();
+    }
+
+    /** Points on the triangles' edges at random fractions: the rays through them meet cell borders anywhere. */
+    private static float[][] onEdges(final Shapes shapes, final SplittableRandom random) {
+        final float[] v = shapes.triangleVertices();
+        final float[][] t = new float[v.length / 3 * 4][];
+        int n = 0;
+        for (int i = 0; i < v.length; i += 9)
+            for (int e = 0; e < 3; e++) {
+                final int p = i + 3 * e, q = i + 3 * ((e + 1) % 3);
+                for (int k = 0; k < 4; k++) {
+                    final float f = (float) random.nextDouble();
+                    t[n++] = new float[] { v[p] + f * (v[q] - v[p]), v[p + 1] + f * (v[q + 1] - v[p + 1]),
+                            v[p + 2] + f * (v[q + 2] - v[p + 2]) };
+                }
+            }
+        return t;
+    }
+
+    @Test
+    void nearest_raysAlongThinTrianglesEdges_findTheTreesShapeAndDistance() {
+        final SplittableRandom random = new SplittableRandom(6);
+        final Shapes shapes = slivers(random, 300);
+        final float[] eye = { 0.1f, 0.2f, -3 };
+        final RadialBins bins = shapes.binsAround(eye[0], eye[1], eye[2]);
+        assertNotNull(bins);
+        int hits = 0;
+        for (final float[] target : onEdges(shapes, random)) {
+            final Query tree = aimed(shapes, eye, target), binned = aimed(shapes, eye, target);
+
+            final boolean a = shapes.nearest(tree, 0, INF), b = shapes.nearest(binned, 0, INF, bins);
+
+            assertEquals(a, b);
+            assertEquals(tree.index(), binned.index());
+            assertEquals(Float.floatToRawIntBits(tree.t()), Float.floatToRawIntBits(binned.t()));
+            hits += a ? 1 : 0;
+        }
+        assertTrue(hits > 1000, hits + " hits: rays through edges should mostly hit");
+    }
+
+    @Test
+    void any_raysFromThinTrianglesEdgesTowardsTheCentre_answerAsTheTree() {
+        final SplittableRandom random = new SplittableRandom(7);
+        final Shapes shapes = slivers(random, 300);
+        final float[] light = { 3, -2, -15 };
+        final RadialBins bins = shapes.binsAround(light[0], light[1], light[2]);
+        assertNotNull(bins);
+        int blocked = 0, total = 0;
+        for (final float[] edge : onEdges(shapes, random)) {
+            // From a little behind the edge point, so that the edge's own triangle may block the ray.
+            final float[] from = { edge[0] * 1.001f, edge[1] * 1.001f, edge[2] + 0.5f };
+            final Query tree = aimed(shapes, from, light), binned = aimed(shapes, from, light);
+            final float distance = (float) Math.sqrt(square(light[0] - from[0]) + square(light[1] - from[1])
+                    + square(light[2] - from[2]));
+
+            final boolean a = shapes.any(tree, 0, Math.nextDown(distance));
+            final boolean b = shapes.any(binned, 0, Math.nextDown(distance), bins);
+
+            assertEquals(a, b, () -> "from " + from[0] + ", " + from[1] + ", " + from[2]);
+            blocked += a ? 1 : 0;
+            total++;
+        }
+        assertTrue(blocked > total / 10 && blocked < total - total / 10, blocked + " of " + total + " blocked");
+    }
+
+    @Test
+    void build_thinDiagonalTriangle_isListedOnlyWhereItsImageIs() {
+        final ShapesBuilder b = new ShapesBuilder();
+        b.source();
+        // The sliver's box is the whole grid; 63 small triangles in a corner of it give the grid its cells.
+        b.triangle(-10, -10, 10, 10, 10, 10, -10.1f, -9.9f, 10);
+        for (int i = 0; i < 63; i++) {
+            final float x = 8 + i % 8 * 0.25f, y = -10 + i / 8 * 0.25f;
+            b.triangle(x, y, 10, x + 0.1f, y, 10, x, y + 0.1f, 10);
+        }
+        final RadialBins bins = b.build().binsAround(0, 0, 0);
+        assertNotNull(bins);
+
+        // Listed in every cell of its box, the sliver alone would make as many entries as there are cells.
+        assertTrue(bins.entryCount() < bins.cells() / 2, bins.entryCount() + " entries in " + bins.cells() + " cells");
+        assertTrue(bins.entryCount() >= bins.columns(), bins.entryCount() + " entries: the diagonal crosses every column");
+    }
+
     @Test
     void nearest_centreInsideASphere_testsItEverywhere() {
         final ShapesBuilder b = new ShapesBuilder();
