@@ -11,8 +11,9 @@ import raytracer.provenance.Blame;
 /**
  * Renders a whole image with a {@link Renderer} on several threads. The image is cut into the
  * course's 16-pixel work units; each thread takes the next unrendered one until none is left, so
- * threads that finish cheap tiles early take over the rest. The first failing tile stops all threads
- * and its cause is thrown.
+ * threads that finish cheap tiles early take over the rest. They come in an order spread over the
+ * image ({@link #spreadingStride}); a tile's pixels do not depend on when it is rendered. The first
+ * failing tile stops all threads and its cause is thrown.
  */
 public final class TileRenderer {
 
@@ -58,6 +59,24 @@ public final class TileRenderer {
         return image;
     }
 
+    /**
+     * The step through the tiles, coprime to their count so that every tile comes once: about the
+     * golden section of the count, so that the first tiles lie all over the image. The JIT compiles
+     * the tracer for what its first samples meet; in rows from the top, that is the sky, and code
+     * compiled for the sky alone is thrown away and compiled again at the first hit of each kind (on
+     * 1920×1080, Shapes.search was compiled 9 times).
+     */
+    static int spreadingStride(final int total) {
+        int stride = Math.max(1, (int) Math.round(total * 0.6180339887498949));
+        while (gcd(stride, total) != 1)
+            stride++;
+        return stride;
+    }
+
+    private static int gcd(final int a, final int b) {
+        return b == 0 ? a : gcd(b, a % b);
+    }
+
     private interface Tile {
         void render(int x, int y, int w, int h) throws Exception;
     }
@@ -67,10 +86,12 @@ public final class TileRenderer {
         if (threads <= 0)
             throw new IllegalArgumentException("the thread count " + threads + " is not positive");
         final int columns = (width + TILE - 1) / TILE, total = columns * ((height + TILE - 1) / TILE);
+        final int stride = spreadingStride(total);
         final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
         final AtomicReference<Throwable> failure = new AtomicReference<>();
         final Runnable worker = () -> {
-            for (int t = next.getAndIncrement(); t < total && failure.get() == null; t = next.getAndIncrement()) {
+            for (int n = next.getAndIncrement(); n < total && failure.get() == null; n = next.getAndIncrement()) {
+                final int t = (int) ((long) n * stride % total);
                 final int x = t % columns * TILE, y = t / columns * TILE;
                 try {
                     tile.render(x, y, Math.min(TILE, width - x), Math.min(TILE, height - y));

@@ -16,19 +16,20 @@ public enum SamplePattern {
         Placement placement(final SamplePositions at, final boolean progressive) {
             final float[] column = new float[at.s], row = new float[at.s];
             final int[][] spread = progressive ? at.spreadCells() : null;
-            return () -> {
+            return (placed, k) -> {
                 for (int i = 0; i < at.s; i++) {
                     column[i] = at.grid.x(i);
                     row[i] = at.grid.y(i);
                 }
                 if (spread == null) {
-                    for (int j = 0, k = 0; j < at.s; j++)
-                        for (int i = 0; i < at.s; i++, k++)
-                            at.inImage(k, column[i], row[j]);
-                    return;
+                    for (int j = 0, n = 0; j < at.s; j++)
+                        for (int i = 0; i < at.s; i++, n++)
+                            at.inImage(n, column[i], row[j]);
+                } else {
+                    for (int n = 0; n < spread[0].length; n++)
+                        at.inImage(n, column[spread[0][n]], row[spread[1][n]]);
                 }
-                for (int k = 0; k < spread[0].length; k++)
-                    at.inImage(k, column[spread[0][k]], row[spread[1][k]]);
+                return at.count();
             };
         }
     },
@@ -39,22 +40,34 @@ public enum SamplePattern {
     JITTER {
         @Override
         Placement placement(final SamplePositions at, final boolean progressive) {
-            final int[][] spread = progressive ? at.spreadCells() : null;
-            return () -> {
-                final long key = at.pixelKey();
-                if (spread == null) {
+            if (!progressive)
+                return (placed, k) -> {
+                    final long key = at.pixelKey();
                     // Cell by cell, row by row: neighbouring rays in turn, as on the grid.
-                    for (int j = 0, k = 0; j < at.s; j++)
-                        for (int i = 0; i < at.s; i++, k++)
-                            jitter(at, k, i, j, Hash.at(key, k));
-                    return;
-                }
-                // The spread order, rotated by a random amount per pixel: each sample's cell is then
-                // uniformly distributed, so that every prefix is an unbiased estimate, and still spread.
-                final int n = spread[0].length, shift = Hash.below(key, n);
-                for (int k = 0; k < n; k++) {
-                    final int c = k + shift < n ? k + shift : k + shift - n;
-                    jitter(at, k, spread[0][c], spread[1][c], Hash.at(key, k));
+                    for (int j = 0, n = 0; j < at.s; j++)
+                        for (int i = 0; i < at.s; i++, n++)
+                            jitter(at, n, i, j, Hash.at(key, n));
+                    return at.count();
+                };
+            final int[][] spread = at.spreadCells();
+            final int n = spread[0].length;
+            return new Placement() {
+                private long key;
+                private int shift;
+
+                @Override
+                public int place(final int placed, final int k) {
+                    if (placed == 0) {
+                        key = at.pixelKey();
+                        shift = Hash.below(key, n);
+                    }
+                    // The spread order, rotated by a random amount per pixel: each sample's cell is then
+                    // uniformly distributed, so that every prefix is an unbiased estimate, and still spread.
+                    for (int i = placed; i <= k; i++) {
+                        final int c = i + shift < n ? i + shift : i + shift - n;
+                        jitter(at, i, spread[0][c], spread[1][c], Hash.at(key, i));
+                    }
+                    return k + 1;
                 }
             };
         }
@@ -77,23 +90,41 @@ public enum SamplePattern {
             // unless progressive, where the sequence's own order spreads every prefix.
             final int cellBits = !progressive && s > 1 && Integer.bitCount(s) == 1 ? Integer.numberOfTrailingZeros(s)
                     : 0;
-            return () -> {
-                final long key = at.pixelKey();
-                final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
-                for (int k = 0; k < s * s; k++) {
-                    final int x = OwenSobol.scrambleReversed(sobol[2 * k], seed0),
-                            y = OwenSobol.scrambleReversed(sobol[2 * k + 1], seed1);
-                    final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : k;
-                    at.inPixel(slot, OwenSobol.unit(x), OwenSobol.unit(y));
+            return new Placement() {
+                private int seed0, seed1;
+
+                @Override
+                public int place(final int placed, final int k) {
+                    if (placed == 0) {
+                        final long key = at.pixelKey();
+                        seed0 = OwenSobol.seed(Hash.at(key, 0));
+                        seed1 = OwenSobol.seed(Hash.at(key, 1));
+                    }
+                    // Point n is sample n, but where the cells decide the slots: then all at once.
+                    final int last = cellBits > 0 ? s * s - 1 : k;
+                    for (int n = placed; n <= last; n++) {
+                        final int x = OwenSobol.scrambleReversed(sobol[2 * n], seed0),
+                                y = OwenSobol.scrambleReversed(sobol[2 * n + 1], seed1);
+                        final int slot = cellBits > 0 ? (y >>> (32 - cellBits)) * s + (x >>> (32 - cellBits)) : n;
+                        at.inPixel(slot, OwenSobol.unit(x), OwenSobol.unit(y));
+                    }
+                    return last + 1;
                 }
             };
         }
     };
 
-    /** Places the current pixel's samples of one {@link SamplePositions}. */
+    /**
+     * Places the current pixel's samples of one {@link SamplePositions}, as they are asked for: an
+     * adaptive pixel takes a few of its s² samples, and a Sobol point costs about as much as a ray.
+     */
     @FunctionalInterface
     interface Placement {
-        void placePixel();
+        /**
+         * Places the samples from placed (those before it are in place, 0 at a new pixel) to at least
+         * k, all of them where a pattern places a pixel at once; returns how many are in place then.
+         */
+        int place(int placed, int k);
     }
 
     /**

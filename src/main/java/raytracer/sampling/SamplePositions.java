@@ -21,6 +21,8 @@ public final class SamplePositions {
     private final SamplePattern.Placement placement;
     private final int startX;
     private int px, py;
+    /** Samples of the current pixel in place: the first ones asked for place them. */
+    private int placed;
 
     public SamplePositions(final SamplePattern pattern, final long seed, final int xRes, final int yRes,
             final int superSample, final int sx, final int sy, final boolean progressive) {
@@ -35,7 +37,6 @@ public final class SamplePositions {
         this.px = sx;
         this.py = sy;
         this.placement = pattern.placement(this, progressive);
-        placement.placePixel();
     }
 
     /** The cells in an order that spreads every prefix ({@link #spreadOrder}), as columns and rows. */
@@ -67,25 +68,29 @@ public final class SamplePositions {
 
     /** The x position of sample k of the current pixel. */
     public float x(final int k) {
+        if (k >= placed)
+            placed = placement.place(placed, k);
         return xs[k];
     }
 
     /** The y position of sample k of the current pixel. */
     public float y(final int k) {
+        if (k >= placed)
+            placed = placement.place(placed, k);
         return ys[k];
     }
 
     public void nextPixel() {
         grid.nextPixel();
         px++;
-        placement.placePixel();
+        placed = 0;
     }
 
     public void nextRow() {
         grid.nextRow();
         px = startX;
         py++;
-        placement.placePixel();
+        placed = 0;
     }
 
     /** Sample k at (u, v) in [0, 1)² of the course's pixel, which starts half a pixel up and left. */

@@ -1,6 +1,7 @@
 package raytracer.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -83,5 +84,31 @@ class TileRendererTest {
 
         assertTrue(e.getCause() instanceof IllegalStateException);
         assertTrue(e.getMessage().contains("broken camera"), e.getMessage());
+    }
+    @Test
+    void spreadingStride_anyTileCount_takesEveryTileOnce() {
+        for (int total = 1; total <= 3000; total++) {
+            final int stride = TileRenderer.spreadingStride(total);
+            final boolean[] taken = new boolean[total];
+            for (int n = 0; n < total; n++) {
+                final int t = (int) ((long) n * stride % total);
+                assertFalse(taken[t], () -> "tile taken twice of " + stride);
+                taken[t] = true;
+            }
+        }
+    }
+
+    @Test
+    void spreadingStride_firstTiles_lieAllOverTheImage() {
+        // 1920x1080: 120 x 68 tiles. The first 16 should meet every quarter of the rows and columns.
+        final int columns = 120, total = columns * 68, stride = TileRenderer.spreadingStride(total);
+        final boolean[] rowQuarter = new boolean[4], columnQuarter = new boolean[4];
+        for (int n = 0; n < 16; n++) {
+            final int t = (int) ((long) n * stride % total);
+            rowQuarter[t / columns * 4 / 68] = true;
+            columnQuarter[t % columns * 4 / columns] = true;
+        }
+        assertArrayEquals(new boolean[] { true, true, true, true }, rowQuarter);
+        assertArrayEquals(new boolean[] { true, true, true, true }, columnQuarter);
     }
 }

@@ -31,6 +31,35 @@ class SamplePositionsTest {
                     }
     }
 
+    /** Samples asked for last first, then the rest: each pixel's positions as asked for in order. */
+    @ParameterizedTest
+    @EnumSource(SamplePattern.class)
+    void x_askedForOutOfOrderOrInPart_isWhatInOrderGives(final SamplePattern pattern) {
+        for (final boolean progressive : new boolean[] { false, true })
+            for (final int s : new int[] { 3, 4 }) {
+                final SamplePositions inOrder = new SamplePositions(pattern, 7, X_RES, Y_RES, s, 2, 3, progressive);
+                final SamplePositions lastFirst = new SamplePositions(pattern, 7, X_RES, Y_RES, s, 2, 3, progressive);
+                final SamplePositions inPart = new SamplePositions(pattern, 7, X_RES, Y_RES, s, 2, 3, progressive);
+                for (int y = 0; y < 2; y++, inOrder.nextRow(), lastFirst.nextRow(), inPart.nextRow())
+                    for (int x = 0; x < 3; x++, inOrder.nextPixel(), lastFirst.nextPixel(), inPart.nextPixel()) {
+                        final int n = s * s;
+                        final float[] expected = new float[2 * n];
+                        for (int k = 0; k < n; k++) {
+                            expected[2 * k] = inOrder.x(k);
+                            expected[2 * k + 1] = inOrder.y(k);
+                        }
+                        assertEquals(Float.floatToIntBits(expected[2 * n - 1]), Float.floatToIntBits(lastFirst.y(n - 1)));
+                        for (int k = 0; k < n; k++) {
+                            assertEquals(Float.floatToIntBits(expected[2 * k]), Float.floatToIntBits(lastFirst.x(k)));
+                            assertEquals(Float.floatToIntBits(expected[2 * k + 1]), Float.floatToIntBits(lastFirst.y(k)));
+                        }
+                        // An adaptive pixel takes a few; the next pixel's are still its own.
+                        for (int k = 0; k < 1 + (x + y) % 3; k++)
+                            assertEquals(Float.floatToIntBits(expected[2 * k]), Float.floatToIntBits(inPart.x(k)));
+                    }
+            }
+    }
+
     @Test
     void course_progressive_visitsEveryCellOnceAndSpreadsItsFirstFour() {
         final int s = 4;
