@@ -122,6 +122,8 @@ public final class RenderCommand implements Callable<Integer> {
         final long t0 = System.nanoTime();
         final Scene compiled = courseEngine ? null : CompiledScene.of(job.scene);
         final long t1 = System.nanoTime();
+        if (jit != null)
+            jit.renderStarts();
         final Renderer renderer = renderer(job, compiled != null ? compiled : job.scene, courseEngine);
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);

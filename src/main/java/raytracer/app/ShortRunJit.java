@@ -18,10 +18,12 @@ import com.sun.management.HotSpotDiagnosticMXBean;
  * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that
  * time from the render threads; its first tier (C1) compiles at once, to slower code. Measured whole
  * (the start-up pairs in docs/bench/README.md), C1 alone is the faster up to renders of several
- * seconds. So for a render of at most {@link #SHORT_SAMPLES} samples, of a model of at most
- * {@link #SHORT_MODEL_BYTES}, the command line asks the JVM, through its DiagnosticCommand MBean
- * (what {@code jcmd Compiler.directives_add} does), to compile nothing with C2; a longer render keeps
- * the JIT's defaults. Java's float arithmetic is the same in every tier, so the pixels are too.
+ * seconds. So for a render of at most {@link #SHORT_SAMPLES} samples the command line asks the JVM,
+ * through its DiagnosticCommand MBean (what {@code jcmd Compiler.directives_add} does), to compile
+ * nothing with C2 from then on: from the start where the model is at most {@link #SHORT_MODEL_BYTES},
+ * else only once the scene is read and compiled, which C2 does faster for a large model. A longer
+ * render keeps the JIT's defaults. Java's float arithmetic is the same in every tier, so the pixels
+ * are too.
  *
  * <p>Asking takes a while (the more where the platform MBean server has to start: where the jar's
  * manifest does not open the MBean's factory), so it starts with the process and runs in the
@@ -42,17 +44,24 @@ final class ShortRunJit {
 
     private final Thread installer;
     private volatile boolean installed;
+    /** Whether the directive waits for the render ({@link #renderStarts}): the model is large. */
+    private final boolean deferred;
+    private boolean shortRender;
 
-    private ShortRunJit() {
-        installer = new Thread(this::install, "jit-policy");
+    private ShortRunJit(final boolean deferred) {
+        this.deferred = deferred;
+        // Deferred, the thread only finds the MBean (loading the JDK's management library), so that
+        // asking later is quick.
+        installer = new Thread(deferred ? ShortRunJit::directDiagnosticCommand : this::install, "jit-policy");
         installer.setDaemon(true);
         installer.start();
     }
 
     /**
-     * Starts asking for C1 alone, in the background, for a command line that renders (names no other
-     * subcommand, nor asks for help or the version) a model of at most {@link #SHORT_MODEL_BYTES}; else
-     * null. {@link #settle} decides again before the render.
+     * The policy of a command line that renders (names no other subcommand, nor asks for help or the
+     * version), else null: for a model of at most {@link #SHORT_MODEL_BYTES} it starts asking for C1
+     * alone, in the background; {@link #settle} decides again before the scene is compiled, and
+     * {@link #renderStarts} before the render.
      */
     static ShortRunJit startFor(final String[] args) {
         if (!Cli.rendersOnly(args))
@@ -61,9 +70,9 @@ final class ShortRunJit {
             final String model = args[i].startsWith("--model=") ? args[i].substring("--model=".length())
                     : args[i].equals("--model") && i + 1 < args.length ? args[i + 1] : null;
             if (model != null && new File(model).length() > SHORT_MODEL_BYTES)
-                return null;
+                return new ShortRunJit(true);
         }
-        return new ShortRunJit();
+        return new ShortRunJit(false);
     }
 
     static boolean isShort(final long samples) {
@@ -77,7 +86,8 @@ final class ShortRunJit {
      * then (command line and loading) keeps C1's code.
      */
     void settle(final long samples) {
-        if (isShort(samples))
+        shortRender = isShort(samples);
+        if (shortRender || deferred)
             return;
         try {
             installer.join();
@@ -87,6 +97,23 @@ final class ShortRunJit {
         }
         if (installed)
             invoke("compilerDirectivesRemove", new Object[0], new String[0]);
+    }
+
+    /**
+     * Called once the scene is compiled, as the render starts: for a short render of a large model,
+     * asks for C1 alone now. The render's own code has not reached C2 yet, so it runs C1's code,
+     * while the reading and building of the model kept C2's.
+     */
+    void renderStarts() {
+        if (!deferred || !shortRender)
+            return;
+        try {
+            installer.join();
+        } catch (final InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return;
+        }
+        install();
     }
 
     private void install() {

@@ -7,11 +7,12 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.io.RandomAccessFile;
+import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
@@ -35,17 +36,36 @@ class ShortRunJitTest {
     }
 
     @Test
-    void startFor_otherSubcommandsHelpAndBigModels_startNothing() throws IOException {
-        final Path big = dir.resolve("big.obj");
-        try (RandomAccessFile f = new RandomAccessFile(big.toFile(), "rw")) {
-            f.setLength(ShortRunJit.SHORT_MODEL_BYTES + 1);
-        }
-
+    void startFor_otherSubcommandsAndHelp_startNothing() {
         assertNull(ShortRunJit.startFor(new String[] { "bench", "--quick" }));
         assertNull(ShortRunJit.startFor(new String[] { "--quiet", "check" }));
         assertNull(ShortRunJit.startFor(new String[] { "render", "--help" }));
-        assertNull(ShortRunJit.startFor(new String[] { "--model", big.toString() }));
-        assertNull(ShortRunJit.startFor(new String[] { "--model=" + big }));
+    }
+
+    @Test
+    void main_shortRenderOfABigModel_compilesTheRenderWithoutC2() throws Exception {
+        // A model above the limit: one triangle after a comment of that many bytes.
+        final Path big = dir.resolve("big.obj");
+        try (OutputStream out = Files.newOutputStream(big)) {
+            final byte[] comment = new byte[1 << 20];
+            Arrays.fill(comment, (byte) 'x');
+            comment[0] = '#';
+            comment[comment.length - 1] = '\n';
+            for (long written = 0; written <= ShortRunJit.SHORT_MODEL_BYTES; written += comment.length)
+                out.write(comment);
+            out.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n".getBytes(StandardCharsets.US_ASCII));
+        }
+        final Path child = dir.resolve("child.png"), here = dir.resolve("here.png");
+        final String[] render = { "--model", big.toString(), "--width", "32", "--height", "24", "--quiet" };
+
+        final String printed = main(child, render, "-XX:+PrintCompilation");
+        final CliRun cli = new CliRun();
+        assertEquals(RenderCommand.OK, cli.run(render[0], render[1], render[2], render[3], render[4], render[5], render[6],
+                "-o", here.toString()), cli.errors());
+
+        // Asked for once the scene was read and compiled: C2 read the comment, the render had C1 alone.
+        assertTrue(printed.contains("excluded by CompileCommand"), "no method was kept from C2");
+        assertArrayEquals(Png.read(here, new int[2]), Png.read(child, new int[2]));
     }
 
     @Test
