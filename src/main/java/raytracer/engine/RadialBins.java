@@ -173,21 +173,37 @@ final class RadialBins {
         final int nu = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells * aspect))));
         final int nv = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells / aspect))));
         final double su = nu / (uHi - uLo), sv = nv / (vHi - vLo);
-        final int[] count = new int[nu * nv + 1];
-        long total = 0;
+        // Each binned item's rows, from its first, and in each row its span of columns: worked out
+        // once, for the count of each cell's entries and then for filling them in.
+        final double[] stripLo = new double[nv], stripHi = new double[nv];
+        for (int j = 0; j < nv; j++) {
+            final double top = vLo + j / sv, bottom = vLo + (j + 1) / sv;
+            stripLo[j] = top - margin(top);
+            stripHi[j] = bottom + margin(bottom);
+        }
+        final int[] firstRow = new int[n], spanAt = new int[n + 1];
+        int rows = 0;
         for (int i = 0; i < n; i++) {
+            spanAt[i] = rows;
             if (!binned[i])
                 continue;
-            final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
-            for (int j = j0; j <= j1; j++) {
-                final int span = span(image, edges, i, j, uLo, vLo, su, sv, nu);
+            firstRow[i] = cell(image[4 * i + 2], vLo, sv, nv);
+            rows += cell(image[4 * i + 3], vLo, sv, nv) - firstRow[i] + 1;
+        }
+        spanAt[n] = rows;
+        final int[] spans = new int[rows];
+        final int[] count = new int[nu * nv + 1];
+        long total = 0;
+        for (int i = 0; i < n; i++)
+            for (int r = spanAt[i], j = firstRow[i]; r < spanAt[i + 1]; r++, j++) {
+                final int span = span(image, edges, i, stripLo[j], stripHi[j], uLo, su, nu);
+                spans[r] = span;
                 for (int u = span >> SPAN_SHIFT, last = span & SPAN_MASK; u <= last; u++)
                     count[j * nu + u + 1]++;
                 total += Math.max(0, (span & SPAN_MASK) - (span >> SPAN_SHIFT) + 1);
+                if (total > MAX_ENTRIES)
+                    return null;
             }
-            if (total > MAX_ENTRIES)
-                return null;
-        }
         for (int cell = 0; cell < nu * nv; cell++)
             count[cell + 1] += count[cell];
         final int[] start = count.clone();
@@ -203,15 +219,12 @@ final class RadialBins {
         final int[] fill = Arrays.copyOf(count, nu * nv);
         for (final long key : byBound) {
             final int i = (int) key;
-            final int j0 = cell(image[4 * i + 2], vLo, sv, nv), j1 = cell(image[4 * i + 3], vLo, sv, nv);
-            for (int j = j0; j <= j1; j++) {
-                final int span = span(image, edges, i, j, uLo, vLo, su, sv, nu);
-                for (int u = span >> SPAN_SHIFT, last = span & SPAN_MASK; u <= last; u++) {
+            for (int r = spanAt[i], j = firstRow[i]; r < spanAt[i + 1]; r++, j++)
+                for (int u = spans[r] >> SPAN_SHIFT, last = spans[r] & SPAN_MASK; u <= last; u++) {
                     final int e = fill[j * nu + u]++;
                     entries[e] = items[i];
                     lowerBounds[e] = lower[i];
                 }
-            }
         }
         final int[] everywhere = new int[everywhereCount];
         for (int i = 0, e = 0; i < n; i++)
@@ -233,41 +246,44 @@ final class RadialBins {
         edges[9 * i] = Double.NaN;
         if (Float.isNaN(corners[9 * i]))
             return;
-        final double[] u = new double[3], v = new double[3];
-        for (int j = 0; j < 3; j++) {
-            final double xk = side * (corners[9 * i + 3 * j + k] - c[k]);
-            u[j] = (corners[9 * i + 3 * j + a] - c[a]) / xk;
-            v[j] = (corners[9 * i + 3 * j + b] - c[b]) / xk;
-        }
-        final double area = (u[1] - u[0]) * (v[2] - v[0]) - (v[1] - v[0]) * (u[2] - u[0]);
-        final double extent = Math.max(Math.max(Math.abs(u[1] - u[0]), Math.abs(u[2] - u[0])),
-                Math.max(Math.abs(v[1] - v[0]), Math.abs(v[2] - v[0])));
+        final int p = 9 * i;
+        final double k0 = side * (corners[p + k] - c[k]), k1 = side * (corners[p + 3 + k] - c[k]),
+                k2 = side * (corners[p + 6 + k] - c[k]);
+        final double u0 = (corners[p + a] - c[a]) / k0, v0 = (corners[p + b] - c[b]) / k0;
+        final double u1 = (corners[p + 3 + a] - c[a]) / k1, v1 = (corners[p + 3 + b] - c[b]) / k1;
+        final double u2 = (corners[p + 6 + a] - c[a]) / k2, v2 = (corners[p + 6 + b] - c[b]) / k2;
+        final double area = (u1 - u0) * (v2 - v0) - (v1 - v0) * (u2 - u0);
+        final double extent = Math.max(Math.max(Math.abs(u1 - u0), Math.abs(u2 - u0)),
+                Math.max(Math.abs(v1 - v0), Math.abs(v2 - v0)));
         if (!(Math.abs(area) > 1e-6 * extent * extent))
             return;
         final double orientation = Math.signum(area);
-        for (int j = 0; j < 3; j++) {
-            final int next = (j + 1) % 3;
-            final double ea = -(v[next] - v[j]) * orientation, eb = (u[next] - u[j]) * orientation;
-            edges[9 * i + 3 * j] = ea;
-            edges[9 * i + 3 * j + 1] = eb;
-            edges[9 * i + 3 * j + 2] = -(ea * u[j] + eb * v[j]);
-        }
+        edge(edges, p, u0, v0, u1, v1, orientation);
+        edge(edges, p + 3, u1, v1, u2, v2, orientation);
+        edge(edges, p + 6, u2, v2, u0, v0, orientation);
+    }
+
+    /** The line through (u, v) and (nextU, nextV), non-negative on the triangle's side, into edges[at .. at+2]. */
+    private static void edge(final double[] edges, final int at, final double u, final double v, final double nextU,
+            final double nextV, final double orientation) {
+        final double ea = -(nextV - v) * orientation, eb = (nextU - u) * orientation;
+        edges[at] = ea;
+        edges[at + 1] = eb;
+        edges[at + 2] = -(ea * u + eb * v);
     }
 
     /**
-     * The columns of row j that item i is listed in, as first &lt;&lt; SPAN_SHIFT | last (first &gt;
+     * The columns of a row that item i is listed in, as first &lt;&lt; SPAN_SHIFT | last (first &gt;
      * last: none): those of its image's box, and of a triangle only those whose cells, widened by
-     * the margin, its image meets. Within the row's strip of v (widened), each edge line A·u + B·v + C
+     * the margin, its image meets. Within the row's strip of v (widened: stripLo … stripHi), each edge line A·u + B·v + C
      * ≥ 0 bounds u from one side by its value at the strip's end that favours it; the bounds are
      * rounded outwards far beyond the rounding of their computation, so no cell the image meets is
      * left out.
      */
-    private static int span(final double[] image, final double[] edges, final int i, final int row, final double u0,
-            final double v0, final double su, final double sv, final int nu) {
+    private static int span(final double[] image, final double[] edges, final int i, final double stripLo,
+            final double stripHi, final double u0, final double su, final int nu) {
         int first = cell(image[4 * i], u0, su, nu), last = cell(image[4 * i + 1], u0, su, nu);
         if (!Double.isNaN(edges[9 * i])) {
-            final double vA = v0 + row / sv, vB = v0 + (row + 1) / sv;
-            final double stripLo = vA - margin(vA), stripHi = vB + margin(vB);
             double lo = Double.NEGATIVE_INFINITY, hi = Double.POSITIVE_INFINITY;
             for (int e = 9 * i; e < 9 * i + 9; e += 3) {
                 final double ea = edges[e], eb = edges[e + 1], ec = edges[e + 2];
