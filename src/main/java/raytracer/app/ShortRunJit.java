@@ -87,14 +87,8 @@ final class ShortRunJit {
      */
     void settle(final long samples) {
         shortRender = isShort(samples);
-        if (shortRender || deferred)
+        if (shortRender || deferred || !installerDone())
             return;
-        try {
-            installer.join();
-        } catch (final InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return;
-        }
         if (installed)
             invoke("compilerDirectivesRemove", new Object[0], new String[0]);
     }
@@ -105,15 +99,20 @@ final class ShortRunJit {
      * while the reading and building of the model kept C2's.
      */
     void renderStarts() {
-        if (!deferred || !shortRender)
+        if (!deferred || !shortRender || !installerDone())
             return;
+        install();
+    }
+
+    /** Waits for the policy's thread; false (the interrupt kept) where this thread is interrupted meanwhile. */
+    private boolean installerDone() {
         try {
             installer.join();
+            return true;
         } catch (final InterruptedException e) {
             Thread.currentThread().interrupt();
-            return;
+            return false;
         }
-        install();
     }
 
     private void install() {

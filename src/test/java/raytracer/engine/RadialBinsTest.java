@@ -91,9 +91,18 @@ class RadialBinsTest {
         final float[] light = { -20, 15, -10 };
         final RadialBins bins = shapes.binsAround(light[0], light[1], light[2]);
         assertNotNull(bins);
-        int blocked = 0, total = 0;
-        // From points on and near the shapes towards the light, stopping just short of it.
-        for (final float[] from : targets(shapes, new SplittableRandom(4), 4000)) {
+        // From points on and near the shapes towards the light.
+        assertShadowRaysAgree(shapes, light, bins, targets(shapes, new SplittableRandom(4), 4000));
+    }
+
+    /**
+     * Rays from each point towards the light, stopping just short of it, answer through the bins
+     * as through the tree; and between a tenth and nine tenths of them are blocked.
+     */
+    private static void assertShadowRaysAgree(final Shapes shapes, final float[] light, final RadialBins bins,
+            final float[][] froms) {
+        int blocked = 0;
+        for (final float[] from : froms) {
             final Query tree = aimed(shapes, from, light), binned = aimed(shapes, from, light);
             final float distance = (float) Math.sqrt(square(light[0] - from[0]) + square(light[1] - from[1])
                     + square(light[2] - from[2]));
@@ -103,8 +112,8 @@ class RadialBinsTest {
 
             assertEquals(a, b, () -> "from " + from[0] + ", " + from[1] + ", " + from[2]);
             blocked += a ? 1 : 0;
-            total++;
         }
+        final int total = froms.length;
         assertTrue(blocked > total / 10 && blocked < total - total / 10, blocked + " of " + total + " blocked");
     }
 
@@ -191,22 +200,14 @@ class RadialBinsTest {
         final float[] light = { 3, -2, -15 };
         final RadialBins bins = shapes.binsAround(light[0], light[1], light[2]);
         assertNotNull(bins);
-        int blocked = 0, total = 0;
-        for (final float[] edge : onEdges(shapes, random)) {
-            // From a little behind the edge point, so that the edge's own triangle may block the ray.
-            final float[] from = { edge[0] * 1.001f, edge[1] * 1.001f, edge[2] + 0.5f };
-            final Query tree = aimed(shapes, from, light), binned = aimed(shapes, from, light);
-            final float distance = (float) Math.sqrt(square(light[0] - from[0]) + square(light[1] - from[1])
-                    + square(light[2] - from[2]));
-
-            final boolean a = shapes.any(tree, 0, Math.nextDown(distance));
-            final boolean b = shapes.any(binned, 0, Math.nextDown(distance), bins);
-
-            assertEquals(a, b, () -> "from " + from[0] + ", " + from[1] + ", " + from[2]);
-            blocked += a ? 1 : 0;
-            total++;
+        // From a little behind each edge point, so that the edge's own triangle may block the ray.
+        final float[][] froms = onEdges(shapes, random);
+        for (final float[] p : froms) {
+            p[0] *= 1.001f;
+            p[1] *= 1.001f;
+            p[2] += 0.5f;
         }
-        assertTrue(blocked > total / 10 && blocked < total - total / 10, blocked + " of " + total + " blocked");
+        assertShadowRaysAgree(shapes, light, bins, froms);
     }
 
     @Test
