@@ -50,9 +50,9 @@ final class ShortRunJit {
 
     private ShortRunJit(final boolean deferred) {
         this.deferred = deferred;
-        // Deferred, the thread only finds the MBean (loading the JDK's management library), so that
-        // asking later is quick.
-        installer = new Thread(deferred ? ShortRunJit::directDiagnosticCommand : this::install, "jit-policy");
+        // Deferred, the thread only gets the MBean ready (the JDK's management library, or the
+        // platform MBean server where the factory is not open to us), so that asking later is quick.
+        installer = new Thread(deferred ? ShortRunJit::prepare : this::install, "jit-policy");
         installer.setDaemon(true);
         installer.start();
     }
@@ -134,6 +134,16 @@ final class ShortRunJit {
                 } catch (final IOException e) {
                     // deleteOnExit has it.
                 }
+        }
+    }
+
+    /** Starts what {@link #invoke} will need: the direct factory, or else the platform MBean server. */
+    private static void prepare() {
+        try {
+            if (directDiagnosticCommand() == null)
+                ManagementFactory.getPlatformMBeanServer();
+        } catch (final RuntimeException | LinkageError e) {
+            // Asking later will find nothing either; the JIT keeps its defaults.
         }
     }
 

@@ -16,7 +16,8 @@ import java.util.Arrays;
  * segments to segments where the denominator is positive. Every shape is binned into each cell its
  * image box meets, a triangle only into those its image meets (the triangle of its vertices' images),
  * each cell widened by a margin far above the rounding of these double computations (and of the
- * kernels' hit decisions, which are those of the exact shapes up to double rounding). Shapes not
+ * kernels' hit decisions, which are those of the exact shapes up to double rounding), relative to
+ * the coordinates involved and to the grid's largest, which placing a point in a cell rounds by. Shapes not
  * beyond the centre (a box reaching the centre's side of the plane) are tested by every query.
  *
  * <p><b>Why the answer is the tree's.</b> A ray from the centre c with direction d reaches only
@@ -49,6 +50,8 @@ final class RadialBins {
     /** The slab of σ(X − c)<sub>k</sub> over the binned shapes. */
     private final double nearK, farK;
     private final double u0, v0, su, sv;
+    /** The margin of the grid's largest coordinate, by which a query's cells are widened too. */
+    private final double reach;
     private final int nu, nv;
     /** Cell i's entries are entries[start[i] .. start[i+1]). */
     private final int[] start;
@@ -60,7 +63,7 @@ final class RadialBins {
 
     private RadialBins(final float cx, final float cy, final float cz, final int k, final double side,
             final double nearK, final double farK, final double u0, final double v0, final double su,
-            final double sv, final int nu, final int nv, final int[] start, final int[] entries,
+            final double sv, final double reach, final int nu, final int nv, final int[] start, final int[] entries,
             final float[] lowerBounds, final int[] everywhere) {
         this.cx = cx;
         this.cy = cy;
@@ -75,6 +78,7 @@ final class RadialBins {
         this.v0 = v0;
         this.su = su;
         this.sv = sv;
+        this.reach = reach;
         this.nu = nu;
         this.nv = nv;
         this.start = start;
@@ -166,6 +170,21 @@ final class RadialBins {
         if (binnedCount == 0 || !(uHi > uLo) || !(vHi > vLo) || !Double.isFinite(uHi - uLo)
                 || !Double.isFinite(vHi - vLo))
             return null;
+        // Placing a point in a cell, (u − u0)·su, rounds relative to the grid's largest coordinate,
+        // not the point's: every image, strip and query is widened by the margin of that too.
+        final double reach = margin(Math.max(Math.max(Math.abs(uLo), Math.abs(uHi)),
+                Math.max(Math.abs(vLo), Math.abs(vHi))));
+        for (int i = 0; i < n; i++)
+            if (binned[i]) {
+                image[4 * i] -= reach;
+                image[4 * i + 1] += reach;
+                image[4 * i + 2] -= reach;
+                image[4 * i + 3] += reach;
+            }
+        uLo -= reach;
+        uHi += reach;
+        vLo -= reach;
+        vHi += reach;
         // About sixteen cells per shape, as square as the image's box allows. On the course scene with the
         // bunny a shadow ray then tests 2.1 triangles (four cells per shape: 3.4, 5 % slower; 64: 1.5, no faster).
         final double aspect = (uHi - uLo) / (vHi - vLo);
@@ -178,8 +197,8 @@ final class RadialBins {
         final double[] stripLo = new double[nv], stripHi = new double[nv];
         for (int j = 0; j < nv; j++) {
             final double top = vLo + j / sv, bottom = vLo + (j + 1) / sv;
-            stripLo[j] = top - margin(top);
-            stripHi[j] = bottom + margin(bottom);
+            stripLo[j] = top - margin(top) - reach;
+            stripHi[j] = bottom + margin(bottom) + reach;
         }
         final int[] firstRow = new int[n], spanAt = new int[n + 1];
         int rows = 0;
@@ -191,12 +210,15 @@ final class RadialBins {
             rows += cell(image[4 * i + 3], vLo, sv, nv) - firstRow[i] + 1;
         }
         spanAt[n] = rows;
+        // A row of an item's box holds it in one cell at least, but for the thinnest of triangles.
+        if (rows > MAX_ENTRIES)
+            return null;
         final int[] spans = new int[rows];
         final int[] count = new int[nu * nv + 1];
         long total = 0;
         for (int i = 0; i < n; i++)
             for (int r = spanAt[i], j = firstRow[i]; r < spanAt[i + 1]; r++, j++) {
-                final int span = span(image, edges, i, stripLo[j], stripHi[j], uLo, su, nu);
+                final int span = span(image, edges, i, stripLo[j], stripHi[j], uLo, su, nu, reach);
                 spans[r] = span;
                 for (int u = span >> SPAN_SHIFT, last = span & SPAN_MASK; u <= last; u++)
                     count[j * nu + u + 1]++;
@@ -231,8 +253,8 @@ final class RadialBins {
             if (!binned[i])
                 everywhere[e++] = items[i];
         final double slack = margin(farK);
-        return new RadialBins(cx, cy, cz, k, side, nearK - slack, farK + slack, uLo, vLo, su, sv, nu, nv, start,
-                entries, lowerBounds, everywhere);
+        return new RadialBins(cx, cy, cz, k, side, nearK - slack, farK + slack, uLo, vLo, su, sv, reach, nu, nv,
+                start, entries, lowerBounds, everywhere);
     }
 
     /**
@@ -281,7 +303,7 @@ final class RadialBins {
      * left out.
      */
     private static int span(final double[] image, final double[] edges, final int i, final double stripLo,
-            final double stripHi, final double u0, final double su, final int nu) {
+            final double stripHi, final double u0, final double su, final int nu, final double reach) {
         int first = cell(image[4 * i], u0, su, nu), last = cell(image[4 * i + 1], u0, su, nu);
         if (!Double.isNaN(edges[9 * i])) {
             double lo = Double.NEGATIVE_INFINITY, hi = Double.POSITIVE_INFINITY;
@@ -297,11 +319,11 @@ final class RadialBins {
                     return 1 << SPAN_SHIFT;
             }
             if (lo > Double.NEGATIVE_INFINITY) {
-                lo -= 2 * margin(lo) + 1e-9 * Math.abs(lo);
+                lo -= 2 * margin(lo) + 1e-9 * Math.abs(lo) + reach;
                 first = Math.max(first, cell(lo, u0, su, nu));
             }
             if (hi < Double.POSITIVE_INFINITY) {
-                hi += 2 * margin(hi) + 1e-9 * Math.abs(hi);
+                hi += 2 * margin(hi) + 1e-9 * Math.abs(hi) + reach;
                 last = Math.min(last, cell(hi, u0, su, nu));
             }
         }
@@ -400,8 +422,8 @@ final class RadialBins {
         final double inv0 = 1 / k0, inv1 = 1 / k1;
         final double ua = a0 * inv0, va = b0 * inv0, ub = a1 * inv1, vb = b1 * inv1;
         final double uLo = Math.min(ua, ub), uHi = Math.max(ua, ub), vLo = Math.min(va, vb), vHi = Math.max(va, vb);
-        final double fu0 = (uLo - margin(uLo) - u0) * su, fu1 = (uHi + margin(uHi) - u0) * su;
-        final double fv0 = (vLo - margin(vLo) - v0) * sv, fv1 = (vHi + margin(vHi) - v0) * sv;
+        final double fu0 = (uLo - margin(uLo) - reach - u0) * su, fu1 = (uHi + margin(uHi) + reach - u0) * su;
+        final double fv0 = (vLo - margin(vLo) - reach - v0) * sv, fv1 = (vHi + margin(vHi) + reach - v0) * sv;
         if (fu1 < 0 || fu0 >= nu || fv1 < 0 || fv0 >= nv)
             return -1;
         final int i0 = (int) Math.max(0, fu0), i1 = (int) Math.min(nu - 1, fu1);

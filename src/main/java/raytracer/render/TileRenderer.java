@@ -64,7 +64,7 @@ public final class TileRenderer {
      * golden section of the count, so that the first tiles lie all over the image. The JIT compiles
      * the tracer for what its first samples meet; in rows from the top, that is the sky, and code
      * compiled for the sky alone is thrown away and compiled again at the first hit of each kind (on
-     * 1920×1080, Shapes.search was compiled 9 times).
+     * 1920×1080, Shapes.search was compiled 8 times).
      */
     static int spreadingStride(final int total) {
         int stride = Math.max(1, (int) Math.round(total * 0.6180339887498949));

@@ -229,6 +229,46 @@ class RadialBinsTest {
     }
 
     @Test
+    void nearest_rayJustBelowARowBorderOfAGridReachingFarOut_findsTheTreesHit() {
+        // Two tiny triangles far out on either side make the grid's v reach about ±1e11: placing a
+        // point in a row then rounds relative to that, not to the point's own v (about 1.39).
+        final float yT = 1.3938829f;
+        final ShapesBuilder b = new ShapesBuilder();
+        b.source();
+        b.triangle(0, -100000f, 1e-6f, 1e-3f, -100000f, 1e-6f, 0, -100000f, 2e-6f);
+        b.triangle(0, 100007.99f, 1.0000799E-6f, 1e-3f, 100007.99f, 1.0000799E-6f, 0, 100007.99f, 2 * 1.0000799E-6f);
+        b.triangle(0, yT, 1, 0.5f, yT, 1, 0, yT - 0.5f, 1);
+        final Shapes shapes = b.build();
+        final RadialBins bins = shapes.binsAround(0, 0, 0);
+        assertNotNull(bins);
+        final float[] eye = { 0, 0, 0 }, target = { 0.1f, Math.nextDown(yT), 1 };
+        final Query tree = aimed(shapes, eye, target), binned = aimed(shapes, eye, target);
+
+        assertTrue(shapes.nearest(tree, 0, INF));
+        assertTrue(shapes.nearest(binned, 0, INF, bins));
+        assertEquals(tree.index(), binned.index());
+    }
+
+    @Test
+    void build_rowsBeyondTheEntryBudget_givesNoneBeforeListingThem() {
+        // Full-height slivers: each spans every row of the grid.
+        final ShapesBuilder b = new ShapesBuilder();
+        b.source();
+        for (int i = 0; i < 60_000; i++) {
+            final float x = -10 + 20f * i / 60_000;
+            b.triangle(x, -10, 10, x + 1e-4f, -10, 10, x, 10, 10);
+        }
+        final Shapes shapes = b.build();
+        final com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory
+                .getThreadMXBean();
+        final long before = threads.getThreadAllocatedBytes(Thread.currentThread().getId());
+
+        assertNull(shapes.binsAround(0, 0, 0));
+        final long allocated = threads.getThreadAllocatedBytes(Thread.currentThread().getId()) - before;
+        assertTrue(allocated < 64L << 20, allocated + " bytes allocated to find that out");
+    }
+
+    @Test
     void nearest_centreInsideASphere_testsItEverywhere() {
         final ShapesBuilder b = new ShapesBuilder();
         b.source();

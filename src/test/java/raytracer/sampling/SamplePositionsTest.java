@@ -31,6 +31,26 @@ class SamplePositionsTest {
                     }
     }
 
+    @Test
+    void sobol_progressive_positionsAreTheScrambledSequencesPointsInOrder() {
+        // The reference, written out: point k of the pixel's Owen-scrambled sequence, in the course's pixel.
+        final int s = 3, n = s * s;
+        final int[] points = OwenSobol.reversedPoints(n);
+        final SamplePositions p = new SamplePositions(SamplePattern.SOBOL, 5, X_RES, Y_RES, s, 4, 6, true);
+        for (int y = 6; y < 8; y++, p.nextRow())
+            for (int x = 4; x < 4 + X_RES - 4; x++, p.nextPixel()) {
+                final long key = Hash.pixel(Hash.mix(5), x, y);
+                final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
+                // Asked for from the last one down: each is placed as if all had been.
+                for (int k = n - 1; k >= 0; k--) {
+                    final float u = OwenSobol.unit(OwenSobol.scrambleReversed(points[2 * k], seed0));
+                    final float v = OwenSobol.unit(OwenSobol.scrambleReversed(points[2 * k + 1], seed1));
+                    assertEquals(Float.floatToIntBits((float) ((x - 0.5 + u) * (1.0 / X_RES))), Float.floatToIntBits(p.x(k)));
+                    assertEquals(Float.floatToIntBits((float) ((y - 0.5 + v) * (1.0 / Y_RES))), Float.floatToIntBits(p.y(k)));
+                }
+            }
+    }
+
     /** Samples asked for last first, then the rest: each pixel's positions as asked for in order. */
     @ParameterizedTest
     @EnumSource(SamplePattern.class)
