@@ -12,7 +12,7 @@ import org.junit.jupiter.api.io.TempDir;
 /** {@code info}: what a scene holds. */
 class InfoCommandTest {
 
-    private static final String CAMERA = "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }\n";
+    private static final String CAMERA = SceneFiles.CAMERA;
 
     @TempDir
     Path dir;
@@ -20,7 +20,7 @@ class InfoCommandTest {
     private final CliRun cli = new CliRun();
 
     private Path scene(final String text) throws Exception {
-        return Files.writeString(dir.resolve("scene.yaml"), text);
+        return SceneFiles.write(dir, text);
     }
 
     @Test

@@ -15,7 +15,7 @@ import raytracer.image.Png;
 /** Scene files given to {@code render}: mistakes named by file, line and key; the command line's options over the file's. */
 class SceneFileCommandTest {
 
-    private static final String CAMERA = "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }\n";
+    private static final String CAMERA = SceneFiles.CAMERA;
 
     @TempDir
     Path dir;
@@ -23,7 +23,7 @@ class SceneFileCommandTest {
     private final CliRun cli = new CliRun();
 
     private Path scene(final String text) throws Exception {
-        return Files.writeString(dir.resolve("scene.yaml"), text);
+        return SceneFiles.write(dir, text);
     }
 
     @Test

@@ -19,7 +19,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 /** A scene file is held to the command line's limits, before any work, naming the key. */
 class SceneLimitsTest {
 
-    private static final String CAMERA = "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }\n";
+    private static final String CAMERA = SceneFiles.CAMERA;
     private static final String SCENE = CAMERA + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 }, material: white }\n";
 
     @TempDir
