@@ -35,6 +35,13 @@
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- The HTML report of check is a page a teacher opens in a browser; its tests read it as a browser would. -->
+    <dependency>
+      <groupId>org.jsoup</groupId>
+      <artifactId>jsoup</artifactId>
+      <version>1.24.1</version>
+      <scope>test</scope>
+    </dependency>
     <!-- The course's own tests are JUnit 4: dropped into src/test/java, they run through the vintage engine. -->
     <dependency>
       <groupId>junit</groupId>
@@ -315,6 +322,7 @@
                 <exclude>raytracer/provenance/**</exclude>
                 <exclude>raytracer/render/**</exclude>
                 <exclude>raytracer/sampling/**</exclude>
+                <exclude>raytracer/sandbox/**</exclude>
                 <exclude>raytracer/scene/**</exclude>
                 <exclude>raytracer/shade/**</exclude>
               </excludes>

@@ -173,9 +173,11 @@ class LayeringTest {
     @Test
     void checks_useOnlyTheCourseApi() {
         // What check runs against an implementation must not lean on the project's engine, so that
-        // the project's own report is earned through the same classes as anyone's.
+        // the project's own report is earned through the same classes as anyone's; of the sandbox it
+        // runs in, it knows how a missing class and a refusal are told.
         final List<String> allowed = List.of("raytracer.check.course", "raytracer.core", "raytracer.core.def",
-                "raytracer.geom", "raytracer.shade", "raytracer.math", "raytracer.provenance", "raytracer.course");
+                "raytracer.geom", "raytracer.shade", "raytracer.math", "raytracer.provenance", "raytracer.course",
+                "raytracer.sandbox");
 
         assertEquals(List.of(), violations(List.of("raytracer.check.course"), allowed));
     }

@@ -12,21 +12,27 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
-import java.util.zip.ZipException;
-import java.util.zip.ZipFile;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import raytracer.check.BatchReport;
-import raytracer.check.Checker;
 import raytracer.check.CheckReport;
+import raytracer.check.Checker;
+import raytracer.check.CompileError;
+import raytracer.check.Feedback;
+import raytracer.check.Grading;
+import raytracer.check.Gradescope;
+import raytracer.check.HtmlReport;
 import raytracer.check.Points;
 import raytracer.check.Result;
 import raytracer.check.Submission;
+import raytracer.check.SubmissionReport;
 import raytracer.check.course.Catalog;
 import raytracer.check.course.Check;
 import raytracer.check.course.Status;
+import raytracer.sandbox.Confinement;
+import raytracer.sandbox.Scratch;
 
 /** {@code check [--impl PATH] ...}: grades an implementation of the course API, or the project itself. */
 @Command(name = "check", mixinStandardHelpOptions = true, versionProvider = Cli.Version.class,
@@ -81,6 +87,21 @@ final class CheckCommand implements Callable<Integer> {
     @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "10",
             description = "time limit of each check (default: ${DEFAULT-VALUE})")
     double timeout;
+    @Option(names = "--html", paramLabel = "FILE", description = "also write one self-contained HTML report: the "
+            + "table with totals, and per submission its pictures, each failing check with the course's sentence, "
+            + "compile errors with their source lines")
+    Path html;
+    @Option(names = "--feedback", paramLabel = "DIR", description = "also write a plain-text file per submission "
+            + "into DIR, for the student (NAME.txt)")
+    Path feedback;
+    @Option(names = "--gradescope", paramLabel = "FILE", description = "also write Gradescope's autograder "
+            + "results.json (with --submissions: a folder, NAME.json each); points from --points, else 1 per check of "
+            + "the course")
+    Path gradescope;
+    @Option(names = "--unconfined", description = "on a Java without a security manager (24 and later), run "
+            + "submitted code anyway, with your rights: it can then write files, open connections and start "
+            + "processes (use a container without network)")
+    boolean unconfined;
 
     private final PrintStream out;
 
@@ -98,133 +119,203 @@ final class CheckCommand implements Callable<Integer> {
             throw new UsageException("give one of a project folder, --impl and --submissions");
         if (project != null && !Files.isDirectory(project))
             throw new UsageException("'" + project + "' is not a folder: give a course project folder, or --impl PATH");
-        if (impl != null && !Submission.isSources(impl))
-            implementation(impl);
+        if (impl != null && !Files.exists(impl))
+            throw new UsageException("--impl " + impl + ": no such file or directory");
         if (submissions != null && !Files.isDirectory(submissions))
-            throw new UsageException("--submissions " + submissions + ": not a folder (give a folder with a subfolder "
-                    + "or jar per submission)");
+            throw new UsageException("--submissions " + submissions + ": not a folder (give a folder with a subfolder, "
+                    + "jar or zip per submission)");
         RenderCommand.readable(model, "model");
         RenderCommand.readable(reference, "reference picture");
         final boolean jsonOut = json != null && json.toString().equals("-");
         if (!jsonOut)
             writable(json, "--json");
         writable(csv, "--csv");
+        writable(html, "--html");
+        folder(feedback, "--feedback");
+        if (submissions != null)
+            folder(gradescope, "--gradescope");
+        else
+            writable(gradescope, "--gradescope");
         final Map<String, Double> weights = points == null ? null : Points.read(points);
         final List<String> chosen = chosen();
-        // '-' puts the JSON on standard output alone.
-        final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
-        if (submissions != null)
-            return batch(chosen, weights, table, jsonOut);
-        final Path given = project != null ? project : impl;
-        try (Submission submission = given == null ? null
-                : project != null || Submission.isSources(given) ? Submission.sources(given) : Submission.compiled(given)) {
-            table.println("check of " + (given == null ? "this project's own classes" : given) + " (time limit "
-                    + seconds(timeout) + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout)
-                            + " s for all") + ")");
-            final long t0 = System.nanoTime();
-            final List<Result> results = run(submission, chosen, pictures, table);
-            table.print(CheckReport.table(results, strict));
-            table.println(CheckReport.summary(results) + (weights == null ? ""
-                    : String.format(Locale.ROOT, "; %s of %s points", CheckReport.number(CheckReport.earned(weights, results)),
-                            CheckReport.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
-                    + String.format(Locale.ROOT, " (%.1f s)", (System.nanoTime() - t0) / 1e9));
-            table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
-                    + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
-                    + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
-            table.print(CheckReport.cutShort(results));
-            if (results.stream().anyMatch(r -> r.status() == Status.TIMEOUT))
-                table.println("a check that times out may only be slow: give it more time with --timeout SECONDS (now "
-                        + seconds(timeout) + ")");
-            // The pictures are kept where the picture was compared, passed or not.
-            if (pictures != null) {
-                final Result picture = results.stream().filter(r -> r.name().equals(Catalog.PICTURE)).findFirst()
-                        .orElse(null);
-                if (picture != null && (picture.status() == Status.PASS || picture.status() == Status.FAIL))
-                    table.println("pictures of the course scene in " + pictures + ": " + Checker.YOURS + ", "
-                            + Checker.EXPECTED + ", " + Checker.DIFFERENCE);
-                else
-                    table.println("no pictures kept in " + pictures + ": " + (picture == null
-                            ? "the fidelity section did not run"
-                            : "the course scene was not rendered (" + CheckReport.word(picture.status()) + ")"));
-            }
-            final Map<String, Object> report = CheckReport.header();
-            report.putAll(CheckReport.json(new CheckReport.Run(given == null ? null : given.toString(), timeout, strict, weights),
-                    results));
-            if (jsonOut)
-                CheckReport.writeJson(out, report);
-            else if (json != null)
-                CheckReport.writeJson(json, report);
-            if (csv != null)
-                BatchReport.writeCsv(csv, List.of(new BatchReport.Row(given == null ? "this project" : given.toString(),
-                        results, null)), weights);
-            return CheckReport.exitCode(results, strict);
-        } catch (final Submission.CompileException e) {
-            throw new UsageException(e.found() ? "cannot compile " + given + ":\n" + e.getMessage() : e.getMessage());
+        final boolean submitted = project != null || impl != null || submissions != null;
+        if (submitted && !Confinement.available() && !unconfined)
+            throw new UsageException("Java " + Runtime.version().feature() + " has no security manager to keep "
+                    + "submitted code in its folder: run check with Java 17 to 23, or add --unconfined to run it with "
+                    + "your rights (then use a container without network)");
+        // The HTML report embeds the pictures; without --out they are kept only until it is written.
+        final Path kept = pictures != null ? pictures : html != null ? Scratch.folder("raytracer-pictures") : null;
+        try {
+            return run(weights, chosen, submitted, jsonOut, kept);
+        } finally {
+            if (kept != null && pictures == null)
+                Scratch.deleteQuietly(kept);
         }
     }
 
-    /** The checks of one submission (null: the project itself), with what the table says of it first. */
-    private List<Result> run(final Submission submission, final List<String> chosen, final Path keepPictures,
-            final PrintStream table) throws IOException, InterruptedException {
-        final Path modelUsed = model != null ? model : submission == null ? null : submission.model();
-        if (submission != null && !submission.frameworkCopies().isEmpty())
-            table.println("its copies of " + submission.frameworkCopies().size() + " framework classes are left "
-                    + "out, this project's are used: " + String.join(", ", submission.frameworkCopies()));
-        if (submission != null && !submission.replacedFramework().isEmpty())
-            table.println("its own framework classes replace this project's: "
-                    + String.join(", ", submission.replacedFramework()));
-        if (modelUsed != null && model == null)
-            table.println("model: " + modelUsed);
-        return Checker.run(new Checker.Options(submission == null ? null : submission.classes(), modelUsed, reference,
-                timeout, totalTimeout == null ? Double.POSITIVE_INFINITY : totalTimeout, keepPictures), chosen);
+    private int run(final Map<String, Double> weights, final List<String> chosen, final boolean submitted,
+            final boolean jsonOut, final Path kept) throws UsageException, IOException, InterruptedException {
+        final Grading.Settings settings = new Grading.Settings(model, reference, timeout,
+                totalTimeout == null ? Double.POSITIVE_INFINITY : totalTimeout, chosen, kept, Confinement.available());
+        // '-' puts the JSON on standard output alone.
+        final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
+        if (submitted && !Confinement.available())
+            table.println("warning: Java " + Runtime.version().feature() + " has no security manager: submitted code "
+                    + "runs with your rights (--unconfined)");
+        if (submissions != null)
+            return batch(settings, weights, table, jsonOut);
+        final Path given = project != null ? project : impl;
+        table.println("check of " + (given == null ? "this project's own classes" : given) + " (time limit "
+                + seconds(timeout) + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout)
+                        + " s for all") + ")");
+        final SubmissionReport report = given == null ? Grading.project(settings)
+                : Grading.grade(given.toString(), given, settings);
+        if (report.outcome() == SubmissionReport.Outcome.NOTHING_TO_GRADE
+                || report.outcome() == SubmissionReport.Outcome.UNREADABLE)
+            throw new UsageException((impl != null ? "--impl " : "") + given + ": "
+                    + (report.outcome() == SubmissionReport.Outcome.NOTHING_TO_GRADE ? "nothing to grade: " : "")
+                    + report.problem());
+        if (!report.graded())
+            throw new IOException(report.problem());
+        table.print(facts(report));
+        final List<Result> results = report.results();
+        table.print(CheckReport.table(results, strict));
+        table.println(CheckReport.summary(results) + (weights == null ? ""
+                : String.format(Locale.ROOT, "; %s of %s points", CheckReport.number(report.earned(weights)),
+                        CheckReport.number(results.stream().mapToDouble(r -> weights.getOrDefault(r.name(), 0.0)).sum())))
+                + String.format(Locale.ROOT, " (%.1f s)", report.seconds()));
+        table.println("pictures pass with at most " + String.format(Locale.ROOT, "%.1f %%", 100 * Checker.PIXEL_SHARE)
+                + " of pixels off by more than " + Checker.PIXEL_LEVELS + " levels; times fail at more than "
+                + String.format(Locale.ROOT, "%.0f", Checker.SLOWER) + " times the project's");
+        table.print(CheckReport.cutShort(results));
+        if (results.stream().anyMatch(r -> r.status() == Status.TIMEOUT && r.numbers().getOrDefault("mayOnlyBeSlow", 1.0) > 0))
+            table.println("a check that times out while its code still moves may only be slow: give it more time with "
+                    + "--timeout SECONDS (now " + seconds(timeout) + ")");
+        if (pictures != null)
+            table.println(picturesLine(report.pictures(), pictures));
+        final CheckReport.Run run = new CheckReport.Run(given == null ? null : given.toString(), timeout, strict, weights);
+        if (html != null)
+            HtmlReport.write(html, "check of " + (given == null ? "this project" : given), List.of(report), run);
+        if (feedback != null)
+            Feedback.write(feedback, report, run);
+        if (gradescope != null)
+            Gradescope.write(gradescope, report, weights);
+        final Map<String, Object> json = CheckReport.header();
+        json.putAll(BatchReport.json(report, run));
+        if (jsonOut)
+            CheckReport.writeJson(out, json);
+        else if (this.json != null)
+            CheckReport.writeJson(this.json, json);
+        if (csv != null)
+            BatchReport.writeCsv(csv, List.of(report), weights, strict);
+        return report.exitCode(strict);
     }
 
-    /** Every subfolder or jar of the submissions folder, checked in name order: a line each, then a table. */
-    private int batch(final List<String> chosen, final Map<String, Double> weights, final PrintStream table,
+    /** What the report says before the table: what was left out, what is missing, compile errors, forged lines. */
+    private static String facts(final SubmissionReport r) {
+        final SubmissionReport.Facts f = r.facts();
+        final StringBuilder b = new StringBuilder();
+        if (f.model() != null)
+            b.append("model: ").append(f.model()).append('\n');
+        if (!f.frameworkCopies().isEmpty())
+            b.append("its copies of ").append(f.frameworkCopies().size()).append(" framework classes are left out, "
+                    + "the tool's are used: ").append(String.join(", ", f.frameworkCopies())).append('\n');
+        if (!f.toolClashes().isEmpty())
+            b.append("left out, as named like the tool's own classes: ").append(String.join(", ", f.toolClashes()))
+                    .append('\n');
+        if (!f.testsLeftOut().isEmpty())
+            b.append("its tests are left out (they need JUnit): ").append(String.join(", ", f.testsLeftOut())).append('\n');
+        if (!f.compileErrors().isEmpty()) {
+            b.append(f.compileErrors().size()).append(f.compileErrors().size() == 1 ? " compile error" : " compile errors")
+                    .append(" (what does not compile is left out, and the checks that need it fail):\n");
+            for (final CompileError e : f.compileErrors())
+                b.append(e.shown());
+        }
+        if (!f.missing().isEmpty())
+            b.append("missing from the submission: ").append(String.join(", ", f.missing())).append('\n');
+        if (!f.forged().isEmpty())
+            b.append("the submission printed ").append(f.forged().size()).append(f.forged().size() == 1 ? " line" : " lines")
+                    .append(" that imitate the check's own; ignored\n");
+        return b.toString();
+    }
+
+    private static String picturesLine(final Checker.Pictures kept, final Path pictures) {
+        if (kept.dir() == null)
+            return "no pictures kept in " + pictures + ": the fidelity section did not run";
+        return (kept.written().isEmpty() ? "no pictures kept in " + pictures
+                : "pictures of the course scene in " + pictures + ": " + String.join(", ", kept.written()))
+                + (kept.missing().isEmpty() ? "" : "; not there: " + kept.missing());
+    }
+
+    /**
+     * Every entry of the submissions folder, in name order, a row each: graded, or named with why not.
+     * What is written (CSV, JSON) is replaced after each submission, so an interrupted batch keeps every
+     * submission already checked.
+     */
+    private int batch(final Grading.Settings settings, final Map<String, Double> weights, final PrintStream table,
             final boolean jsonOut) throws UsageException, IOException, InterruptedException {
         final List<Path> entries;
         try (Stream<Path> list = Files.list(submissions)) {
-            entries = list.filter(p -> Files.isDirectory(p) || p.toString().endsWith(".jar")).sorted().toList();
+            entries = list.sorted().toList();
         }
         if (entries.isEmpty())
-            throw new UsageException("--submissions " + submissions + ": no subfolder or jar in it");
-        table.println("check of " + entries.size() + " submissions in " + submissions + " (time limit " + seconds(timeout)
+            throw new UsageException("--submissions " + submissions + ": the folder is empty");
+        table.println("check of " + entries.size() + " entries in " + submissions + " (time limit " + seconds(timeout)
                 + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout) + " s per submission") + ")");
-        final List<BatchReport.Row> rows = new ArrayList<>();
+        final List<SubmissionReport> rows = new ArrayList<>();
+        final CheckReport.Run run = new CheckReport.Run(null, timeout, strict, weights);
         int worst = 0;
         for (int i = 0; i < entries.size(); i++) {
             final Path entry = entries.get(i);
             final String name = entry.getFileName().toString();
-            final long t0 = System.nanoTime();
-            BatchReport.Row row;
-            try (Submission submission = Submission.isSources(entry) ? Submission.sources(entry)
-                    : Submission.compiled(entry)) {
-                final List<Result> results = run(submission, chosen,
-                        pictures == null ? null : pictures.resolve(name), new PrintStream(OutputStream.nullOutputStream()));
-                row = new BatchReport.Row(name, results, null);
-                worst = Math.max(worst, CheckReport.exitCode(results, strict));
-                table.printf(Locale.ROOT, "[%d/%d] %s: %s (%.1f s)%n", i + 1, entries.size(), name,
-                        CheckReport.summary(results).substring("check: ".length()), (System.nanoTime() - t0) / 1e9);
-            } catch (final Submission.CompileException e) {
-                row = new BatchReport.Row(name, List.of(), e.getMessage());
-                worst = Math.max(worst, RenderCommand.FAILED);
-                table.printf(Locale.ROOT, "[%d/%d] %s: does not compile: %s%n", i + 1, entries.size(), name,
-                        e.getMessage().lines().findFirst().orElse(""));
-            }
-            rows.add(row);
-        }
-        table.print(BatchReport.table(rows, weights));
-        if (json != null) {
-            final Map<String, Object> all = CheckReport.header();
-            all.put("submissions", BatchReport.json(rows, new CheckReport.Run(null, timeout, strict, weights)));
-            if (jsonOut)
-                CheckReport.writeJson(out, all);
+            final SubmissionReport row;
+            if (name.startsWith("."))
+                row = SubmissionReport.notGraded(name, SubmissionReport.Outcome.SKIPPED, "hidden");
+            else if (!Files.isDirectory(entry) && !Submission.isArchiveName(entry))
+                row = SubmissionReport.notGraded(name, SubmissionReport.Outcome.SKIPPED, "not a folder, jar or zip");
             else
-                CheckReport.writeJson(json, all);
+                row = Grading.grade(name, entry, settings.picturesIn(pictures == null ? null : pictures.resolve(name)));
+            rows.add(row);
+            worst = Math.max(worst, row.exitCode(strict));
+            table.printf(Locale.ROOT, "[%d/%d] %s: %s%n", i + 1, entries.size(), name, line(row));
+            write(rows, run, weights, jsonOut);
+            if (feedback != null)
+                Feedback.write(feedback, row, run);
+            if (gradescope != null)
+                Gradescope.write(gradescope.resolve(Feedback.safeName(name) + ".json"), row, weights);
         }
-        if (csv != null)
-            BatchReport.writeCsv(csv, rows, weights);
+        table.print(BatchReport.table(rows, weights, strict));
+        if (jsonOut)
+            CheckReport.writeJson(out, batchJson(rows, run));
         return worst;
+    }
+
+    private static String line(final SubmissionReport r) {
+        if (!r.graded())
+            return r.outcome().word() + ": " + r.problem();
+        final String notes = BatchReport.notes(r);
+        return CheckReport.summary(r.results()).substring("check: ".length())
+                + String.format(Locale.ROOT, " (%.1f s)", r.seconds()) + (notes.isEmpty() ? "" : "; " + notes);
+    }
+
+    /** The batch's files as they stand, each replaced whole. */
+    private void write(final List<SubmissionReport> rows, final CheckReport.Run run, final Map<String, Double> weights,
+            final boolean jsonOut) throws IOException {
+        if (json != null && !jsonOut)
+            CheckReport.writeJson(json, batchJson(rows, run));
+        if (csv != null)
+            BatchReport.writeCsv(csv, rows, weights, strict);
+        if (html != null)
+            HtmlReport.write(html, "check of " + rows.size() + " submissions in " + submissions, rows, run);
+    }
+
+    private static Map<String, Object> batchJson(final List<SubmissionReport> rows, final CheckReport.Run run) {
+        final Map<String, Object> all = CheckReport.header();
+        final List<Map<String, Object>> list = new ArrayList<>();
+        for (final SubmissionReport r : rows)
+            list.add(BatchReport.json(r, run));
+        all.put("submissions", list);
+        return all;
     }
 
     /** The names of the checks of the chosen sections, in the catalog's order. */
@@ -245,6 +336,18 @@ final class CheckCommand implements Callable<Integer> {
                 .map(Check::name).toList();
     }
 
+    /** Said before the run: a folder of files to write must be one, or be made in a folder that is there. */
+    private static void folder(final Path dir, final String option) throws UsageException, IOException {
+        if (dir == null)
+            return;
+        if (Files.exists(dir) && !Files.isDirectory(dir))
+            throw new UsageException(option + " " + dir + ": is a file, not a folder");
+        final Path parent = dir.toAbsolutePath().getParent();
+        if (!Files.exists(dir) && (parent == null || !Files.isDirectory(parent)))
+            throw new UsageException(option + " " + dir + ": the folder " + parent + " does not exist");
+        Files.createDirectories(dir);
+    }
+
     /** Said before the run, not after it: the file must have a directory to go into. */
     private static void writable(final Path file, final String option) throws UsageException {
         if (file == null)
@@ -259,30 +362,5 @@ final class CheckCommand implements Callable<Integer> {
     /** 10 for 10.0, 2.5 for 2.5. */
     private static String seconds(final double s) {
         return s == Math.rint(s) && Math.abs(s) < 1e15 ? Long.toString((long) s) : Double.toString(s);
-    }
-
-    /** The implementation must be a class directory or a jar with classes of the course's packages. */
-    private static void implementation(final Path path) throws UsageException {
-        if (!Files.exists(path))
-            throw new UsageException("--impl " + path + ": no such file or directory");
-        if (Files.isDirectory(path)) {
-            try (Stream<Path> files = Files.walk(path)) {
-                if (files.noneMatch(f -> f.toString().endsWith(".class")
-                        && path.relativize(f).toString().startsWith("raytracer")))
-                    throw new UsageException("--impl " + path + ": a directory without compiled classes of the course "
-                            + "(raytracer/.../*.class); give the class folder, not the sources");
-            } catch (final IOException e) {
-                throw new UsageException("--impl " + path + ": cannot read the directory: " + e.getMessage());
-            }
-            return;
-        }
-        try (ZipFile jar = new ZipFile(path.toFile())) {
-            if (jar.stream().noneMatch(e -> e.getName().startsWith("raytracer/") && e.getName().endsWith(".class")))
-                throw new UsageException("--impl " + path + ": a jar without classes of the course (raytracer/.../*.class)");
-        } catch (final ZipException e) {
-            throw new UsageException("--impl " + path + ": neither a directory of classes nor a jar");
-        } catch (final IOException e) {
-            throw new UsageException("--impl " + path + ": cannot read it: " + e.getMessage());
-        }
     }
 }

@@ -13,6 +13,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.IVersionProvider;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Model.OptionSpec;
+import raytracer.provenance.Blame;
 import raytracer.provenance.Release;
 
 /**
@@ -88,11 +89,12 @@ public final class Cli {
             return RenderCommand.USAGE;
         });
         cli.setExecutionExceptionHandler((e, command, parsed) -> {
-            if (e instanceof UsageException || e instanceof IllegalArgumentException) {
+            // An IllegalArgumentException of the user's own classes is a failure of theirs, named where it was thrown.
+            if (e instanceof UsageException || e instanceof IllegalArgumentException && !Blame.inForeignCode(e)) {
                 err.println("raytracer: " + e.getMessage());
                 return RenderCommand.USAGE;
             }
-            err.println("raytracer: failed: " + e);
+            err.println("raytracer: failed: " + Blame.describe(e));
             return RenderCommand.FAILED;
         });
         return cli.execute(subcommandFirst(cli, args));

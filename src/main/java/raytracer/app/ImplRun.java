@@ -1,26 +1,33 @@
 package raytracer.app;
 
-import java.io.File;
 import java.io.IOException;
-import java.io.InputStream;
-import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
-import java.util.stream.Collectors;
+import java.util.Locale;
+import java.util.concurrent.TimeUnit;
 
+import raytracer.check.CompileError;
 import raytracer.check.Submission;
+import raytracer.sandbox.SandboxProcess;
+import raytracer.sandbox.StuckThreads;
 
 /**
- * {@code render --impl PATH}: the same command line run again in a JVM of its own, the user's classes
- * (compiled, or sources compiled here) before the project's on its class path, as
- * {@code java -cp classes:raytracer.jar raytracer.core.def.Main} would run it. A project folder's
- * obj/bunny.obj is the model unless --model names one.
+ * {@code render --impl PATH}: the same command line run again in a sandbox JVM ({@link SandboxProcess})
+ * on the user's classes (compiled, or sources compiled here): this tool's Main and framework, the
+ * user's impl classes, as the course's class path would run them, but never the user's copies of the
+ * framework (an Eclipse bin/ carries the course's Main too). A project folder's obj/bunny.obj is the
+ * model unless --model names one. The run has a time limit, after which the user is told where their
+ * code was.
  */
 final class ImplRun {
+
+    /** The course's Main, which is this tool's: named, not referenced, since it runs the command line this is part of. */
+    private static final String MAIN = "raytracer.core.def.Main";
+    /** How long the sandbox may take to say where the user's code is, once the time is up. */
+    private static final long WHERE_SECONDS = 5;
 
     private ImplRun() {
     }
@@ -29,55 +36,95 @@ final class ImplRun {
      * Runs the render arguments (as given, with --impl among them) with the classes of impl; returns the
      * child's exit code, after copying what it printed.
      */
-    static int render(final Path impl, final List<String> original, final boolean modelGiven, final PrintStream out,
-            final PrintStream err) throws UsageException, IOException, InterruptedException {
+    static int render(final Path impl, final List<String> original, final boolean modelGiven, final double timeout,
+            final boolean quiet, final PrintStream out, final PrintStream err)
+            throws UsageException, IOException, InterruptedException {
         if (!Files.exists(impl))
             throw new UsageException("--impl " + impl + ": no such file or directory");
-        try (Submission submission = Submission.isSources(impl) ? Submission.sources(impl) : Submission.compiled(impl)) {
+        final Submission submission;
+        try {
+            submission = Submission.open(impl);
+        } catch (final Submission.NotGradable e) {
+            throw new UsageException("--impl " + impl + ": " + (e.unreadable() ? "" : "nothing to render with: ")
+                    + e.getMessage());
+        }
+        final Thread cleanUp = new Thread(() -> close(submission), "impl-clean-up");
+        Runtime.getRuntime().addShutdownHook(cleanUp);
+        try {
+            if (!submission.compileErrors().isEmpty()) {
+                for (final CompileError e : submission.compileErrors())
+                    err.print(e.shown());
+                throw new UsageException("cannot compile " + impl + ": " + submission.compileErrors().size()
+                        + (submission.compileErrors().size() == 1 ? " error" : " errors") + " (above)");
+            }
+            if (!quiet)
+                notes(submission, err);
             final List<String> args = withoutImpl(original);
             if (!modelGiven && submission.model() != null)
                 args.addAll(List.of("--model", submission.model().toString()));
-            final String own = Arrays.stream(System.getProperty("java.class.path").split(File.pathSeparator))
-                    .map(p -> Path.of(p).toAbsolutePath().toString()).collect(Collectors.joining(File.pathSeparator));
-            final List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
-                    .toString(), "-cp", submission.classes().toAbsolutePath() + File.pathSeparator + own,
-                    "raytracer.core.def.Main"));
-            command.addAll(args);
-            final Process child = new ProcessBuilder(command).redirectInput(ProcessBuilder.Redirect.INHERIT).start();
-            final Thread copyOut = copy(child.getInputStream(), out), copyErr = copy(child.getErrorStream(), err);
-            final int code = child.waitFor();
-            copyOut.join();
-            copyErr.join();
-            return code;
-        } catch (final Submission.CompileException e) {
-            throw new UsageException(e.found() ? "cannot compile " + impl + ":\n" + e.getMessage() : e.getMessage());
+            if (!quiet && System.console() != null && !args.contains("--progress"))
+                args.add("--progress");
+            // The sandbox runs where this command runs, so that relative paths mean the same.
+            final SandboxProcess.Spec spec = SandboxProcess.Spec.main(submission.classes(), submission.notCompiled(),
+                    Path.of("").toAbsolutePath(), MAIN, args);
+            try (SandboxProcess child = SandboxProcess.start(spec, out, err)) {
+                final Integer code = child.exitCode((long) (timeout * 1e9), TimeUnit.NANOSECONDS);
+                if (code != null) {
+                    child.waitFor();
+                    return code;
+                }
+                err.println("raytracer: time-out after " + seconds(timeout) + " (--timeout): " + where(child));
+                return RenderCommand.FAILED;
+            }
+        } finally {
+            Runtime.getRuntime().removeShutdownHook(cleanUp);
+            close(submission);
         }
     }
 
-    /** The arguments without the subcommand's name and without --impl and its value. */
+    /** What the user should know before the picture: what of theirs is left out, what they lack. */
+    private static void notes(final Submission s, final PrintStream err) {
+        if (!s.frameworkCopies().isEmpty())
+            err.println("raytracer: your copies of " + s.frameworkCopies().size() + " framework classes are left out, "
+                    + "the tool's are used: " + String.join(", ", s.frameworkCopies()));
+        if (!s.toolClashes().isEmpty())
+            err.println("raytracer: left out, as named like the tool's own classes: " + String.join(", ", s.toolClashes()));
+        if (!s.missing().isEmpty())
+            err.println("raytracer: warning: missing from your classes: " + String.join(", ", s.missing()));
+    }
+
+    private static String where(final SandboxProcess child) throws InterruptedException {
+        child.askWhere();
+        final long until = System.nanoTime() + TimeUnit.SECONDS.toNanos(WHERE_SECONDS);
+        for (SandboxProcess.Event e = child.next(until - System.nanoTime()); e != null;
+                e = child.next(until - System.nanoTime()))
+            if (e.kind().equals("stuck"))
+                return StuckThreads.Report.decode(e.text()).text();
+        return "the JVM did not say where your code was";
+    }
+
+    private static void close(final Submission s) {
+        try {
+            s.close();
+        } catch (final IOException e) {
+            // Left in the temporary folder as raytracer-*; nothing else is lost.
+        }
+    }
+
+    /** The arguments without the subcommand's name and without --impl, --timeout and their values. */
     private static List<String> withoutImpl(final List<String> original) {
         final List<String> args = new ArrayList<>();
         for (int i = 0; i < original.size(); i++) {
             final String a = original.get(i);
-            if (a.equals("--impl"))
+            if (a.equals("--impl") || a.equals("--timeout"))
                 i++;
-            else if (!a.startsWith("--impl=") && !(args.isEmpty() && a.equals("render")))
+            else if (!a.startsWith("--impl=") && !a.startsWith("--timeout=") && !(args.isEmpty() && a.equals("render")))
                 args.add(a);
         }
         return args;
     }
 
-    private static Thread copy(final InputStream from, final OutputStream to) {
-        final Thread t = new Thread(() -> {
-            try {
-                from.transferTo(to);
-                to.flush();
-            } catch (final IOException e) {
-                // The child's output ends with it; nothing is left to copy.
-            }
-        }, "impl-output");
-        t.setDaemon(true);
-        t.start();
-        return t;
+    private static String seconds(final double s) {
+        return s == Math.rint(s) ? String.format(Locale.ROOT, "%.0f s", s) : String.format(Locale.ROOT, "%.1f s", s);
     }
 }

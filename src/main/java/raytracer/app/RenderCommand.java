@@ -90,6 +90,9 @@ public final class RenderCommand implements Callable<Integer> {
             + "sources (an impl folder, or a course project whose obj/bunny.obj is then the model), run before this "
             + "project's in a JVM of their own")
     Path impl;
+    @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "120", description = "with --impl: end the "
+            + "render after this long and say where your code was (default: ${DEFAULT-VALUE})")
+    double timeout;
     @Spec
     CommandSpec spec;
     @Option(names = "--window", description = "also show the picture in a window, when a display exists")
@@ -112,8 +115,11 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws UsageException, IOException, InterruptedException {
+        if (!(timeout > 0) || timeout > 86_400)
+            throw new UsageException("--timeout " + timeout + ": give a number of seconds above 0 (and at most a day)");
         if (impl != null)
-            return ImplRun.render(impl, spec.commandLine().getParseResult().originalArgs(), model != null, out, err);
+            return ImplRun.render(impl, spec.commandLine().getParseResult().originalArgs(), model != null, timeout, quiet,
+                    out, err);
         final boolean courseEngine = check();
         final Job job = load(courseEngine);
         if (jit != null)

@@ -126,7 +126,7 @@ public final class CheckReport {
     }
 
     /** The version of the JSON's layout, described in docs/check-json.md. */
-    public static final String SCHEMA = "raytracer-check/3";
+    public static final String SCHEMA = "raytracer-check/4";
 
     /** What the JSON of one run holds besides its results. */
     public record Run(String implementation, double timeoutSeconds, boolean strict, Map<String, Double> points) {

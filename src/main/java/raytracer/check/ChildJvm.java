@@ -1,49 +1,46 @@
 package raytracer.check;
 
-import java.io.BufferedReader;
-import java.io.File;
 import java.io.IOException;
-import java.io.InputStream;
-import java.io.InputStreamReader;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import java.util.Optional;
-import java.util.concurrent.BlockingQueue;
-import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
-import java.util.function.Consumer;
-import java.util.stream.Collectors;
 
 import raytracer.check.course.CheckProcess;
 import raytracer.check.course.Protocol;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
+import raytracer.sandbox.SandboxProcess;
+import raytracer.sandbox.StuckThreads;
 
 /**
- * Runs checks in a separate JVM whose class path starts with the implementation, so that nothing it
- * does (exit, overflow its stack, exhaust its memory, never return) reaches this JVM. The child
- * runs the checks one after the other; when one overruns its time or the child dies under it, the
- * child is killed, that check gets its result, and a fresh child goes on with the rest.
+ * Runs checks in a sandbox JVM ({@link SandboxProcess}) on a submission's classes, so that nothing the
+ * submission does (exit, overflow its stack, exhaust its memory, never return, print verdicts of its
+ * own) reaches this JVM or its verdicts. The sandbox runs the checks one after the other, each in a
+ * fresh class loader; when one overruns its time, the sandbox is asked where the submission's code
+ * is, then ended with every process it started, that check gets its result, and a fresh sandbox goes on
+ * with the rest; likewise when a check leaves threads running or the JVM dies under it.
  */
 final class ChildJvm {
 
-    /** Memory of the child: enough for the 200,000-triangle model as the course's objects. */
-    private static final String MAX_HEAP = "-Xmx1g";
+    /** Memory of the check JVM: enough for the 200,000-triangle model as the course's objects. */
+    private static final String MAX_HEAP = "1g";
     /** Time for a JVM to start before its first check; not charged to that check. */
     private static final long STARTUP_NANOS = TimeUnit.SECONDS.toNanos(30);
-    /** Lines of the child's standard error kept to explain a child that dies before any check. */
-    private static final int ERROR_LINES = 3;
+    /** How long the sandbox may take to say where a check that ran out of time is. */
+    private static final long WHERE_NANOS = TimeUnit.SECONDS.toNanos(5);
 
-    private final String classPath;
+    /** What the sandbox runs the checks on: everything but the entry and the check names. */
+    record Target(Path submission, Map<String, String> notCompiled, List<Path> readable, boolean confined) {
+    }
+
+    private final Target target;
     private final long timeoutNanos;
     private final List<String> setup;
     private final Path directory;
@@ -51,29 +48,37 @@ final class ChildJvm {
     private final long deadline;
     /** Each check's time from its start to its verdict, as this JVM saw it. */
     private final Map<String, Double> seconds = new LinkedHashMap<>();
+    /** Lines that looked like the protocol's but that the sandbox did not sign. */
+    private final List<String> forged = new ArrayList<>();
 
     /**
-     * @param impl      the implementation's directory or jar, ahead of this program's class path; null
-     *                  for this program's own classes
-     * @param setup     the arguments {@link CheckProcess} takes before the check names
-     * @param directory the child's working directory, made empty for it: submitted code that writes
-     *                  files relative to it writes them there, and the check's directory is deleted after
+     * @param setup     the arguments {@link CheckProcess} takes
+     * @param directory the checks' working directory, made empty for them: submitted code may write
+     *                  there and nowhere else, and it is deleted afterwards
      * @param deadline  System.nanoTime() at which every check still to run is out of time (Long.MAX_VALUE: never)
      */
-    ChildJvm(final Path impl, final double timeoutSeconds, final List<String> setup, final Path directory,
+    ChildJvm(final Target target, final double timeoutSeconds, final List<String> setup, final Path directory,
             final long deadline) throws IOException {
-        final String own = Arrays.stream(System.getProperty("java.class.path").split(File.pathSeparator))
-                .map(p -> Path.of(p).toAbsolutePath().toString()).collect(Collectors.joining(File.pathSeparator));
-        this.classPath = impl == null ? own : impl.toAbsolutePath() + File.pathSeparator + own;
+        this.target = target;
         this.timeoutNanos = (long) (timeoutSeconds * 1e9);
         this.setup = List.copyOf(setup);
         this.directory = Files.createDirectories(directory);
         this.deadline = deadline;
     }
 
+    /** What the checks run on. */
+    Target target() {
+        return target;
+    }
+
     /** How long the check took, start to verdict; NaN for one that did not end with a verdict. */
     double seconds(final String name) {
         return seconds.getOrDefault(name, Double.NaN);
+    }
+
+    /** The lines that imitated the protocol's, which were ignored. */
+    List<String> forged() {
+        return List.copyOf(forged);
     }
 
     /** The verdicts of the named checks, in their order, each one a result even if its JVM died. */
@@ -91,80 +96,116 @@ final class ChildJvm {
         return results;
     }
 
-    /** One child for the remaining checks, until they are done or one of them ends the child. */
+    /** One sandbox for the remaining checks, until they are done or one of them ends it. */
     private void runUntilDone(final Deque<String> remaining, final Map<String, Verdict> results)
             throws IOException, InterruptedException {
-        final List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
-                .toString(), MAX_HEAP, "-Djava.awt.headless=true", "-cp", classPath, CheckProcess.class.getName()));
-        command.addAll(setup);
-        command.addAll(remaining);
-        // The child's standard input stays open while this JVM lives: its end tells the child to stop.
-        final Process child = new ProcessBuilder(command).directory(directory.toFile()).start();
-        final BlockingQueue<Optional<String>> lines = new LinkedBlockingQueue<>();
-        final Deque<String> errors = new ArrayDeque<>();
-        daemon(() -> readLines(child.getInputStream(), lines::add), "check-protocol");
-        daemon(() -> readLines(child.getErrorStream(), line -> {
-            synchronized (errors) {
-                if (line.isPresent())
-                    errors.addLast(line.get());
-                if (errors.size() > ERROR_LINES)
-                    errors.removeFirst();
+        final SandboxProcess.Spec spec = SandboxProcess.Spec.tasks(target.submission(), target.notCompiled(), directory,
+                target.readable(), target.confined(), MAX_HEAP, CheckProcess.class.getName() + ".run", setup,
+                List.copyOf(remaining));
+        try (SandboxProcess child = SandboxProcess.start(spec, null, null)) {
+            try {
+                loop(child, remaining, results);
+            } finally {
+                forged.addAll(child.forged());
             }
-        }), "check-errors");
-        try {
+        }
+    }
+
+    private void loop(final SandboxProcess child, final Deque<String> remaining, final Map<String, Verdict> results)
+            throws InterruptedException {
+        {
             String current = null;
             boolean started = false;
             long startedAt = 0;
             long limit = System.nanoTime() + STARTUP_NANOS + timeoutNanos;
             while (true) {
                 final long until = Math.min(limit, deadline);
-                final Optional<String> line = lines.poll(until - System.nanoTime(), TimeUnit.NANOSECONDS);
-                if (line == null) {
-                    // Out of time: in a check, before the next one or, all done, in the JVM's exit (the
-                    // implementation's shutdown hooks); only the first two cost a check.
-                    final String name = current != null ? current : remaining.pollFirst();
-                    remaining.remove(name);
-                    if (name != null)
-                        results.put(name, new Verdict(Status.TIMEOUT, until == deadline && deadline < limit
-                                ? "time-out: the time for all checks ran out"
-                                : started ? "time-out after " + seconds()
-                                        : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos),
-                                Double.NaN));
+                final SandboxProcess.Event event = child.next(until - System.nanoTime());
+                if (event == null) {
+                    outOfTime(child, current != null ? current : remaining.peekFirst(), current != null,
+                            started, until == deadline && deadline < limit, remaining, results);
                     return;
                 }
-                if (line.isEmpty()) {
-                    ended(child, current, started, remaining, results, errors);
-                    return;
-                }
-                final Protocol.Event event = Protocol.parse(line.get());
-                if (event == null || !remaining.contains(event.name()))
-                    continue;
-                started = true;
-                if (event.isStart()) {
-                    current = event.name();
-                    startedAt = System.nanoTime();
-                } else {
-                    results.put(event.name(), event.verdict());
-                    seconds.put(event.name(), (System.nanoTime() - startedAt) / 1e9);
-                    remaining.remove(event.name());
-                    current = null;
+                switch (event.kind()) {
+                    case "exit" -> {
+                        ended(child, current, started, remaining, results);
+                        return;
+                    }
+                    case "done" -> {
+                        return;
+                    }
+                    case "start" -> {
+                        started = true;
+                        current = event.task();
+                        startedAt = System.nanoTime();
+                    }
+                    case "end", "failed" -> {
+                        final Verdict v = event.kind().equals("end") ? Protocol.decode(event.text())
+                                : new Verdict(Status.ERROR, "the check could not run: " + event.text(), Double.NaN);
+                        results.put(event.task(), v);
+                        seconds.put(event.task(), (System.nanoTime() - startedAt) / 1e9);
+                        remaining.remove(event.task());
+                        current = null;
+                    }
+                    case "left" -> {
+                        // The sandbox ends now, so that those threads touch no other check.
+                        final Verdict v = results.get(event.task());
+                        if (v != null)
+                            results.put(event.task(), v.withFigure(v.figure() + "; it left " + event.text() + " running"));
+                        return;
+                    }
+                    default -> {
+                        // A "stuck" answer that came too late for its check.
+                    }
                 }
                 limit = System.nanoTime() + timeoutNanos;
             }
-        } finally {
-            child.destroyForcibly();
-            child.waitFor();
-            child.getOutputStream().close();
         }
     }
 
-    /** The child's output ended: it exited under a check, between two, or before the first. */
-    private static void ended(final Process child, final String current, final boolean started,
-            final Deque<String> remaining, final Map<String, Verdict> results, final Deque<String> errors)
+    /**
+     * A check ran out of time (or the JVM did not start, or all checks' time ran out): it is asked where
+     * the submission's code is, then ended, and the check gets a time-out that says where.
+     */
+    private void outOfTime(final SandboxProcess child, final String name, final boolean inCheck, final boolean started,
+            final boolean allTime, final Deque<String> remaining, final Map<String, Verdict> results)
             throws InterruptedException {
+        if (name == null)
+            return;
+        remaining.remove(name);
+        if (!inCheck) {
+            results.put(name, new Verdict(Status.TIMEOUT, allTime ? "time-out: the time for all checks ran out"
+                    : started ? "time-out after " + seconds(timeoutNanos) + " between checks"
+                            : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos), Double.NaN));
+            return;
+        }
+        final StuckThreads.Report where = where(child, name);
+        final String head = allTime ? "time-out: the time for all checks ran out" : "time-out after " + seconds(timeoutNanos);
+        results.put(name, new Verdict(Status.TIMEOUT, where == null ? head + " (the check JVM did not say where it was)"
+                : head + ": " + where.text(), Double.NaN).with("mayOnlyBeSlow", where == null || where.kind().mayOnlyBeSlow() ? 1 : 0));
+    }
+
+    /** Where the sandbox says the check is, or null when it does not answer in time. */
+    private static StuckThreads.Report where(final SandboxProcess child, final String name) throws InterruptedException {
+        child.askWhere();
+        final long until = System.nanoTime() + WHERE_NANOS;
+        for (SandboxProcess.Event e = child.next(WHERE_NANOS); e != null; e = child.next(until - System.nanoTime())) {
+            if (e.kind().equals("stuck") && e.task().equals(name))
+                return StuckThreads.Report.decode(e.text());
+            if (e.kind().equals("exit"))
+                return null;
+        }
+        return null;
+    }
+
+    /** The sandbox's output ended: it exited under a check, between two, or before the first. */
+    private void ended(final SandboxProcess child, final String current, final boolean started,
+            final Deque<String> remaining, final Map<String, Verdict> results) throws InterruptedException {
+        forged.addAll(child.forged());
         if (current == null && remaining.isEmpty())
             return;
-        final String status = child.waitFor(10, TimeUnit.SECONDS) ? "status " + child.exitValue() : "no status";
+        final Integer code = child.exitCode(10, TimeUnit.SECONDS);
+        final String status = code == null ? "no status" : "status " + code;
         if (current != null) {
             remaining.remove(current);
             results.put(current, new Verdict(Status.ERROR, "exited with " + status, Double.NaN));
@@ -173,42 +214,18 @@ final class ChildJvm {
             results.put(remaining.removeFirst(),
                     new Verdict(Status.ERROR, "the check JVM exited with " + status + " before the check", Double.NaN));
         } else {
-            final String tail;
-            synchronized (errors) {
-                tail = errors.isEmpty() ? "" : ": " + String.join(" | ", errors);
-            }
+            final String tail = child.errorTail();
             // Not one check started: a fresh JVM would fail the same way, so every remaining check is told why.
-            final Verdict died = new Verdict(Status.ERROR,
-                    Protocol.oneLine("the check JVM exited with " + status + " before any check" + tail), Double.NaN);
+            final Verdict died = new Verdict(Status.ERROR, Protocol.oneLine("the check JVM exited with " + status
+                    + " before any check" + (tail.isEmpty() ? "" : ": " + tail)), Double.NaN);
             for (final String name : remaining)
                 results.put(name, died);
             remaining.clear();
         }
     }
 
-    private String seconds() {
-        return seconds(timeoutNanos);
-    }
-
     private static String seconds(final long nanos) {
         final double s = nanos / 1e9;
         return s == Math.rint(s) ? String.format(Locale.ROOT, "%.0f s", s) : String.format(Locale.ROOT, "%.1f s", s);
-    }
-
-    /** Passes each line on, then an empty Optional at the end of the stream. */
-    private static void readLines(final InputStream in, final Consumer<Optional<String>> sink) {
-        try (BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))) {
-            for (String line = r.readLine(); line != null; line = r.readLine())
-                sink.accept(Optional.of(line));
-        } catch (final IOException e) {
-            // The child was killed while we read: its output simply ends.
-        }
-        sink.accept(Optional.empty());
-    }
-
-    private static void daemon(final Runnable r, final String name) {
-        final Thread t = new Thread(r, name);
-        t.setDaemon(true);
-        t.start();
     }
 }

@@ -25,6 +25,15 @@ public final class Png {
         AtomicFile.write(target, out -> write(rgb, width, height, out));
     }
 
+    /** {@link #writeAtomically(int[], int, int, Path)} for a picture drawn with Java2D. */
+    public static void writeAtomically(final BufferedImage image, final Path target) throws IOException {
+        final int w = image.getWidth(), h = image.getHeight();
+        final int[] rgb = image.getRGB(0, 0, w, h, null, 0, w);
+        for (int i = 0; i < rgb.length; i++)
+            rgb[i] &= 0xFFFFFF;
+        writeAtomically(rgb, w, h, target);
+    }
+
     private static final byte[] SIGNATURE = { (byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
     /** PNG's row filter that stores each byte as its difference to the byte above. */
     private static final int FILTER_UP = 2;

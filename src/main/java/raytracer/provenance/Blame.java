@@ -39,6 +39,26 @@ public final class Blame {
         return b.toString();
     }
 
+    /**
+     * Whether the throwable was thrown by code that is neither the project's nor the JDK's: the frame
+     * nearest the throw outside the JDK is such code's (a student's class, for one).
+     */
+    public static boolean inForeignCode(final Throwable thrown) {
+        final URL project = location(Blame.class);
+        for (final StackTraceElement e : thrown.getStackTrace()) {
+            final URL where = location(e.getClassName());
+            if (where != null)
+                return !where.equals(project);
+        }
+        return false;
+    }
+
+    /** "BVH.hit (BVH.java:72)" with the class's full name: the frame {@link #describe} names; null for no stack. */
+    public static String at(final Throwable t) {
+        final StackTraceElement e = blamed(t);
+        return e == null ? null : frame(e);
+    }
+
     private static StackTraceElement blamed(final Throwable t) {
         final StackTraceElement[] trace = t.getStackTrace();
         if (trace.length == 0)

@@ -35,12 +35,12 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.OK, cli.run("check", "--json", json.toString()), cli.out() + cli.errors());
 
-        assertTrue(cli.out().contains("check: the course 18 passed, 0 failed; beyond it 19 passed, 0 failed ("), cli.out());
+        assertTrue(cli.out().contains("check: the course 22 passed, 0 failed; beyond it 17 passed, 0 failed ("), cli.out());
         final JsonNode report = new ObjectMapper().readTree(json.toFile());
         assertEquals(0, report.get("exitCode").asInt());
-        assertEquals(18, report.get("summary").get("course").get("pass").asInt());
-        assertEquals(19, report.get("summary").get("beyond").get("pass").asInt());
-        assertEquals(37, report.get("checks").size());
+        assertEquals(22, report.get("summary").get("course").get("pass").asInt());
+        assertEquals(17, report.get("summary").get("beyond").get("pass").asInt());
+        assertEquals(39, report.get("checks").size());
         JsonNode picture = null;
         for (final JsonNode c : report.get("checks"))
             if (c.get("check").asText().equals("course-scene"))
@@ -52,7 +52,7 @@ class CheckCommandTest {
 
     @Test
     void check_textbookFloatSphere_failsTheSphereChecksBeyondTheCourse_andExitsOneOnlyWhenStrict() throws Exception {
-        final Path impl = Fixtures.compile(dir, Fixtures.FLOAT_SPHERE);
+        final Path impl = Fixtures.solution(dir, false, Fixtures.FLOAT_SPHERE);
 
         assertEquals(RenderCommand.OK, cli.run("check", "--impl", impl.toString(), "--timeout", "5",
                 "--sections", "behaviour,robustness"), cli.errors());
@@ -62,7 +62,9 @@ class CheckCommandTest {
         assertTrue(row("sphere-misses").matches("FAIL +[0-9,]+ of [0-9,]+ rays missed at 1e5 radii, .*"), cli.out());
         assertTrue(row("sphere-distance").startsWith("FAIL "), cli.out());
         assertTrue(row("mesh-leaks").startsWith("pass "), cli.out());
-        assertTrue(row("read-200k").matches("pass +[0-9.]+ s, project [0-9.]+ s \\([0-9.]+×\\)"), cli.out());
+        // The textbook reader, a Scanner per line, is far slower than the project's; the row says by how much.
+        assertTrue(row("read-200k").matches("(pass|FAIL) +([0-9.]+ s, project [0-9.]+ s \\([0-9.]+×|not done after ).*"),
+                cli.out());
         assertTrue(cli.out().contains("\ncheck: "), cli.out());
     }
 
@@ -109,30 +111,33 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", text.toString()));
 
-        assertEquals("raytracer: --impl " + text + ": neither a directory of classes nor a jar\n", cli.errors());
+        assertEquals("raytracer: --impl " + text + ": not a folder, jar or zip\n", cli.errors());
     }
 
     @Test
-    void check_implDirectoryOfSources_isCompiled_andAnErrorNamesFileAndLine() throws Exception {
+    void check_implDirectoryOfSources_isCompiled_andAnErrorIsShownAsJavacShowsIt() throws Exception {
         Files.createDirectories(dir.resolve("src/raytracer/geom"));
         Files.writeString(dir.resolve("src/raytracer/geom/Sphere.java"),
                 "package raytracer.geom;\n\nclass Sphere extends BBoxedPrimitive {\n}\n");
 
-        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", dir.resolve("src").toString()));
+        assertEquals(RenderCommand.FAILED, cli.run("check", "--impl", dir.resolve("src").toString(), "--sections", "api"));
 
-        assertTrue(cli.errors().matches("(?s).*cannot compile .*src/raytracer/geom/Sphere.java:3: .*hitTest.*"),
-                cli.errors());
+        assertTrue(cli.out().contains("\nraytracer/geom/Sphere.java:3:1: error: raytracer.geom.Sphere is not abstract and "
+                + "does not override abstract method hitTest"), cli.out());
+        assertTrue(cli.out().contains("\n    class Sphere extends BBoxedPrimitive {\n    ^\n"), cli.out());
     }
 
     @Test
-    void check_unknownSymbol_errorKeepsJavacsDetailOnItsLine() throws Exception {
+    void check_unknownSymbol_errorKeepsJavacsDetailBelowTheCaret() throws Exception {
         Files.createDirectories(dir.resolve("src/raytracer/geom"));
         Files.writeString(dir.resolve("src/raytracer/geom/GeomFactory.java"),
                 "package raytracer.geom;\n\npublic class GeomFactory {\n    float e = raytracer.math.Constants.EPSX;\n}\n");
 
-        assertEquals(RenderCommand.USAGE, cli.run("check", "--impl", dir.resolve("src").toString()));
+        assertEquals(RenderCommand.FAILED, cli.run("check", "--impl", dir.resolve("src").toString(), "--sections", "api"));
 
-        assertTrue(cli.errors().contains("GeomFactory.java:4: cannot find symbol; symbol: variable EPSX"), cli.errors());
+        assertTrue(cli.out().contains("raytracer/geom/GeomFactory.java:4:39: error: cannot find symbol\n"
+                + "        float e = raytracer.math.Constants.EPSX;\n"
+                + "                                          ^\n  symbol:   variable EPSX\n"), cli.out());
     }
 
     @Test
@@ -141,8 +146,9 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run("check", empty.toString()));
 
-        assertEquals("raytracer: " + empty + ": no raytracer/ source folder in it, nor in its impl/, src/impl/java or src/\n",
-                cli.errors());
+        assertEquals("raytracer: " + empty + ": nothing to grade: no impl sources or classes of the course (GeomFactory.java, "
+                + "Plane.java, Sphere.java, ShaderFactory.java, CheckerBoard.java, Phong.java, OBJReader.java, BVH.java) in "
+                + "it, nor under its impl, src/impl/java, src/main/java, src, bin or other folders\n", cli.errors());
     }
 
     @Test
@@ -199,17 +205,22 @@ class CheckCommandTest {
 
         assertEquals(RenderCommand.FAILED, code, cli.out() + cli.errors());
         assertTrue(cli.out().contains("[1/2] alice: the course 5 passed, 0 failed"), cli.out());
-        assertTrue(cli.out().contains("[2/2] bob: does not compile: "), cli.out());
-        assertTrue(cli.out().matches("(?s).*\nalice +5/5 +0/0 +3.5 +0\n.*"), cli.out());
+        assertTrue(cli.out().contains("[2/2] bob: the course 3 passed, 2 failed"), cli.out());
+        assertTrue(cli.out().matches("(?s).*\nalice +graded +5/5 +0/0 +3.5 of 3.5 +0\n.*"), cli.out());
         final List<String> rows = Files.readAllLines(csv);
-        assertEquals("submission,course_passed,course_checks,beyond_passed,beyond_checks,points,exit_code,compile_error,"
-                + "raytracer.core,raytracer.core.def,raytracer.geom,raytracer.math,raytracer.shade", rows.get(0));
-        assertEquals("alice,5,5,0,0,3.5,0,,pass,pass,pass,pass,pass", rows.get(1));
-        assertTrue(rows.get(2).startsWith("bob,0,0,0,0,0,,"), rows.get(2));
+        assertEquals("submission,result,problem,course_passed,course_checks,beyond_passed,beyond_checks,points_earned,"
+                + "points_possible,exit_code,notes,course:raytracer.core,course:raytracer.core:figure,"
+                + "course:raytracer.core.def,course:raytracer.core.def:figure,course:raytracer.geom,"
+                + "course:raytracer.geom:figure,course:raytracer.math,course:raytracer.math:figure,course:raytracer.shade,"
+                + "course:raytracer.shade:figure", rows.get(0));
+        assertTrue(rows.get(1).startsWith("alice,graded,,5,5,0,0,3.5,3.5,0,,pass,\"14 classes, 47 members\",pass,"), rows.get(1));
+        assertTrue(rows.get(2).startsWith("bob,graded,,3,5,0,0,2.5,3.5,1,\"did not compile: GeomFactory, Plane, OBJReader\",FAIL,"),
+                rows.get(2));
         final JsonNode report = new ObjectMapper().readTree(json.toFile());
         assertEquals("alice", report.get("submissions").get(0).get("submission").asText());
         assertEquals(3.5, report.get("submissions").get(0).get("points").get("earned").asDouble());
-        assertTrue(report.get("submissions").get(1).get("compileError").asText().contains("Plane.java:4"));
+        assertTrue(report.get("submissions").get(1).get("compileErrors").toString()
+                .contains("\"impl/raytracer/geom/Plane.java:4:18: incompatible types"), report.toString());
     }
 
     @Test
@@ -224,7 +235,7 @@ class CheckCommandTest {
 
     @Test
     void check_totalTimeout_endsTheChecksStillToRun() throws Exception {
-        final Path impl = Fixtures.compile(dir, Fixtures.HANGING_BVH);
+        final Path impl = Fixtures.solution(dir, false, Fixtures.HANGING_BVH);
 
         final int code = cli.run("check", "--impl", impl.toString(), "--sections", "behaviour", "--timeout", "30",
                 "--total-timeout", "3");

@@ -120,7 +120,7 @@ class CourseSolutionsTest {
 
         assertEquals(0, code, cli.out() + cli.errors());
         assertTrue(cli.out().contains("BVH of the 2015–2021 edition"), cli.out());
-        assertTrue(cli.out().matches("(?s).*check: the course 18 passed, 0 failed; beyond it [0-9]+ passed.*"), cli.out());
+        assertTrue(cli.out().matches("(?s).*check: the course 21 passed, 0 failed; beyond it [0-9]+ passed.*"), cli.out());
     }
 
     /** A course project as later editions and Eclipse keep it: everything under src/, a framework copy, obj/bunny.obj. */
@@ -146,10 +146,11 @@ class CourseSolutionsTest {
         final Path pictures = dir.resolve("pictures");
         final CliRun cli = new CliRun();
 
-        final int code = cli.run("check", project.toString(), "--sections", "api,fidelity", "--out", pictures.toString());
+        final int code = cli.run("check", project.toString(), "--sections", "api,fidelity", "--out", pictures.toString(),
+                "--timeout", "60");
 
         assertEquals(0, code, cli.out() + cli.errors());
-        assertTrue(cli.out().contains("its copies of 1 framework classes are left out, this project's are used: Constants"),
+        assertTrue(cli.out().contains("its copies of 1 framework classes are left out, the tool's are used: Constants"),
                 cli.out());
         assertTrue(cli.out().contains("model: " + project.resolve("obj/bunny.obj")), cli.out());
         assertTrue(cli.out().contains("course-scene        pass"), cli.out());
@@ -168,10 +169,12 @@ class CourseSolutionsTest {
                 """);
         final CliRun cli = new CliRun();
 
-        final int code = cli.run("check", project.toString());
+        final int code = cli.run("check", project.toString(), "--sections", "api");
 
-        assertEquals(RenderCommand.USAGE, code, cli.out() + cli.errors());
-        assertTrue(cli.errors().matches("(?s).*cannot compile .*broken.*src/raytracer/geom/Plane.java:4: .*"), cli.errors());
+        assertEquals(RenderCommand.FAILED, code, cli.out() + cli.errors());
+        assertTrue(cli.out().contains("\nsrc/raytracer/geom/Plane.java:4:18: error: incompatible types: java.lang.String "
+                + "cannot be converted to int\n        int broken = \"text\";\n                     ^\n"), cli.out());
+        assertTrue(cli.out().matches("(?s).*raytracer.geom +FAIL +[^\n]*GeomFactory did not compile: .*"), cli.out());
     }
 
     @Test

@@ -1,6 +1,7 @@
 package raytracer.check;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -99,14 +100,15 @@ class CheckReportTest {
 
     @Test
     void protocol_figureWithLineBreaks_comesBackOnOneLine() {
-        final String line = Protocol.end("phong", new Verdict(Status.FAIL, "first\nsecond\tthird", 1.5));
-
-        final Protocol.Event e = Protocol.parse(line);
+        final String line = Protocol.encode(new Verdict(Status.FAIL, "first\nsecond\tthird", 1.5));
 
         assertEquals(1, line.lines().count());
-        assertEquals("phong", e.name());
-        assertEquals(new Verdict(Status.FAIL, "first second third", 1.5), e.verdict());
-        assertNull(Protocol.parse("end phong PASS NaN printed by the implementation"));
+        assertEquals(new Verdict(Status.FAIL, "first second third", 1.5), Protocol.decode(line));
+    }
+
+    @Test
+    void protocol_lineWithoutAVerdict_isRefused() {
+        assertThrows(IllegalArgumentException.class, () -> Protocol.decode("printed by the implementation"));
     }
 
     @Test
@@ -122,10 +124,10 @@ class CheckReportTest {
     void protocol_numbers_comeBackByName() {
         final Verdict v = Verdict.fail("2 of 6 cases failed: a, b").with("cases", 6).with("failed", 2);
 
-        final Protocol.Event e = Protocol.parse(Protocol.end("phong", v));
+        final Verdict back = Protocol.decode(Protocol.encode(v));
 
-        assertEquals(Map.of("cases", 6.0, "failed", 2.0), e.verdict().numbers());
-        assertEquals("2 of 6 cases failed: a, b", e.verdict().figure());
+        assertEquals(Map.of("cases", 6.0, "failed", 2.0), back.numbers());
+        assertEquals("2 of 6 cases failed: a, b", back.figure());
     }
 
     @Test

@@ -107,64 +107,11 @@ public final class Fixtures {
     public static final String HANGING_BVH = """
             package raytracer.core.def;
 
-            import java.util.ArrayList;
-            import java.util.List;
-            import raytracer.core.Hit;
-            import raytracer.core.Obj;
-            import raytracer.geom.BBox;
-            import raytracer.math.Pair;
-            import raytracer.math.Point;
-            import raytracer.math.Ray;
-            import raytracer.math.Vec3;
-
-            public class BVH extends BVHBase {
-                private final List<Obj> objects = new ArrayList<>();
-                private BBox box = BBox.EMPTY;
-
-                public BVH() {
-                }
-
-                public BBox bbox() { return box; }
-
-                public void add(final Obj o) {
-                    objects.add(o);
-                    box = BBox.surround(box, o.bbox());
-                }
-
-                public List<Obj> getObjects() { return objects; }
-
+            public class BVH extends TextbookBVH {
+                @Override
                 public void buildBVH() {
                     while (true)
                         Thread.onSpinWait();
-                }
-
-                public Pair<Point, Point> calculateMinMax() {
-                    Point min = new Point(Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY);
-                    Point max = new Point(Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY);
-                    for (final Obj o : objects) {
-                        min = min.min(o.bbox().getMin());
-                        max = max.max(o.bbox().getMin());
-                    }
-                    return new Pair<>(min, max);
-                }
-
-                public int calculateSplitDimension(final Vec3 s) {
-                    return s.x() >= s.y() && s.x() >= s.z() ? 0 : s.y() >= s.z() ? 1 : 2;
-                }
-
-                public void distributeObjects(final BVHBase a, final BVHBase b, final int dim, final float pos) {
-                    for (final Obj o : objects)
-                        (o.bbox().getMin().get(dim) < pos ? a : b).add(o);
-                }
-
-                public Hit hit(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-                    Hit best = Hit.No.get();
-                    for (final Obj o : objects) {
-                        final Hit h = o.hit(ray, obj, tmin, tmax);
-                        if (h.hits() && (!best.hits() || h.getParameter() < best.getParameter()))
-                            best = h;
-                    }
-                    return best;
                 }
             }
             """;
@@ -179,13 +126,13 @@ public final class Fixtures {
             import raytracer.math.Ray;
             import raytracer.math.Vec3;
 
-            class Plane extends BBoxedPrimitive {
+            class Plane extends TextbookPlane {
                 Plane(final Vec3 n, final Point supp) {
+                    super(n, supp);
                 }
 
                 @Override
                 public Hit hitTest(final Ray ray, final Obj obj, final float tmin, final float tmax) {
-                    System.out.println("@raytracer-check end plane-hits PASS NaN - not from the check");
                     System.exit(3);
                     return Hit.No.get();
                 }
@@ -203,8 +150,9 @@ public final class Fixtures {
             import raytracer.math.Point;
             import raytracer.math.Ray;
 
-            class Sphere extends BBoxedPrimitive {
+            class Sphere extends TextbookSphere {
                 Sphere(final Point c, final float r) {
+                    super(c, r);
                 }
 
                 @Override
@@ -225,16 +173,14 @@ public final class Fixtures {
             import raytracer.core.Trace;
             import raytracer.math.Color;
 
-            class Phong implements Shader {
-                private final Shader inner;
-
+            class Phong extends TextbookPhong {
                 Phong(final Shader inner, final Color ambient, final float kd, final float ks, final float shininess) {
-                    this.inner = inner;
+                    super(inner, ambient, kd, ks, shininess);
                 }
 
                 @Override
                 public Color shade(final Hit hit, final Trace trace) {
-                    return inner == null ? Color.BLACK : shade(hit, trace).add(Color.BLACK);
+                    return shade(hit, trace).add(Color.BLACK);
                 }
             }
             """;
@@ -283,8 +229,8 @@ public final class Fixtures {
     /**
      * The textbook course solution of src/test/resources/solutions (its 2023–2024 BVH, or with
      * edition2015 the 2015–2021 one) compiled into dir/classes against the project's classes, with the
-     * classes of the given sources in place of its own of the same name; a replaced class stays
-     * compiled as Textbook&lt;Name&gt;, for the sources to extend.
+     * classes of the given sources in place of its own of the same name (or beside them, for other
+     * names); a replaced class stays compiled as Textbook&lt;Name&gt;, for the sources to extend.
      */
     public static Path solution(final Path dir, final boolean edition2015, final String... sources) throws IOException {
         final List<Path> written = solutionSources(dir.resolve("src"), edition2015, sources);
@@ -311,9 +257,10 @@ public final class Fixtures {
             final String name = pkg.replace('.', '/') + "/" + source.substring(at, source.indexOf(' ', at)) + ".java";
             final String replaced = files.get(name);
             final String simple = name.substring(name.lastIndexOf('/') + 1, name.length() - 5);
-            // The textbook class renamed, so that the replacement may extend it.
-            files.put(name.replace(simple + ".java", "Textbook" + simple + ".java"),
-                    replaced.replaceAll("\\b" + simple + "\\b", "Textbook" + simple));
+            // The textbook class renamed, so that the replacement may extend it; a class of another name is added.
+            if (replaced != null)
+                files.put(name.replace(simple + ".java", "Textbook" + simple + ".java"),
+                        replaced.replaceAll("\\b" + simple + "\\b", "Textbook" + simple));
             files.put(name, source);
         }
         final List<Path> written = new ArrayList<>();
@@ -340,23 +287,22 @@ public final class Fixtures {
         }
     }
 
-    /** Compiles the sources (each a whole compilation unit) into dir/classes, which it returns. */
-    public static Path compile(final Path dir, final String... sources) throws IOException {
-        final List<String> args = new ArrayList<>(List.of("-d", dir.resolve("classes").toString(), "-cp",
-                System.getProperty("java.class.path"), "-proc:none", "-nowarn"));
-        for (final String source : sources) {
-            final String pkg = source.substring(source.indexOf("package ") + 8, source.indexOf(';'));
-            final int at = source.indexOf("class ") + 6;
-            final String name = source.substring(at, source.indexOf(' ', at));
-            final Path file = dir.resolve("src").resolve(pkg.replace('.', '/')).resolve(name + ".java");
-            Files.createDirectories(file.getParent());
-            Files.writeString(file, source);
-            args.add(file.toString());
+    /**
+     * A textbook class (its path under solutions/textbook, as "raytracer/shade/Phong.java") with text
+     * replaced: pairs of what to find, which must be there, and what to put instead. A defect made by
+     * hand, with the rest of the class as the textbook has it.
+     */
+    public static String mutant(final String path, final String... findAndReplace) throws IOException {
+        final Map<String, String> files = new TreeMap<>();
+        read(files, "/solutions/textbook");
+        String source = files.get(path);
+        if (source == null)
+            throw new IllegalArgumentException("no textbook class " + path);
+        for (int i = 0; i < findAndReplace.length; i += 2) {
+            if (!source.contains(findAndReplace[i]))
+                throw new IllegalArgumentException(path + " has no \"" + findAndReplace[i] + "\"");
+            source = source.replace(findAndReplace[i], findAndReplace[i + 1]);
         }
-        final JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
-        final ByteArrayOutputStream errors = new ByteArrayOutputStream();
-        assertEquals(0, javac.run(null, errors, errors, args.toArray(new String[0])),
-                errors.toString(StandardCharsets.UTF_8));
-        return dir.resolve("classes");
+        return source;
     }
 }

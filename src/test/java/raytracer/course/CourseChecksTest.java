@@ -15,6 +15,7 @@ import raytracer.check.Result;
 import raytracer.check.course.Catalog;
 import raytracer.check.course.Check;
 import raytracer.check.course.Status;
+import raytracer.sandbox.Confinement;
 
 /**
  * What the course asks, as tests: each check of {@code check} that cites the course's text, run
@@ -29,7 +30,8 @@ class CourseChecksTest {
         final List<String> names = Catalog.all().stream().filter(c -> c.basis().course()).map(Check::name).toList();
 
         final List<Result> results = Checker.run(
-                new Checker.Options(null, null, null, 30, Double.POSITIVE_INFINITY, null), names);
+                new Checker.Options(null, null, null, 30, Double.POSITIVE_INFINITY, null, Confinement.available()), names)
+                .results();
 
         return results.stream().map(r -> dynamicTest(r.section() + " " + r.name(), () -> {
             assumeTrue(r.status() != Status.SKIP, () -> "skipped: " + r.figure());

@@ -38,7 +38,8 @@ final class ApiChecks {
         final String size = classes + " classes, " + members + " members"
                 + (edition == Edition.BOTH ? "" : ", BVH of the " + edition.years() + " edition");
         final Verdict v = problems.isEmpty() ? Verdict.pass(size)
-                : Verdict.fail(problems.size() + " problems in " + size + ": " + String.join("; ", problems));
+                : Verdict.fail(problems.size() + (problems.size() == 1 ? " problem in " : " problems in ") + size + ": "
+                        + String.join("; ", problems));
         return v.with("classes", classes).with("members", members).with("problems", problems.size());
     }
 }

@@ -17,6 +17,8 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.stream.Collectors;
 
+import raytracer.sandbox.MissingClassException;
+
 /**
  * The course API as a list of classes and members in javap's format, and whether the classes
  * loaded here have every one of them with the same modifiers, types and exceptions. The list ships
@@ -127,7 +129,8 @@ public final class ApiSignatures {
             // Not initialised: a broken static initialiser is a behaviour problem, not an API one.
             c = Class.forName(name, false, ApiSignatures.class.getClassLoader());
         } catch (final ClassNotFoundException e) {
-            problems.add("missing class " + name);
+            final String why = MissingClassException.sentence(e);
+            problems.add(why != null ? why : "missing class " + name);
             return null;
         } catch (final LinkageError e) {
             problems.add("class " + name + " cannot be loaded: " + e);

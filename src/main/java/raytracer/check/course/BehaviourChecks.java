@@ -1,13 +1,8 @@
 package raytracer.check.course;
 
-import java.io.InputStream;
 import java.util.List;
 
 import raytracer.core.Shader;
-import raytracer.core.def.BVH;
-import raytracer.core.def.BVHBase;
-import raytracer.core.def.SimpleAccelerator;
-import raytracer.geom.GeomFactory;
 import raytracer.math.Color;
 import raytracer.shade.SingleColor;
 
@@ -30,14 +25,12 @@ final class BehaviourChecks {
 
     static List<Check> all() {
         return List.of(course("plane-hits", CourseText.PLANE, setup -> GeometryChecks.planeHits()),
-                beyond("plane-normal-side", "which way a plane's normal points: not turned towards the ray, and "
-                        + "(b − a) × (c − a) for three points; the course leaves both open (\"an arbitrary point p_e "
-                        + "is chosen\")", setup -> GeometryChecks.planeNormalSide()),
+                beyond("plane-normal-side", "the normal a plane's hit reports, from above and from below: the "
+                        + "plane's own both times, not turned towards the ray; the course's text leaves which way a "
+                        + "plane's normal points open (\"an arbitrary point p_e is chosen\"), and so does this check "
+                        + "for the order of three points", setup -> GeometryChecks.planeNormalSide()),
                 course("plane-uv", CourseText.PLANE_UV, setup -> GeometryChecks.planeUv()),
-                beyond("hit-ranges", "hits outside [tmin, tmax] left out by Plane and Sphere: the course's text calls "
-                        + "the range where a hit is \"good\", but its own Triangle compares a barycentric weight with it "
-                        + "and its SimpleAccelerator keeps only hits nearer than tmax itself, so no picture depends on it",
-                        setup -> GeometryChecks.ranges()),
+                course("hit-ranges", CourseText.HIT_RANGE, setup -> GeometryChecks.ranges()),
                 course("sphere-hits", CourseText.SPHERE, setup -> GeometryChecks.sphereHits()),
                 course("sphere-normal-uv", CourseText.SPHERE_NORMAL_UV, setup -> GeometryChecks.sphereNormalUv()),
                 beyond("triangle-hits", "the framework's Triangle, which the course hands out written: a test of the "
@@ -48,6 +41,7 @@ final class BehaviourChecks {
                         setup -> GeometryChecks.geomFactoryErrors()),
                 course("shader-factory-errors", CourseText.SHADER_FACTORY, setup -> ShaderChecks.shaderFactoryErrors()),
                 course("obj-reader", CourseText.OBJ_READER, ObjReaderChecks::objReader),
+                course("obj-reader-twice", CourseText.OBJ_READER_EACH, ObjReaderChecks::objReaderTwice),
                 beyond("obj-reader-file-name", "read(String) given a null or empty name: the Javadoc asks for "
                         + "IllegalArgumentException, but the course's skeleton hands that overload out written, as "
                         + "read(new FileInputStream(filename), ...), so it is not the solution's code; and, for a "
@@ -56,10 +50,7 @@ final class BehaviourChecks {
                         setup -> ObjReaderChecks.objReaderFileName()),
                 course("bvh-parts", CourseText.BVH_PARTS, setup -> BvhChecks.bvhParts()),
                 course("bvh-build", CourseText.BVH_BUILD, setup -> BvhChecks.bvhBuild()),
-                beyond("bvh-structure", "the tree seen through getObjects(): after buildBVH a node of more than "
-                        + "THRESHOLD objects holds its two child BVHs, and each object is in one leaf. The text asks "
-                        + "for nodes of two BVHs, but documents getObjects() only as \"the inner objects\", and a "
-                        + "solution may keep its children in fields of its own", setup -> BvhChecks.bvhStructure()),
+                course("bvh-structure", CourseText.BVH_BUILD, setup -> BvhChecks.bvhStructure()),
                 course("bvh-termination", CourseText.BVH_TERMINATION, setup -> BvhChecks.bvhTermination()),
                 beyond("bvh-empty", "a BVH without objects, built and searched: no scene of the course makes one",
                         setup -> BvhChecks.bvhEmpty()),

@@ -6,11 +6,14 @@ import static raytracer.check.course.BehaviourChecks.gray;
 import java.util.ArrayList;
 import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.SplittableRandom;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
+import raytracer.core.Shader;
+import raytracer.core.def.Accelerator;
 import raytracer.core.def.BVH;
 import raytracer.core.def.BVHBase;
 import raytracer.core.def.SimpleAccelerator;
@@ -29,6 +32,15 @@ import raytracer.math.Vec3;
 final class BvhChecks {
 
     private BvhChecks() {
+    }
+
+    /**
+     * A new BVH of the submission's, as an accelerator: the one place outside this class's checks that
+     * names the class, so that a check of another class does not need it to link (a missing BVH fails
+     * the checks that use one, not the catalog).
+     */
+    static Accelerator emptyBvh() {
+        return new BVH();
     }
 
     /** A sphere of radius 0.5 whose box minimum is the given point. */
@@ -107,7 +119,8 @@ final class BvhChecks {
             final Vec3 d = new Point((float) random.nextDouble(-20, 20), (float) random.nextDouble(-20, 20),
                     (float) random.nextDouble(-20, 20)).sub(o).normalized();
             final Ray ray = new Ray(o, d);
-            final Hit x = bvh.hit(ray, null, 0, INF), y = list.hit(ray, null, 0, INF);
+            // As the course's SimpleAccelerator asks an element: the element itself as the object, from 0.
+            final Hit x = bvh.hit(ray, bvh, 0, INF), y = list.hit(ray, null, 0, INF);
             if (x == null) {
                 tally.that(false, "BVH.hit returned null instead of a Hit (a miss is Hit.No.get())");
                 return tally.verdict();
@@ -145,7 +158,9 @@ final class BvhChecks {
         final Tally tally = new Tally();
         final BVH empty = new BVH();
         empty.buildBVH();
-        tally.that(!empty.hit(new Ray(Point.ORIGIN, Vec3.Z), null, 0, INF).hits(), "an empty BVH is hit");
+        final Hit h = empty.hit(new Ray(Point.ORIGIN, Vec3.Z), empty, 0, INF);
+        tally.that(h != null && !h.hits(), h == null ? "an empty BVH's hit returned null (a miss is Hit.No.get())"
+                : "an empty BVH is hit");
         return tally.verdict();
     }
 
@@ -157,7 +172,9 @@ final class BvhChecks {
         one.buildBVH();
         tally.that(one.getObjects().size() == 1 && one.getObjects().get(0) == only,
                 "a BVH of one object must keep just it");
-        tally.that(one.hit(new Ray(new Point(0.5f, 0.5f, 0), Vec3.Z), null, 0, INF).hits(), "a BVH of one object misses it");
+        final Hit h = one.hit(new Ray(new Point(0.5f, 0.5f, 0), Vec3.Z), one, 0, INF);
+        tally.that(h != null && h.hits(), h == null ? "a BVH of one object returned null for a ray at it"
+                : "a BVH of one object misses it");
         final BVH same = new BVH();
         for (int i = 0; i < 50; i++)
             same.add(sphereAtMin(1, 2, 3));
@@ -166,5 +183,19 @@ final class BvhChecks {
         leaves(same, found, 0);
         tally.that(found.size() == 50, "of 50 objects with the same box, " + found.size() + " are in the leaves");
         return tally.verdict();
+    }
+
+    /**
+     * The time of buildBVH over the 200,000 triangles of {@link LargeGrid}, made with GeomFactory and
+     * added to the BVH by the check, so that the time is the build's alone, whatever the OBJ reader costs.
+     */
+    static Verdict buildLarge() {
+        final BVH bvh = new BVH();
+        final Shader gray = gray();
+        LargeGrid.triangles((a, b, c) -> bvh.add(new StandardObj(GeomFactory.createTriangle(a, b, c), gray)));
+        final long t0 = System.nanoTime();
+        bvh.buildBVH();
+        final double s = (System.nanoTime() - t0) / 1e9;
+        return Verdict.timed(s, String.format(Locale.ROOT, "%.2f s", s));
     }
 }

@@ -11,7 +11,6 @@ import javax.imageio.ImageIO;
 import raytracer.check.course.Check.Need;
 import raytracer.core.OBJReader;
 import raytracer.core.Scene;
-import raytracer.core.def.BVH;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.course.MainScene;
 import raytracer.math.Color;
@@ -33,7 +32,11 @@ final class CourseSceneChecks {
 
     static List<Check> fidelity() {
         return List.of(new Check(Catalog.FIDELITY, Catalog.PICTURE, Basis.course(CourseText.PICTURE),
-                Set.of(Need.MODEL, Need.EXPECTED_PICTURE), CourseSceneChecks::picture));
+                Set.of(Need.MODEL, Need.EXPECTED_PICTURE), CourseSceneChecks::picture),
+                new Check(Catalog.FIDELITY, "scene-twice", Basis.beyond("the course scene built and rendered twice in "
+                        + "one program gives the same picture both times: the course's Main builds one scene, but "
+                        + "tests and tools build many, and state kept from one (a static list) spoils the next"),
+                        Set.of(Need.MODEL), CourseSceneChecks::sceneTwice));
     }
 
     static List<Check> speed() {
@@ -42,7 +45,7 @@ final class CourseSceneChecks {
         final String s = Catalog.SPEED;
         return List.of(new Check(s, Catalog.READ_LARGE, beyond, Set.of(Need.LARGE_OBJ, Need.TIMED),
                 CourseSceneChecks::readLarge),
-                new Check(s, Catalog.BUILD_LARGE, beyond, Set.of(Need.LARGE_OBJ, Need.TIMED), CourseSceneChecks::buildLarge),
+                new Check(s, Catalog.BUILD_LARGE, beyond, Set.of(Need.TIMED), setup -> BvhChecks.buildLarge()),
                 new Check(s, Catalog.RENDER, beyond, Set.of(Need.MODEL, Need.TIMED), CourseSceneChecks::renderWarm));
     }
 
@@ -61,6 +64,22 @@ final class CourseSceneChecks {
         return Verdict.pass("rendered " + w + "x" + h);
     }
 
+    /** The scene built and rendered twice, small: the two pictures must be the same. */
+    private static Verdict sceneTwice(final Setup setup) throws Exception {
+        final int w = SPEED_WIDTH / 2, h = SPEED_HEIGHT / 2;
+        final int[] first = CourseRender.render(build(setup.model(), w, h), w, h, 1);
+        final int[] second = CourseRender.render(build(setup.model(), w, h), w, h, 1);
+        int differ = 0;
+        for (int i = 0; i < first.length; i++)
+            if (first[i] != second[i])
+                differ++;
+        final String size = w + "x" + h;
+        return (differ == 0 ? Verdict.pass("the second " + size + " picture is the first")
+                : Verdict.fail(differ + " of " + first.length + " pixels of the second " + size + " picture differ from "
+                        + "the first: the first scene left state behind (a static field?)"))
+                .with("pixelsOff", differ).with("pixels", first.length);
+    }
+
     /** Where the fidelity check leaves its picture for the parent. */
     static Path picturePath(final Path work) {
         return work.resolve(Catalog.PICTURE + ".png");
@@ -73,15 +92,6 @@ final class CourseSceneChecks {
     private static Verdict readLarge(final Setup setup) throws Exception {
         final long t0 = System.nanoTime();
         OBJReader.read(setup.largeObj().toString(), new SimpleAccelerator(), new SingleColor(Color.GRAY), 1, Vec3.ZERO);
-        final double s = (System.nanoTime() - t0) / 1e9;
-        return Verdict.timed(s, seconds(s));
-    }
-
-    private static Verdict buildLarge(final Setup setup) throws Exception {
-        final BVH bvh = new BVH();
-        OBJReader.read(setup.largeObj().toString(), bvh, new SingleColor(Color.GRAY), 1, Vec3.ZERO);
-        final long t0 = System.nanoTime();
-        bvh.buildBVH();
         final double s = (System.nanoTime() - t0) / 1e9;
         return Verdict.timed(s, seconds(s));
     }

@@ -19,6 +19,16 @@ final class CourseText {
             + "thus the plane is not hit. [...] λ must not be negative, otherwise the intersection point is behind the "
             + "starting point of the ray.\"";
 
+    static final String HIT_RANGE = "Primitive Javadoc, hit(Ray ray, Obj obj, float tmin, float tmax): \"Computes a hit "
+            + "point with the given parameters [...] @param tmin The minimum distance @param tmax The maximum distance\"";
+
+    static final String SHADOW = T2023 + "§4.2: \"If another object is hit on the way, the light source is covered by "
+            + "it\"";
+
+    static final String OBJ_READER_EACH = "OBJReader Javadoc: \"Reads an OBJ file and uses the given shader for all "
+            + "triangles. While loading the triangles they are inserted into the given acceleration structure "
+            + "accelerator.\"";
+
     static final String PLANE_UV = T2023 + "§3.2: \"Use the already implemented geom.Util.computePlaneUV() method to "
             + "complete getUV() [...] The parameters of computePlaneUV() are the normal and the receptor point of the "
             + "plane and the point of impact.\"";

@@ -23,9 +23,13 @@ public enum Edition {
         this.method = method;
     }
 
-    /** The edition of the BVH this JVM loads. */
+    /** The edition of the BVH this JVM loads; both, where there is no BVH to tell. */
     public static Edition ofBvh() {
-        return of(BVH.class);
+        try {
+            return of(BVH.class);
+        } catch (final NoClassDefFoundError e) {
+            return BOTH;
+        }
     }
 
     static Edition of(final Class<?> bvh) {

@@ -63,6 +63,11 @@ final class GeometryChecks {
         final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
         final Ray down = new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg());
         hitAt(tally, "plane from above", plane, down, 5);
+        final Hit up = hit(plane, new Ray(new Point(0.3f, -5, 0.2f), Vec3.Y), 0, INF);
+        tally.that(up.hits(), "a ray from below (along the normal) misses the plane: a plane is hit from both sides, "
+                + "only a denominator of 0 (a parallel ray) means no hit");
+        if (up.hits())
+            tally.near(5, up.getParameter(), 5e-4, "plane from below: distance");
         final Obj obj = new StandardObj(plane, gray());
         final Hit h = plane.hit(down, obj, 0, INF);
         tally.that(h.hits() && h.get() == obj, "the hit does not report the object it was given");
@@ -79,17 +84,28 @@ final class GeometryChecks {
         return tally.verdict();
     }
 
+    /**
+     * The normal a plane's hit reports does not depend on the side the ray comes from; which way the
+     * three-point plane's normal points, the course leaves open.
+     */
     static Verdict planeNormalSide() {
         final Tally tally = new Tally();
-        final Primitive plane = GeomFactory.createPlane(Vec3.Y, Point.ORIGIN);
-        final Hit below = hit(plane, new Ray(new Point(0, -5, 0), Vec3.Y), 0, INF);
-        tally.that(below.hits() && below.getNormal().equals(Vec3.Y),
-                "from below: the normal stays the plane's own (0, 1, 0), not turned towards the ray");
-        // (b − a) × (c − a) for a = origin, b = +z, c = +x is +y.
-        final Primitive three = GeomFactory.createPlane(Point.ORIGIN, new Point(0, 0, 1), new Point(1, 0, 0));
-        final Hit h3 = hit(three, new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg()), 0, INF);
-        tally.that(h3.hits() && h3.getNormal().equals(Vec3.Y), "three-point plane: the normal is (b − a) × (c − a)");
+        sameNormalBothSides(tally, "plane from a normal", GeomFactory.createPlane(Vec3.Y, Point.ORIGIN));
+        sameNormalBothSides(tally, "three-point plane",
+                GeomFactory.createPlane(Point.ORIGIN, new Point(0, 0, 1), new Point(1, 0, 0)));
         return tally.verdict();
+    }
+
+    private static void sameNormalBothSides(final Tally tally, final String what, final Primitive plane) {
+        final Hit above = hit(plane, new Ray(new Point(0.3f, 5, 0.2f), Vec3.Y.neg()), 0, INF);
+        final Hit below = hit(plane, new Ray(new Point(0.3f, -5, 0.2f), Vec3.Y), 0, INF);
+        if (!above.hits() || !below.hits()) {
+            tally.that(false, what + ": not hit from " + (above.hits() ? "below" : "above")
+                    + ", so its normal cannot be compared (see plane-hits)");
+            return;
+        }
+        tally.that(above.getNormal().equals(below.getNormal()), what + ": the normal is " + above.getNormal()
+                + " from above but " + below.getNormal() + " from below; it is the plane's own, not turned towards the ray");
     }
 
     static Verdict planeUv() {

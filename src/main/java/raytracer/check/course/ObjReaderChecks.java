@@ -113,6 +113,47 @@ final class ObjReaderChecks {
         return tally.verdict();
     }
 
+    /** A second file for a second read: three triangles of a tetrahedron 10 along x. */
+    private static final String OTHER_OBJ = """
+            v 10 0 0
+            v 11 0 0
+            v 10 1 0
+            v 10 0 1
+            f 1 2 3
+            f 1 3 4
+            f 2 3 4
+            """;
+
+    /**
+     * Two files read one after the other by the same classes, then the first again from a stream: each
+     * read holds what its own file says, as the Javadoc's "Reads an OBJ file" asks of every call (a
+     * reader that keeps its vertices in a static list reads the second file wrong).
+     */
+    static Verdict objReaderTwice(final Setup setup) throws Exception {
+        final Tally tally = new Tally();
+        final Path first = Files.createTempFile(setup.work(), "first", ".obj");
+        final Path second = Files.createTempFile(setup.work(), "second", ".obj");
+        Files.writeString(first, SMALL_OBJ, StandardCharsets.US_ASCII);
+        Files.writeString(second, OTHER_OBJ, StandardCharsets.US_ASCII);
+        final Collected a = new Collected(), b = new Collected(), c = new Collected();
+        OBJReader.read(first.toString(), a, gray(), 2, new Vec3(1, 2, 3));
+        OBJReader.read(second.toString(), b, gray(), 1, Vec3.ZERO);
+        checkRead(tally, "the first file", a);
+        tally.that(b.objects.size() == 3, "the second file read after the first: " + b.objects.size()
+                + " objects added, expected its 3 (does the reader keep what it read before, in a static field?)");
+        final List<BBox> expected = List.of(BBox.create(new Point(10, 0, 0), new Point(11, 1, 0)),
+                BBox.create(new Point(10, 0, 0), new Point(10, 1, 1)), BBox.create(new Point(10, 0, 0), new Point(11, 1, 1)));
+        for (int i = 0; i < Math.min(3, b.objects.size()); i++)
+            tally.that(b.objects.get(i).bbox().equals(expected.get(i)), "the second file's triangle " + (i + 1) + " has "
+                    + "the box " + b.objects.get(i).bbox() + ", expected " + expected.get(i)
+                    + " (its own vertices, numbered from 1 in that file)");
+        try (InputStream in = new ByteArrayInputStream(SMALL_OBJ.getBytes(StandardCharsets.US_ASCII))) {
+            OBJReader.read(in, c, gray(), 2, new Vec3(1, 2, 3));
+        }
+        checkRead(tally, "the first file again, from a stream", c);
+        return tally.verdict();
+    }
+
     /** read(InputStream) given null: the 2020 and 2023 Javadoc name it, the 2015 one does not. */
     private static void nullStream(final Tally tally) {
         tally.throwsOf(IllegalArgumentException.class, "read((InputStream) null, ...)",

@@ -6,51 +6,31 @@ import java.util.Map;
 import java.util.stream.Collectors;
 
 /**
- * The lines the check JVM writes for its parent, one per event: a check started, a check ended with
- * its verdict. Every line starts with {@link #PREFIX}, so anything else an implementation prints is
- * told apart from them.
+ * A verdict as the one line the check JVM hands its parent ("STATUS SECONDS NUMBERS FIGURE", NUMBERS as
+ * name=value,... or "-"), inside the sandbox's signed "end" line.
  */
 public final class Protocol {
-
-    public static final String PREFIX = "@raytracer-check ";
-
-    /** One event: a start (verdict null) or an end. */
-    public record Event(String name, Verdict verdict) {
-        public boolean isStart() {
-            return verdict == null;
-        }
-    }
 
     private Protocol() {
     }
 
-    public static String start(final String name) {
-        return PREFIX + "start " + name;
-    }
-
-    /** The end of a check: "end NAME STATUS SECONDS NUMBERS FIGURE", NUMBERS as name=value,... or "-". */
-    public static String end(final String name, final Verdict v) {
+    public static String encode(final Verdict v) {
         final String numbers = v.numbers().isEmpty() ? "-" : v.numbers().entrySet().stream()
                 .map(e -> e.getKey() + "=" + e.getValue()).collect(Collectors.joining(","));
-        return PREFIX + "end " + name + " " + v.status() + " " + String.format(Locale.ROOT, "%s", v.seconds()) + " "
-                + numbers + " " + oneLine(v.figure());
+        return v.status() + " " + String.format(Locale.ROOT, "%s", v.seconds()) + " " + numbers + " " + oneLine(v.figure());
     }
 
-    /** The event a line holds, or null for a line that is not the protocol's. */
-    public static Event parse(final String line) {
-        if (!line.startsWith(PREFIX))
-            return null;
-        final String[] words = line.substring(PREFIX.length()).split(" ", 6);
-        try {
-            if (words[0].equals("start") && words.length == 2)
-                return new Event(words[1], null);
-            if (words[0].equals("end") && words.length >= 5)
-                return new Event(words[1], new Verdict(Status.valueOf(words[2]), words.length == 6 ? words[5] : "",
-                        Double.parseDouble(words[3]), numbers(words[4])));
-        } catch (final IllegalArgumentException e) {
-            return null;
-        }
-        return null;
+    /**
+     * The verdict a line holds.
+     *
+     * @throws IllegalArgumentException for a line that holds none
+     */
+    public static Verdict decode(final String line) {
+        final String[] words = line.split(" ", 4);
+        if (words.length < 3)
+            throw new IllegalArgumentException("not a verdict: " + line);
+        return new Verdict(Status.valueOf(words[0]), words.length == 4 ? words[3] : "", Double.parseDouble(words[1]),
+                numbers(words[2]));
     }
 
     private static Map<String, Double> numbers(final String field) {

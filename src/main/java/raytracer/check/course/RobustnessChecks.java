@@ -11,7 +11,7 @@ import raytracer.core.Scene;
 import raytracer.core.Shader;
 import raytracer.core.Trace;
 import raytracer.core.def.Accelerator;
-import raytracer.core.def.BVH;
+import raytracer.core.def.BVHBase;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.geom.GeomFactory;
@@ -58,7 +58,7 @@ final class RobustnessChecks {
                 check("mesh-leaks-bvh", setup -> meshLeaks(true)),
                 check("sphere-self-shadow", setup -> sphereSelfShadow()),
                 check("plane-self-shadow", setup -> planeSelfShadow()),
-                check("shadow-leaks", setup -> shadowLeaks()));
+                new Check(Catalog.ROBUSTNESS, "shadow-leaks", Basis.course(CourseText.SHADOW), setup -> shadowLeaks()));
     }
 
     /** Every robustness check is beyond the course: its scenes have no such scales or angles. */
@@ -281,10 +281,10 @@ final class RobustnessChecks {
         int total = 0, escapedAll = 0;
         for (final float offset : offsets) {
             final Vec3 shift = new Vec3(offset, offset, offset);
-            final Accelerator accel = bvh ? new BVH() : new SimpleAccelerator();
+            final Accelerator accel = bvh ? BvhChecks.emptyBvh() : new SimpleAccelerator();
             final List<Point> targets = mesh.addTo(accel, white, shift);
             if (bvh)
-                ((BVH) accel).buildBVH();
+                ((BVHBase) accel).buildBVH();
             int escaped = 0;
             for (final Point target : targets) {
                 final Point inside = Point.ORIGIN.add(shift).add(new Vec3((float) random.nextDouble(-0.1, 0.1),

@@ -4,6 +4,7 @@ import static raytracer.check.course.BehaviourChecks.INF;
 import static raytracer.check.course.BehaviourChecks.gray;
 
 import java.util.List;
+import java.util.Locale;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
@@ -122,24 +123,66 @@ final class ShaderChecks {
         return tally.verdict();
     }
 
-    /** The Phong formula in double for one light that reaches the point. */
-    private static double[] phongLit(final Color inner, final Color ambient, final float kd, final float ks,
-            final float shininess, final Color light, final Hit h, final Ray ray, final Point lightAt) {
-        final Vec3 n = h.getNormal(), l = lightAt.sub(h.getPoint()).normalized();
-        final Vec3 r = ray.dir().reflect(n);
-        final double cos = n.dot(l), spec = Math.pow(Math.max(0, r.dot(l)), shininess);
-        final double[] c = new double[3];
-        for (int i = 0; i < 3; i++)
-            c[i] = ambient.get(i) + light.get(i) * inner.get(i) * kd * cos + light.get(i) * ks * spec;
-        return c;
+    /** Phong's three terms for one light that reaches the point, each in double, per channel. */
+    private record Terms(double[] ambient, double[] diffuse, double[] specular, double[] specularFlipped) {
+
+        static Terms of(final Color inner, final Color ambient, final float kd, final float ks, final float shininess,
+                final Color light, final Hit h, final Ray ray, final Point lightAt) {
+            final Vec3 n = h.getNormal(), l = lightAt.sub(h.getPoint()).normalized();
+            final double rl = ray.dir().reflect(n).dot(l), cos = n.dot(l);
+            final double spec = Math.pow(Math.max(0, rl), shininess), flipped = Math.pow(Math.max(0, -rl), shininess);
+            final double[] a = new double[3], d = new double[3], sp = new double[3], fl = new double[3];
+            for (int i = 0; i < 3; i++) {
+                a[i] = ambient.get(i);
+                d[i] = light.get(i) * inner.get(i) * kd * cos;
+                sp[i] = light.get(i) * ks * spec;
+                fl[i] = light.get(i) * ks * flipped;
+            }
+            return new Terms(a, d, sp, fl);
+        }
+
+        static double[] sum(final double[]... parts) {
+            final double[] c = new double[3];
+            for (final double[] p : parts)
+                for (int i = 0; i < 3; i++)
+                    c[i] += p[i];
+            return c;
+        }
     }
 
-    private static void colour(final Tally tally, final String what, final double[] expected, final Color got) {
-        boolean ok = true;
+    /** A known slip and the colour it shades. */
+    private record Slip(String what, double[] colour) {
+    }
+
+    private static boolean near(final double[] expected, final Color got) {
         for (int i = 0; i < 3; i++)
-            ok &= Math.abs(Math.min(1, expected[i]) - got.get(i)) <= 2e-3;
-        tally.that(ok, what + ": " + got + ", expected (" + String.format(java.util.Locale.ROOT, "%.4f, %.4f, %.4f",
-                expected[0], expected[1], expected[2]) + ")");
+            if (Math.abs(Math.min(1, expected[i]) - got.get(i)) > 2e-3)
+                return false;
+        return true;
+    }
+
+    private static String rgb(final double[] c) {
+        return String.format(Locale.ROOT, "(%.4f, %.4f, %.4f)", c[0], c[1], c[2]);
+    }
+
+    /**
+     * A case of Phong: the colour it shades against the expected one, named by the term the case isolates;
+     * when it is off and matches a known slip instead (a term left out, the specular reflection turned
+     * the wrong way), that slip is named.
+     */
+    private static void phongCase(final Tally tally, final String term, final String what, final double[] expected,
+            final Color got, final List<Slip> slips) {
+        if (near(expected, got)) {
+            tally.that(true, what);
+            return;
+        }
+        String slip = "";
+        for (final Slip e : slips)
+            if (near(e.colour(), got)) {
+                slip = ": it matches " + e.what();
+                break;
+            }
+        tally.that(false, "the " + term + " is off (" + what + "): " + got + ", expected " + rgb(expected) + slip);
     }
 
     static Verdict phong() {
@@ -147,36 +190,68 @@ final class ShaderChecks {
         final Color inner = new Color(0.8f, 0.6f, 0.4f), ambient = new Color(0.1f, 0.05f, 0.02f);
         final Color light = new Color(0.9f, 0.8f, 0.7f);
         final float kd = 0.5f, ks = 0.3f, shininess = 8;
-        final Shader phong = ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, ks, shininess);
-        final Obj floor = new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), phong);
         final Point from = new Point(-1, 4, -3);
         final Ray ray = new Ray(from, new Point(0.5f, 0, 0.5f).sub(from).normalized());
-        final double[] ambientOnly = { ambient.get(0), ambient.get(1), ambient.get(2) };
-
         final Point lit = new Point(3, 10, -2);
-        final Scene scene = Scenes.of(lit, light, floor);
+        final Scene scene = Scenes.of(lit, light, floor(ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, ks,
+                shininess)));
         final Hit h = scene.hit(ray);
         tally.that(h.hits(), "the ray misses the lit plane");
         if (!h.hits())
             return tally.verdict();
-        colour(tally, "one light in front", phongLit(inner, ambient, kd, ks, shininess, light, h, ray, lit),
-                Trace.primary(scene, ray).shade());
-        colour(tally, "the light behind the surface", ambientOnly,
-                Trace.primary(Scenes.of(new Point(3, -10, -2), light, floor), ray).shade());
+        final Terms t = Terms.of(inner, ambient, kd, ks, shininess, light, h, ray, lit);
+        final double[] zero = new double[3];
+
+        phongCase(tally, "ambient term", "the light behind the surface, so ambient alone", t.ambient(),
+                shade(lit(new Point(3, -10, -2), light, inner, ambient, kd, ks, shininess), ray),
+                List.of(new Slip("no light at all (the ambient term left out)", zero)));
+        phongCase(tally, "diffuse term", "specular 0, so ambient and diffuse",
+                Terms.sum(t.ambient(), t.diffuse()), shade(lit(lit, light, inner, ambient, kd, 0, shininess), ray),
+                List.of(new Slip("ambient alone (the diffuse term left out)", t.ambient()),
+                        new Slip("the diffuse term without the surface's colour", Terms.sum(t.ambient(),
+                                Terms.of(Color.WHITE, ambient, kd, 0, shininess, light, h, ray, lit).diffuse()))));
+        phongCase(tally, "specular term", "diffuse 0, so ambient and specular", Terms.sum(t.ambient(), t.specular()),
+                shade(lit(lit, light, inner, ambient, 0, ks, shininess), ray),
+                List.of(new Slip("the reflection turned the wrong way (max(0, -r·l) in place of max(0, r·l))",
+                        Terms.sum(t.ambient(), t.specularFlipped())),
+                        new Slip("ambient alone (the specular term left out)", t.ambient())));
+        phongCase(tally, "sum of the terms", "one light in front, all three terms",
+                Terms.sum(t.ambient(), t.diffuse(), t.specular()), Trace.primary(scene, ray).shade(),
+                List.of(new Slip("ambient and diffuse (the specular term left out)", Terms.sum(t.ambient(), t.diffuse())),
+                        new Slip("the reflection turned the wrong way",
+                                Terms.sum(t.ambient(), t.diffuse(), t.specularFlipped()))));
+        final Shader phong = ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, ks, shininess);
         final Obj blocker = new StandardObj(GeomFactory.createSphere(h.getPoint().add(lit.sub(h.getPoint()).scale(0.5f)),
                 1), new SingleColor(Color.RED));
-        colour(tally, "an object between the point and the light", ambientOnly,
-                Trace.primary(Scenes.of(lit, light, floor, blocker), ray).shade());
+        phongCase(tally, "shadow", "an object between the point and the light, so ambient alone", t.ambient(),
+                Trace.primary(Scenes.of(lit, light, floor(phong), blocker), ray).shade(),
+                List.of(new Slip("the light not blocked (no shadow ray, or one that misses the object)",
+                        Terms.sum(t.ambient(), t.diffuse(), t.specular()))));
         final Obj beyond = new StandardObj(GeomFactory.createSphere(lit.add(lit.sub(h.getPoint()).normalized().scale(3)),
                 1), new SingleColor(Color.RED));
-        colour(tally, "an object beyond the light", phongLit(inner, ambient, kd, ks, shininess, light, h, ray, lit),
-                Trace.primary(Scenes.of(lit, light, floor, beyond), ray).shade());
+        phongCase(tally, "shadow", "an object beyond the light, which must not block it",
+                Terms.sum(t.ambient(), t.diffuse(), t.specular()),
+                Trace.primary(Scenes.of(lit, light, floor(phong), beyond), ray).shade(),
+                List.of(new Slip("ambient alone (the shadow ray does not stop at the light)", t.ambient())));
         // 2015–2021's createPhong asks for positive parts, so only 2023–2024's accepts 0.
-        if (Edition.ofBvh() != Edition.EDITION_2015) {
-            final Shader none = ShaderFactory.createPhong(new SingleColor(inner), ambient, 0, 0, 1);
-            colour(tally, "diffuse and specular 0", ambientOnly, Trace.primary(Scenes.of(lit, light,
-                    new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), none)), ray).shade());
-        }
+        if (Edition.ofBvh() != Edition.EDITION_2015)
+            phongCase(tally, "sum of the terms", "diffuse and specular 0, so ambient alone", t.ambient(),
+                    shade(lit(lit, light, inner, ambient, 0, 0, 1), ray), List.of());
         return tally.verdict();
+    }
+
+    /** The floor plane y = 0 with the shader. */
+    private static Obj floor(final Shader shader) {
+        return new StandardObj(GeomFactory.createPlane(Vec3.Y, Point.ORIGIN), shader);
+    }
+
+    /** The floor with a Phong of these parts, lit by one light. */
+    private static Scene lit(final Point lightAt, final Color light, final Color inner,
+            final Color ambient, final float kd, final float ks, final float shininess) {
+        return Scenes.of(lightAt, light, floor(ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, ks, shininess)));
+    }
+
+    private static Color shade(final Scene scene, final Ray ray) {
+        return Trace.primary(scene, ray).shade();
     }
 }
