@@ -158,6 +158,12 @@ class LayeringTest {
     }
 
     @Test
+    void accelerationStructures_knowNothingOfTheProjectButThemselves() {
+        // The tree and the bins take items as numbers with boxes; what an item is, the engine knows.
+        assertEquals(List.of(), violations(List.of("raytracer.accel"), List.of("raytracer.accel")));
+    }
+
+    @Test
     void coursePackages_reachTheEngineOnlyThroughTheAdapter() {
         final List<String> course = List.of("raytracer.core", "raytracer.core.def", "raytracer.geom",
                 "raytracer.shade", "raytracer.math");

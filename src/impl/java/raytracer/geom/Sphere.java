@@ -22,7 +22,9 @@ class Sphere extends BBoxedPrimitive implements FlatPrimitive {
     private final float r;
 
     Sphere(final Point c, final float r) {
-        super(BBox.create(c.sub(new Vec3(r, r, r)), c.add(new Vec3(r, r, r))));
+        // The box that bounds what the kernel hits, as the engine's searches have it (not c ± r
+        // rounded to nearest, which may cut a cap off the sphere far from the origin).
+        super(ShapeBoxes.sphere(c, r));
         this.c = c;
         this.r = r;
     }

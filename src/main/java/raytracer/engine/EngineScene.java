@@ -3,8 +3,7 @@ package raytracer.engine;
 import java.util.ArrayList;
 import java.util.List;
 
-import raytracer.math.ONB;
-import raytracer.math.Vec3;
+import raytracer.accel.RadialBins;
 
 /**
  * Everything a sample needs, as numbers: the shapes, each source's material, point lights, the
@@ -23,8 +22,6 @@ public final class EngineScene {
     final CornerNormals[] normals;
     /** Per light: position x, y, z, colour r, g, b. */
     final float[] lights;
-    /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
-    final float[] planeAxes;
     final PinholeCamera camera;
     final float backgroundR, backgroundG, backgroundB;
     /** The shapes binned around the camera's pinhole, for camera rays; null where that does not serve. */
@@ -66,15 +63,6 @@ public final class EngineScene {
         lightBins = new RadialBins[lights.length / 6];
         for (int i = 0; i < lightBins.length; i++)
             lightBins[i] = shapes.binsAround(lights[6 * i], lights[6 * i + 1], lights[6 * i + 2]);
-        final float[] p = shapes.planeData();
-        planeAxes = new float[p.length];
-        for (int i = 0; i < p.length; i += 6) {
-            final ONB basis = ONB.fromW(new Vec3(p[i + 3], p[i + 4], p[i + 5]));
-            for (int k = 0; k < 3; k++) {
-                planeAxes[i + k] = basis.u().get(k);
-                planeAxes[i + 3 + k] = basis.v().get(k);
-            }
-        }
     }
 
     public Shapes shapes() {

@@ -9,14 +9,11 @@ import raytracer.kernel.TriangleKernel;
  */
 public final class Query {
 
-    /** What {@link #kind()} says when nothing was hit. */
-    public static final int NONE = -1;
-
     /**
      * Whether searches count their box and triangle tests, for the benchmark: only in a JVM started
      * with {@code -Draytracer.countSearchTests=true}. A static final constant, so that with counting
-     * off the JIT drops the counting code and timed runs do not pay for it (counting always cost 3–10 %
-     * of a render here); the benchmark counts in a JVM of its own.
+     * off the JIT drops the counting code and timed runs do not pay for it (counting slows every
+     * search: docs/engine.md); the benchmark counts in a JVM of its own.
      */
     public static final boolean COUNTING = Boolean.getBoolean("raytracer.countSearchTests");
 
@@ -31,7 +28,9 @@ public final class Query {
     int nx, ny, nz;
     private boolean boxReady;
 
-    int kind = NONE, index;
+    /** The kind of shape found; null for none. */
+    Kind kind;
+    int index;
     float t, u, v;
     /** Box and triangle tests of every search of this query so far, when {@link #COUNTING}. */
     long boxTests, triangleTests;
@@ -51,7 +50,7 @@ public final class Query {
     public Query set(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz) {
         ray.set(ox, oy, oz, dx, dy, dz);
         boxReady = false;
-        kind = NONE;
+        kind = null;
         return this;
     }
 
@@ -106,8 +105,8 @@ public final class Query {
         return triangleTests;
     }
 
-    /** The kind of shape the last search found ({@link Shapes#TRIANGLE} …), or {@link #NONE}. */
-    public int kind() {
+    /** The kind of shape the last search found, or null where it found none. */
+    public Kind kind() {
         return kind;
     }
 

@@ -217,7 +217,7 @@ public final class SampleTracer {
         sz = s[SurfaceKernel.POINT + 2];
         if (smooth) {
             final int k = 9 * q.index;
-            SurfaceKernel.shadowPoint(shapes.triangleVertices(), k, k + 3, k + 6, smoothNormals.normals, smoothA, smoothB,
+            SurfaceKernel.shadowPoint(shapes.data(Kind.TRIANGLE), k, k + 3, k + 6, smoothNormals.normals, smoothA, smoothB,
                     smoothC, q.u, q.v, sx, sy, sz, nx, ny, nz, origin);
             sx = origin[0];
             sy = origin[1];
@@ -232,7 +232,7 @@ public final class SampleTracer {
     /** Whether the primary hit is a smooth-shaded triangle; if so, where its corner normals are. */
     private boolean smooth() {
         final Query q = primary;
-        final CornerNormals n = q.kind == Shapes.TRIANGLE ? scene.normals[source] : null;
+        final CornerNormals n = q.kind == Kind.TRIANGLE ? scene.normals[source] : null;
         if (n == null)
             return false;
         final int part = shapes.part(q.kind, q.index);
@@ -250,37 +250,7 @@ public final class SampleTracer {
         if (haveSurface)
             return;
         haveSurface = true;
-        final Query q = primary;
-        final int i = q.index;
-        switch (q.kind) {
-            case Shapes.TRIANGLE: {
-                final float[] v = shapes.triangleVertices();
-                final int k = 9 * i;
-                SurfaceKernel.trianglePoint(v, k, k + 3, k + 6, q.u, q.v, surface);
-                SurfaceKernel.triangleNormal(v, k, k + 3, k + 6, surface);
-                return;
-            }
-            case Shapes.SPHERE: {
-                final float[] c = shapes.sphereData();
-                final int k = 4 * i;
-                SurfaceKernel.sphere(q.ox(), q.oy(), q.oz(), q.dx(), q.dy(), q.dz(), q.t, c[k], c[k + 1], c[k + 2],
-                        c[k + 3], surface);
-                return;
-            }
-            case Shapes.PLANE: {
-                final float[] p = shapes.planeData();
-                final int k = 6 * i;
-                planeLocal(p, k);
-                SurfaceKernel.planePoint(local[0], local[1], local[2], p[k], p[k + 1], p[k + 2], p[k + 3], p[k + 4],
-                        p[k + 5], surface);
-                surface[SurfaceKernel.NORMAL] = p[k + 3];
-                surface[SurfaceKernel.NORMAL + 1] = p[k + 4];
-                surface[SurfaceKernel.NORMAL + 2] = p[k + 5];
-                return;
-            }
-            default:
-                throw new IllegalStateException("a hit of no kind the tracer knows: " + q.kind);
-        }
+        primary.kind.surface(shapes, primary, local, surface);
     }
 
     /** The hit's texture coordinates, into surface (once per ray). */
@@ -288,33 +258,9 @@ public final class SampleTracer {
         if (haveUV)
             return;
         haveUV = true;
-        final Query q = primary;
-        switch (q.kind) {
-            case Shapes.TRIANGLE:
-                surface[SurfaceKernel.UV] = q.u;
-                surface[SurfaceKernel.UV + 1] = q.v;
-                return;
-            case Shapes.SPHERE:
-                surface();
-                SurfaceKernel.sphereUV(surface[SurfaceKernel.NORMAL], surface[SurfaceKernel.NORMAL + 1],
-                        surface[SurfaceKernel.NORMAL + 2], surface);
-                return;
-            case Shapes.PLANE: {
-                final int k = 6 * q.index;
-                planeLocal(shapes.planeData(), k);
-                final float[] a = scene.planeAxes;
-                SurfaceKernel.planeUV(local[0], local[1], local[2], 0f, 0f, 0f, a[k], a[k + 1], a[k + 2], a[k + 3],
-                        a[k + 4], a[k + 5], surface);
-                return;
-            }
-            default:
-                throw new IllegalStateException("a hit of no kind the tracer knows: " + q.kind);
-        }
-    }
-
-    /** The primary ray's point relative to the support point of the plane at p[k]. */
-    private void planeLocal(final float[] p, final int k) {
-        final Query q = primary;
-        SurfaceKernel.planeLocal(q.ox(), q.oy(), q.oz(), q.dx(), q.dy(), q.dz(), q.t, p[k], p[k + 1], p[k + 2], local, 0);
+        final Kind kind = primary.kind;
+        if (kind.uvFromNormal)
+            surface();
+        kind.uv(shapes, primary, local, surface);
     }
 }

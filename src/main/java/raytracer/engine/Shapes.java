@@ -1,11 +1,16 @@
 package raytracer.engine;
 
+import java.util.Arrays;
+
 import raytracer.accel.FlatBvh;
+import raytracer.accel.RadialBins;
 import raytracer.kernel.BoxKernel;
 import raytracer.kernel.PlaneKernel;
 import raytracer.kernel.SphereKernel;
 import raytracer.kernel.TriangleKernel;
 import raytracer.math.FloatError;
+import raytracer.math.ONB;
+import raytracer.math.Vec3;
 
 /**
  * A scene's shapes in flat arrays: triangles and spheres in the leaf order of one {@link FlatBvh},
@@ -25,90 +30,115 @@ import raytracer.math.FloatError;
  */
 public final class Shapes {
 
-    /** Kinds of shapes, as {@link Query#kind()} reports them. */
-    public static final int TRIANGLE = 0, SPHERE = 1, PLANE = 2;
+    private static final Kind[] KINDS = Kind.values();
+    /** A leaf entry: kind (its ordinal) in the top bits, index into that kind's arrays below. */
     private static final int KIND_SHIFT = 30, INDEX_MASK = (1 << KIND_SHIFT) - 1;
+    static {
+        if (KINDS.length > 1 << (32 - KIND_SHIFT))
+            throw new ExceptionInInitializerError(KINDS.length + " kinds do not fit a leaf entry's kind bits");
+    }
     /** Floats per tree node (see {@link FlatBvh}). */
     private static final int NODE = FlatBvh.NODE;
-    private static final int NONE = Query.NONE;
     /** Scenes of more bounded shapes than this are searched through the tree alone. */
     private static final int MAX_BINNED = 300_000;
 
-    /** Triangles in leaf order, 9 floats each, with their source and part number. */
-    private final float[] triangles;
-    private final int[] triangleSource, trianglePart;
-    /** Spheres in leaf order (centre, radius). */
-    private final float[] spheres;
-    private final int[] sphereSource, spherePart;
-    /** Planes (support point, normal). */
-    private final float[] planes;
-    private final int[] planeSource, planePart;
-    /** Leaf entries: kind in the top bits, index into that kind's arrays below. */
+    /**
+     * Per kind (by ordinal): its shapes' floats ({@link Kind#floats} each), the bounded kinds' in
+     * leaf order, so that a leaf's shapes are neighbours in memory; and each shape's source and part.
+     */
+    private final float[][] data;
+    private final int[][] sourceOf, partOf;
+    /** The triangles', spheres' and planes' arrays of {@link #data}, as the search reads them. */
+    private final float[] triangles, spheres, planes;
+    /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
+    private final float[] planeAxes;
+    /** Leaf entries: kind and index (see {@link #KIND_SHIFT}). */
     private final int[] items;
     private final float[] nodes;
     private final int nodeCount, depth;
     private final int sourceCount;
-    /** Each kind's source and part arrays, indexed by the kind ({@link #TRIANGLE} …). */
-    private final int[][] sourceOf, partOf;
     /** Per source, the order its parts win ties in; null: their numbering. */
     private final PartOrder[] partOrders;
 
     Shapes(final ShapesBuilder b, final FlatBvh bvh) {
-        final int nt = b.triangleCount(), ns = b.sphereCount(), n = bvh == null ? 0 : bvh.order.length;
-        triangles = new float[9 * nt];
-        triangleSource = new int[nt];
-        trianglePart = new int[nt];
-        spheres = new float[4 * ns];
-        sphereSource = new int[ns];
-        spherePart = new int[ns];
-        items = new int[n];
-        // Each kind in leaf order, so that a leaf's shapes are neighbours in memory.
-        int t = 0, s = 0;
-        for (int i = 0; i < n; i++) {
-            final int k = bvh.order[i];
-            if (k < nt) {
-                System.arraycopy(b.triangles(), 9 * k, triangles, 9 * t, 9);
-                triangleSource[t] = b.triangleSource()[k];
-                trianglePart[t] = b.trianglePart()[k];
-                items[i] = item(TRIANGLE, t++);
-            } else {
-                System.arraycopy(b.spheres(), 4 * (k - nt), spheres, 4 * s, 4);
-                sphereSource[s] = b.sphereSource()[k - nt];
-                spherePart[s] = b.spherePart()[k - nt];
-                items[i] = item(SPHERE, s++);
-            }
+        final int n = bvh == null ? 0 : bvh.order.length;
+        data = new float[KINDS.length][];
+        sourceOf = new int[KINDS.length][];
+        partOf = new int[KINDS.length][];
+        for (final Kind k : KINDS) {
+            final int count = b.count(k);
+            // The search tests the planes apart from the tree; an unbounded kind of another shape it would miss.
+            if (!k.bounded && k != Kind.PLANE && count > 0)
+                throw new IllegalStateException(
+                        count + " shapes of kind " + k + ", unbounded: only planes are searched apart from the tree");
+            data[k.ordinal()] = k.bounded ? new float[k.floats * count] : Arrays.copyOf(b.data(k), k.floats * count);
+            sourceOf[k.ordinal()] = k.bounded ? new int[count] : Arrays.copyOf(b.source(k), count);
+            partOf[k.ordinal()] = k.bounded ? new int[count] : Arrays.copyOf(b.part(k), count);
         }
-        planes = b.planes();
-        planeSource = b.planeSource();
-        planePart = b.planePart();
+        // The tree numbers the bounded kinds' shapes one kind after the other, as the builder boxed them.
+        items = new int[n];
+        final int[] placed = new int[KINDS.length];
+        for (int i = 0; i < n; i++) {
+            int k = bvh.order[i];
+            Kind of = null;
+            for (final Kind kind : KINDS)
+                if (kind.bounded) {
+                    if (k < b.count(kind)) {
+                        of = kind;
+                        break;
+                    }
+                    k -= b.count(kind);
+                }
+            final int kind = of.ordinal(), at = placed[kind]++;
+            System.arraycopy(b.data(of), of.floats * k, data[kind], of.floats * at, of.floats);
+            sourceOf[kind][at] = b.source(of)[k];
+            partOf[kind][at] = b.part(of)[k];
+            items[i] = kind << KIND_SHIFT | at;
+        }
+        triangles = data(Kind.TRIANGLE);
+        spheres = data(Kind.SPHERE);
+        planes = data(Kind.PLANE);
+        planeAxes = planeAxes(planes);
         nodeCount = bvh == null ? 0 : bvh.nodeCount;
         nodes = bvh == null ? new float[0] : bvh.nodes;
         depth = bvh == null ? 0 : bvh.depth;
         sourceCount = b.sources();
         partOrders = b.partOrders();
-        sourceOf = new int[][] { triangleSource, sphereSource, planeSource };
-        partOf = new int[][] { trianglePart, spherePart, planePart };
     }
 
-    private static int item(final int kind, final int index) {
-        return kind << KIND_SHIFT | index;
+    /** The planes' texture axes, u then v per plane, from their normals. */
+    private static float[] planeAxes(final float[] planes) {
+        final float[] axes = new float[planes.length];
+        for (int i = 0; i < planes.length; i += 6) {
+            final ONB basis = ONB.fromW(new Vec3(planes[i + 3], planes[i + 4], planes[i + 5]));
+            for (int k = 0; k < 3; k++) {
+                axes[i + k] = basis.u().get(k);
+                axes[i + 3 + k] = basis.v().get(k);
+            }
+        }
+        return axes;
     }
 
     /** A query sized for this tree, for one thread. */
     public Query query() {
-        return new Query(depth, planeSource.length);
+        return new Query(depth, count(Kind.PLANE));
+    }
+
+    /** The number of shapes of the kind. */
+    public int count(final Kind kind) {
+        return sourceOf[kind.ordinal()].length;
     }
 
     public int triangleCount() {
-        return triangleSource.length;
+        return count(Kind.TRIANGLE);
     }
 
     public int sphereCount() {
-        return sphereSource.length;
+        return count(Kind.SPHERE);
     }
 
     public int planeCount() {
-        return planeSource.length;
+        return count(Kind.PLANE);
     }
 
     public int sourceCount() {
@@ -125,7 +155,10 @@ public final class Shapes {
 
     /** Whether some shape is outside the tree (a plane). */
     public boolean unbounded() {
-        return planes.length > 0;
+        for (final Kind k : KINDS)
+            if (!k.bounded && count(k) > 0)
+                return true;
+        return false;
     }
 
     /** The box around the bounded shapes (min x, y, z, max x, y, z); empty (min > max) without any. */
@@ -140,41 +173,40 @@ public final class Shapes {
 
     /** Bytes held by the arrays (object headers aside). */
     public long bytes() {
-        return 4L * (triangles.length + triangleSource.length + trianglePart.length + spheres.length
-                + sphereSource.length + spherePart.length + planes.length + planeSource.length + planePart.length
-                + items.length + nodes.length);
+        long bytes = 4L * (planeAxes.length + items.length + nodes.length);
+        for (final Kind k : KINDS)
+            bytes += 4L * (data[k.ordinal()].length + 2 * count(k));
+        return bytes;
     }
 
     // What the found shape is; arguments are a query's kind and index.
 
     /** The source of shape index of the kind. */
-    public int source(final int kind, final int index) {
-        return sourceOf[kind][index];
+    public int source(final Kind kind, final int index) {
+        return sourceOf[kind.ordinal()][index];
     }
 
     /** The part number of shape index of the kind within its source. */
-    public int part(final int kind, final int index) {
-        return partOf[kind][index];
+    public int part(final Kind kind, final int index) {
+        return partOf[kind.ordinal()][index];
     }
 
-    /** The vertices of the triangles, 9 floats each; triangle i starts at 9i. Read only. */
-    public float[] triangleVertices() {
-        return triangles;
+    /**
+     * The shapes of the kind, {@link Kind#floats} each, shape i from floats · i: a triangle's vertices,
+     * a sphere's centre and radius, a plane's support point and unit normal. Read only.
+     */
+    public float[] data(final Kind kind) {
+        return data[kind.ordinal()];
     }
 
-    /** The spheres, 4 floats each (centre, radius). Read only. */
-    public float[] sphereData() {
-        return spheres;
-    }
-
-    /** The planes, 6 floats each (support point, unit normal). Read only. */
-    public float[] planeData() {
-        return planes;
+    /** Per plane, 6 floats from 6i: its texture axes u and v. Read only. */
+    float[] planeAxes() {
+        return planeAxes;
     }
 
     /** Whether a candidate at the best distance so far replaces the best (the tie rule above). */
-    private boolean outranks(final Query q, final int kind, final int index) {
-        if (q.kind == NONE)
+    private boolean outranks(final Query q, final Kind kind, final int index) {
+        if (q.kind == null)
             return true;
         final int s = source(kind, index), best = source(q.kind, q.index);
         if (s != best)
@@ -185,7 +217,7 @@ public final class Shapes {
     }
 
     /** Records a candidate as the best so far. */
-    private static void take(final Query q, final int kind, final int index, final float t) {
+    private static void take(final Query q, final Kind kind, final int index, final float t) {
         q.kind = kind;
         q.index = index;
         q.t = t;
@@ -197,25 +229,25 @@ public final class Shapes {
      */
     public boolean nearest(final Query q, final float tmin, final float tmax) {
         search(q, tmin, tmax, false, null);
-        return q.kind != NONE;
+        return q.kind != null;
     }
 
     /** Whether anything is hit at a distance in [tmin, tmax]; stops at the first hit found. */
     public boolean any(final Query q, final float tmin, final float tmax) {
         search(q, tmin, tmax, true, null);
-        return q.kind != NONE;
+        return q.kind != null;
     }
 
     /** {@link #nearest}, through bins around the ray's origin where it starts at their centre. */
     boolean nearest(final Query q, final float tmin, final float tmax, final RadialBins bins) {
         search(q, tmin, tmax, false, bins);
-        return q.kind != NONE;
+        return q.kind != null;
     }
 
     /** {@link #any}, through bins around the point the ray runs towards (its light) where they serve. */
     boolean any(final Query q, final float tmin, final float tmax, final RadialBins bins) {
         search(q, tmin, tmax, true, bins);
-        return q.kind != NONE;
+        return q.kind != null;
     }
 
     /**
@@ -228,31 +260,16 @@ public final class Shapes {
             return null;
         final float[] boxes = new float[6 * items.length], corners = new float[9 * items.length];
         for (int i = 0; i < items.length; i++) {
-            final int index = items[i] & INDEX_MASK;
-            corners[9 * i] = Float.NaN;
-            if (items[i] >>> KIND_SHIFT == TRIANGLE) {
-                final int v = 9 * index;
-                System.arraycopy(triangles, v, corners, 9 * i, 9);
-                for (int axis = 0; axis < 3; axis++) {
-                    final float p = triangles[v + axis], q = triangles[v + 3 + axis], r = triangles[v + 6 + axis];
-                    boxes[6 * i + axis] = Math.min(p, Math.min(q, r));
-                    boxes[6 * i + 3 + axis] = Math.max(p, Math.max(q, r));
-                }
-            } else {
-                final int k = 4 * index;
-                final float radius = spheres[k + 3];
-                for (int axis = 0; axis < 3; axis++) {
-                    // Rounded outwards: the box holds the whole sphere.
-                    boxes[6 * i + axis] = Math.nextDown(spheres[k + axis] - radius);
-                    boxes[6 * i + 3 + axis] = Math.nextUp(spheres[k + axis] + radius);
-                }
-            }
+            final Kind kind = KINDS[items[i] >>> KIND_SHIFT];
+            final int at = kind.floats * (items[i] & INDEX_MASK);
+            kind.box(data[kind.ordinal()], at, boxes, 6 * i);
+            kind.corners(data[kind.ordinal()], at, corners, 9 * i);
         }
         return RadialBins.build(cx, cy, cz, items, boxes, corners);
     }
 
     private void search(final Query q, final float tmin, float tmax, final boolean any, final RadialBins bins) {
-        q.kind = NONE;
+        q.kind = null;
         final TriangleKernel.PreparedRay r = q.ray;
         final float from = FloatError.hitTmin(tmin);
         final double[] heights = q.planeHeights;
@@ -270,8 +287,8 @@ public final class Shapes {
         for (int p = 0, i = 0; p < planes.length; p += 6, i++) {
             final float t = PlaneKernel.intersect(r.dx(), r.dy(), r.dz(), planes[p + 3], planes[p + 4], planes[p + 5],
                     heights[i], from, tmax);
-            if (t < tmax || t == tmax && outranks(q, PLANE, i)) {
-                take(q, PLANE, i, t);
+            if (t < tmax || t == tmax && outranks(q, Kind.PLANE, i)) {
+                take(q, Kind.PLANE, i, t);
                 tmax = t;
                 if (any)
                     return;
@@ -309,7 +326,7 @@ public final class Shapes {
             return false;
         for (final int item : bins.everywhere()) {
             test(q, item, tmin, tmax);
-            if (q.kind != NONE)
+            if (q.kind != null)
                 return true;
         }
         if (farthest < 0)
@@ -321,7 +338,7 @@ public final class Shapes {
                 for (int e = bins.cellStart(cell), end = bins.cellStart(cell + 1); e < end
                         && bins.lowerBound(e) <= farthest; e++) {
                     test(q, bins.entry(e), tmin, tmax);
-                    if (q.kind != NONE)
+                    if (q.kind != null)
                         return true;
                 }
             }
@@ -331,27 +348,36 @@ public final class Shapes {
     /** Tests one leaf entry; returns the new tmax (the entry's distance if it became the best). */
     private float test(final Query q, final int item, final float tmin, final float tmax) {
         final int index = item & INDEX_MASK;
-        if (item >>> KIND_SHIFT == TRIANGLE) {
-            if (Query.COUNTING)
-                q.triangleTests++;
-            final float[] out = q.out;
-            if (TriangleKernel.intersect(q.ray, triangles, 9 * index, tmin, tmax, out)) {
-                final float t = out[TriangleKernel.T];
-                if (t < tmax || outranks(q, TRIANGLE, index)) {
-                    take(q, TRIANGLE, index, t);
-                    q.u = out[TriangleKernel.U];
-                    q.v = out[TriangleKernel.V];
-                    return t;
-                }
+        return switch (KINDS[item >>> KIND_SHIFT]) {
+            case TRIANGLE -> testTriangle(q, index, tmin, tmax);
+            case SPHERE -> testSphere(q, index, tmin, tmax);
+            case PLANE -> throw new IllegalStateException("plane " + index + " in the tree: planes are searched apart");
+        };
+    }
+
+    private float testTriangle(final Query q, final int index, final float tmin, final float tmax) {
+        if (Query.COUNTING)
+            q.triangleTests++;
+        final float[] out = q.out;
+        if (TriangleKernel.intersect(q.ray, triangles, 9 * index, tmin, tmax, out)) {
+            final float t = out[TriangleKernel.T];
+            if (t < tmax || outranks(q, Kind.TRIANGLE, index)) {
+                take(q, Kind.TRIANGLE, index, t);
+                q.u = out[TriangleKernel.U];
+                q.v = out[TriangleKernel.V];
+                return t;
             }
-            return tmax;
         }
+        return tmax;
+    }
+
+    private float testSphere(final Query q, final int index, final float tmin, final float tmax) {
         final TriangleKernel.PreparedRay r = q.ray;
         final int k = 4 * index;
         final float t = SphereKernel.intersect(r.ox(), r.oy(), r.oz(), r.dx(), r.dy(), r.dz(), spheres[k], spheres[k + 1],
                 spheres[k + 2], spheres[k + 3], tmin, tmax);
-        if (t < tmax || t == tmax && outranks(q, SPHERE, index)) {
-            take(q, SPHERE, index, t);
+        if (t < tmax || t == tmax && outranks(q, Kind.SPHERE, index)) {
+            take(q, Kind.SPHERE, index, t);
             return t;
         }
         return tmax;
@@ -400,7 +426,7 @@ public final class Shapes {
             } else {
                 for (int i = -1 - c, end = i + Float.floatToRawIntBits(nodes[NODE * node + 7]); i < end; i++) {
                     tmax = test(q, items[i], tmin, tmax);
-                    if (any && q.kind != NONE)
+                    if (any && q.kind != null)
                         return;
                 }
             }

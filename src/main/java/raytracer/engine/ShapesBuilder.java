@@ -12,10 +12,20 @@ import raytracer.accel.FlatBvh;
  */
 public final class ShapesBuilder {
 
-    private final Growing triangles = new Growing(9), spheres = new Growing(4), planes = new Growing(6);
-    private final Tags triangleTags = new Tags(), sphereTags = new Tags(), planeTags = new Tags();
+    private static final Kind[] KINDS = Kind.values();
+
+    /** Per kind (by ordinal), its shapes' floats and each shape's source and part number. */
+    private final Growing[] data = new Growing[KINDS.length];
+    private final Tags[] tags = new Tags[KINDS.length];
     private int sources = 0, part;
     private PartOrder[] partOrders = new PartOrder[16];
+
+    public ShapesBuilder() {
+        for (final Kind k : KINDS) {
+            data[k.ordinal()] = new Growing(k.floats);
+            tags[k.ordinal()] = new Tags();
+        }
+    }
 
     /** A float array that grows by whole records. */
     private static final class Growing {
@@ -28,14 +38,11 @@ public final class ShapesBuilder {
             data = new float[record * 8];
         }
 
+        /** Makes room for one more record; returns where it starts. */
         int add() {
             if (record * (count + 1) > data.length)
                 data = Arrays.copyOf(data, 2 * data.length);
             return record * count++;
-        }
-
-        float[] trimmed() {
-            return Arrays.copyOf(data, record * count);
         }
     }
 
@@ -44,8 +51,8 @@ public final class ShapesBuilder {
         int[] source = new int[16], part = new int[16];
         int count;
 
-        /** Tags the next shape with the current source and its next part number; returns the shape's index. */
-        int add() {
+        /** Tags the next shape with the current source and its next part number. */
+        void add() {
             requireSource();
             if (count == source.length) {
                 source = Arrays.copyOf(source, 2 * count);
@@ -53,7 +60,7 @@ public final class ShapesBuilder {
             }
             source[count] = sources - 1;
             part[count] = ShapesBuilder.this.part++;
-            return count++;
+            count++;
         }
     }
 
@@ -83,9 +90,8 @@ public final class ShapesBuilder {
 
     public void triangle(final float ax, final float ay, final float az, final float bx, final float by, final float bz,
             final float cx, final float cy, final float cz) {
-        triangleTags.add();
-        final int k = triangles.add();
-        final float[] t = triangles.data;
+        final int k = add(Kind.TRIANGLE);
+        final float[] t = data(Kind.TRIANGLE);
         t[k] = ax;
         t[k + 1] = ay;
         t[k + 2] = az;
@@ -98,9 +104,8 @@ public final class ShapesBuilder {
     }
 
     public void sphere(final float cx, final float cy, final float cz, final float r) {
-        sphereTags.add();
-        final int k = spheres.add();
-        final float[] s = spheres.data;
+        final int k = add(Kind.SPHERE);
+        final float[] s = data(Kind.SPHERE);
         s[k] = cx;
         s[k + 1] = cy;
         s[k + 2] = cz;
@@ -109,9 +114,8 @@ public final class ShapesBuilder {
 
     /** A plane through s with unit normal n. */
     public void plane(final float sx, final float sy, final float sz, final float nx, final float ny, final float nz) {
-        planeTags.add();
-        final int k = planes.add();
-        final float[] p = planes.data;
+        final int k = add(Kind.PLANE);
+        final float[] p = data(Kind.PLANE);
         p[k] = sx;
         p[k + 1] = sy;
         p[k + 2] = sz;
@@ -120,72 +124,47 @@ public final class ShapesBuilder {
         p[k + 5] = nz;
     }
 
-    /** The shapes collected, the bounded ones (triangles and spheres) in one tree. */
+    /** Tags the next shape of the kind and makes room for it; returns where its floats start. */
+    private int add(final Kind kind) {
+        tags[kind.ordinal()].add();
+        return data[kind.ordinal()].add();
+    }
+
+    /** The shapes collected, the bounded ones in one tree: each bounded kind's in turn, in the order added. */
     public Shapes build() {
-        final int nt = triangles.count, ns = spheres.count;
-        final int n = nt + ns;
+        int n = 0;
+        for (final Kind k : KINDS)
+            if (k.bounded)
+                n += count(k);
         final float[] boxes = new float[6 * n];
-        final float[] t = triangles.data;
-        for (int i = 0; i < nt; i++)
-            for (int a = 0; a < 3; a++) {
-                final int k = 9 * i + a;
-                boxes[6 * i + a] = Math.min(t[k], Math.min(t[k + 3], t[k + 6]));
-                boxes[6 * i + 3 + a] = Math.max(t[k], Math.max(t[k + 3], t[k + 6]));
-            }
-        final float[] s = spheres.data;
-        for (int i = 0; i < ns; i++)
-            for (int a = 0; a < 3; a++) {
-                boxes[6 * (nt + i) + a] = s[4 * i + a] - s[4 * i + 3];
-                boxes[6 * (nt + i) + 3 + a] = s[4 * i + a] + s[4 * i + 3];
-            }
+        int item = 0;
+        for (final Kind k : KINDS)
+            if (k.bounded)
+                for (int i = 0; i < count(k); i++)
+                    k.box(data[k.ordinal()].data, k.floats * i, boxes, 6 * item++);
         final FlatBvh bvh = n == 0 ? null : FlatBvh.build(boxes, n);
         return new Shapes(this, bvh);
     }
 
     // What Shapes takes over, in the order the builder collected it.
 
-    float[] triangles() {
-        return triangles.data;
+    /** The kind's shapes, {@link Kind#floats} each; may be longer than they need. */
+    float[] data(final Kind kind) {
+        return data[kind.ordinal()].data;
     }
 
-    int triangleCount() {
-        return triangles.count;
+    int count(final Kind kind) {
+        return data[kind.ordinal()].count;
     }
 
-    int[] triangleSource() {
-        return triangleTags.source;
+    /** The source of each shape of the kind; may be longer than the count. */
+    int[] source(final Kind kind) {
+        return tags[kind.ordinal()].source;
     }
 
-    int[] trianglePart() {
-        return triangleTags.part;
-    }
-
-    float[] spheres() {
-        return spheres.data;
-    }
-
-    int sphereCount() {
-        return spheres.count;
-    }
-
-    int[] sphereSource() {
-        return sphereTags.source;
-    }
-
-    int[] spherePart() {
-        return sphereTags.part;
-    }
-
-    float[] planes() {
-        return planes.trimmed();
-    }
-
-    int[] planeSource() {
-        return Arrays.copyOf(planeTags.source, planeTags.count);
-    }
-
-    int[] planePart() {
-        return Arrays.copyOf(planeTags.part, planeTags.count);
+    /** The part number of each shape of the kind; may be longer than the count. */
+    int[] part(final Kind kind) {
+        return tags[kind.ordinal()].part;
     }
 
     int sources() {

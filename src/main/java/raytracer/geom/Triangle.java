@@ -31,7 +31,7 @@ class Triangle extends BBoxedPrimitive implements FlatPrimitive {
     private final float[] vertices;
 
     public Triangle(final Point a, final Point b, final Point c) {
-        super(BBox.create(a.min(b, c), a.max(b, c)));
+        super(ShapeBoxes.triangle(a, b, c));
         this.a = a;
         this.u = b.sub(a);
         this.v = c.sub(a);

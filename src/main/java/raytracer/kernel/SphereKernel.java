@@ -9,7 +9,14 @@ package raytracer.kernel;
  * discriminant is r² − |f − (f·d)d|² (the squared half-chord, from the perpendicular distance of the
  * centre to the ray, computed as a product of sum and difference), and the near root comes from
  * the cancellation-free pair q = −b − sign(b)√disc, roots q and c/q. The arithmetic is done in
- * double, so o − c itself is exact for any float inputs.
+ * double, so o − c itself is exact for float inputs of similar size.
+ *
+ * <p>A ray whose discriminant is 0 in double only touches the sphere, and misses it. Rounding makes
+ * the discriminant 0 for rays that pass outside the sphere by less than the double rounding of
+ * their distance from the centre (a ray along a face of the sphere's box, a hair outside it, where
+ * o − c rounds to the radius); counted as hits, those would lie outside the sphere's float box
+ * ({@link ShapeBounds}), and a search that tests the box would miss what one that does not finds.
+ * A ray that truly touches the sphere, and nothing more, is lost: it has no area to show.
  */
 public final class SphereKernel {
 
@@ -29,13 +36,12 @@ public final class SphereKernel {
         final double lx = fx - b * dx, ly = fy - b * dy, lz = fz - b * dz;
         final double perp = Math.sqrt(lx * lx + ly * ly + lz * lz);
         final double disc = (r - perp) * (r + perp);
-        if (!(disc >= 0))
+        // A ray that only touches the sphere misses it (see above); so q is never 0.
+        if (!(disc > 0))
             return Float.NaN;
         final double c = fx * fx + fy * fy + fz * fz - (double) r * r;
         final double q = -b - Math.copySign(Math.sqrt(disc), b);
-        // q = 0 only for a tangent ray from the centre's plane; both roots are then 0.
-        final double near = q == 0 ? 0 : Math.min(q, c / q);
-        final float t = (float) near;
+        final float t = (float) Math.min(q, c / q);
         return t >= tmin && t <= tmax ? t : Float.NaN;
     }
 }

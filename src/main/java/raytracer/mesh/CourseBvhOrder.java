@@ -5,6 +5,7 @@ import java.util.Deque;
 
 import raytracer.engine.PartOrder;
 import raytracer.geom.FlatPrimitive;
+import raytracer.kernel.ShapeBounds;
 
 /**
  * How a whole mesh's triangles win ties: in the order the course's BVH of them tries them, the BVH
@@ -27,24 +28,18 @@ public final class CourseBvhOrder {
                 : null;
     }
 
-    /** Each triangle's box minimum point, as x, y, z per triangle. */
+    /** Each triangle's box minimum point, as x, y, z per triangle: the course triangle's box ({@link ShapeBounds}). */
     private static float[] minimumPoints(final TriangleMesh mesh) {
         final float[] mins = new float[3 * mesh.triangleCount()];
-        for (int t = 0; t < mesh.triangleCount(); t++)
-            for (int k = 0; k < 3; k++)
-                mins[3 * t + k] = min(mesh.coordinate(mesh.corner(t, 0), k), mesh.coordinate(mesh.corner(t, 1), k),
-                        mesh.coordinate(mesh.corner(t, 2), k));
+        final float[] vertices = new float[9], box = new float[6];
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            for (int c = 0; c < 3; c++)
+                for (int k = 0; k < 3; k++)
+                    vertices[3 * c + k] = mesh.coordinate(mesh.corner(t, c), k);
+            ShapeBounds.triangle(vertices, 0, box, 0);
+            System.arraycopy(box, 0, mins, 3 * t, 3);
+        }
         return mins;
-    }
-
-    /** The course's {@code Vec4.min}: a component is replaced only by a strictly smaller one. */
-    private static float min(final float a, final float b, final float c) {
-        float m = a;
-        if (b < m)
-            m = b;
-        if (c < m)
-            m = c;
-        return m;
     }
 
     /**

@@ -2,10 +2,14 @@ package raytracer.compile;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.ValueSource;
 
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
@@ -23,6 +27,7 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.geom.GeomFactory;
+import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
@@ -74,6 +79,68 @@ class EngineEqualityTest {
 
         Bits.assertBitsEqual(linear(scene, Renderer.Engine.COURSE, 3, true),
                 linear(scene, Renderer.Engine.COMPILED, 3, true), "scene " + seed);
+    }
+
+    @Property(tries = 400, seed = "20261217")
+    void renderLinear_randomSceneFarAwayThroughANarrowCamera_sameBitsInBothEngines(@ForAll final long seed)
+            throws Exception {
+        final Scene scene = RandomScenes.far(seed);
+
+        Bits.assertBitsEqual(linear(scene, Renderer.Engine.COURSE, 2, false),
+                linear(scene, Renderer.Engine.COMPILED, 2, false), "far scene " + seed);
+    }
+
+    /** A shape alone, seen through a camera at (offset + eye) looking at (offset + at) with a view a few ulps wide. */
+    private static Scene grazing(final Primitive shape, final Point eye, final Point at, final Vec3 up, final float width) {
+        final SimpleAccelerator accel = new SimpleAccelerator();
+        accel.add(new StandardObj(shape, new SingleColor(Color.RED)));
+        return new StandardScene(new PerspectiveCamera(eye, at, up, 1, width, width),
+                List.of(new PointLightSource(eye, Color.WHITE)), accel);
+    }
+
+    /** 96 × 96 samples, one each, in both engines: the same bits, and the shape in some of them, not all. */
+    private static void assertSameSilhouette(final Scene scene, final String what) throws Exception {
+        final Renderer course = new Renderer(scene, 96, 96, 1, Renderer.Engine.COURSE);
+        final Renderer compiled = new Renderer(scene, 96, 96, 1, Renderer.Engine.COMPILED);
+        final float[] a = course.renderLinear(0, 0, 96, 96).call(), b = compiled.renderLinear(0, 0, 96, 96).call();
+
+        Bits.assertBitsEqual(a, b, what);
+        int lit = 0;
+        for (int i = 0; i < a.length; i += 3)
+            lit += a[i] > 0 ? 1 : 0;
+        assertTrue(lit > 96 && lit < 96 * 95, what + ": " + lit + " of 9216 samples on the shape");
+    }
+
+    /**
+     * The review's case: a sphere far from the origin seen across its extreme along x through a view
+     * a few ulps of x wide. The float c + r rounded to nearest lies inside the sphere there.
+     */
+    @ParameterizedTest
+    @CsvSource({ "1e3, 0.3", "1e5, 0.3", "1e6, 0.7", "-1e6, 0.7", "3e4, 2e-3" })
+    void renderLinear_sphereFarAwaySeenAcrossItsExtreme_sameBitsInBothEngines(final float x, final float r)
+            throws Exception {
+        final float extreme = (float) ((double) x + r), width = 8 * Math.ulp(extreme) / 20;
+        for (final Vec3 across : List.of(Vec3.Y, Vec3.Z)) {
+            final Point at = new Point(extreme, 0, 0);
+            final Scene scene = grazing(GeomFactory.createSphere(new Point(x, 0, 0), r), at.sub(across.scale(20)), at,
+                    Vec3.X, width);
+
+            assertSameSilhouette(scene, "sphere at x " + x + " with r " + r + ", seen along " + across);
+        }
+    }
+
+    /** A triangle's corner far from the origin, and a mesh's, seen grazingly through a view a few ulps wide. */
+    @ParameterizedTest
+    @ValueSource(floats = { 1e3f, 1e5f, -1e6f })
+    void renderLinear_cornerFarAwaySeenGrazingly_sameBitsInBothEngines(final float x) throws Exception {
+        final Point corner = new Point(x, 0, 0);
+        final Primitive triangle = GeomFactory.createTriangle(corner, new Point(x - 1, 0.5f, 0), new Point(x - 1, -0.5f, 0));
+        final TriangleMesh ball = SubdividedOctahedron.generate(2, d -> 1).transformed(1, x - 1, 0, 0);
+        final float width = 8 * Math.ulp(x) / 20;
+        final Point eye = new Point(x, 0.001f, -20);
+
+        assertSameSilhouette(grazing(triangle, eye, corner, Vec3.Y, width), "triangle's corner at " + x);
+        assertSameSilhouette(grazing(new MeshPrimitive(ball), eye, corner, Vec3.Y, width), "mesh's corner at " + x);
     }
 
     /** A scene looking straight down at the origin through a narrow image, the objects added in the given order. */

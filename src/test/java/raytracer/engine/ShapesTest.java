@@ -33,7 +33,7 @@ class ShapesTest {
         final Query q = down(s);
 
         assertTrue(s.nearest(q, 0, Float.POSITIVE_INFINITY));
-        assertEquals(Shapes.PLANE, q.kind());
+        assertEquals(Kind.PLANE, q.kind());
         assertEquals(0, s.source(q.kind(), q.index()));
     }
 
@@ -48,7 +48,7 @@ class ShapesTest {
         final Query q = down(s);
 
         assertTrue(s.nearest(q, 0, Float.POSITIVE_INFINITY));
-        assertEquals(Shapes.TRIANGLE, q.kind());
+        assertEquals(Kind.TRIANGLE, q.kind());
         assertEquals(0, s.source(q.kind(), q.index()));
     }
 

@@ -10,6 +10,7 @@ import org.junit.jupiter.api.Test;
 import raytracer.Bits;
 import raytracer.core.Hit;
 import raytracer.core.def.StandardObj;
+import raytracer.kernel.GrazingRays;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
@@ -22,6 +23,25 @@ class SphereTest {
 
     private static Hit hit(final Primitive p, final Ray r, final float tmin, final float tmax) {
         return p.hit(r, new StandardObj(p, new SingleColor(Color.GRAY)), tmin, tmax);
+    }
+
+    /** Its box is tested before its kernel: a box that cut a cap off the sphere would lose these hits. */
+    @Test
+    void hit_raysGrazingItAtAnyScale_hitWhereItsKernelHits() {
+        int hits = 0;
+        for (final GrazingRays.Sphere s : GrazingRays.spheres(33, 20_000)) {
+            final float[] r = s.ray();
+            final float t = s.kernelDistance();
+
+            final Hit h = hit(GeomFactory.createSphere(new Point(s.cx(), s.cy(), s.cz()), s.r()),
+                    new Ray(new Point(r[0], r[1], r[2]), new Vec3(r[3], r[4], r[5])), 0, INF);
+
+            assertEquals(!Float.isNaN(t), h.hits(), s::toString);
+            if (h.hits())
+                assertEquals(Float.floatToRawIntBits(t), Float.floatToRawIntBits(h.getParameter()));
+            hits += h.hits() ? 1 : 0;
+        }
+        assertTrue(hits > 1500, hits + " hits");
     }
 
     @Test

@@ -15,6 +15,7 @@ import raytracer.core.Hit;
 import raytracer.core.Obj;
 import raytracer.core.def.LazyHitTest;
 import raytracer.core.def.StandardObj;
+import raytracer.kernel.GrazingRays;
 import raytracer.math.Color;
 import raytracer.math.Constants;
 import raytracer.math.Point;
@@ -32,6 +33,26 @@ class TriangleTest {
 
     private static Ray alongZ(final float x, final float y) {
         return new Ray(new Point(x, y, 0), Vec3.Z);
+    }
+
+    /** The project's searches test its box before its kernel: the box must not lose these hits. */
+    @Test
+    void hitWithin_raysGrazingItAtAnyScale_hitWhereItsKernelHits() {
+        int hits = 0;
+        for (final GrazingRays.Triangle g : GrazingRays.triangles(34, 20_000)) {
+            final float[] v = g.vertices(), r = g.ray();
+            final float t = g.kernelDistance();
+            final Triangle tri = new Triangle(new Point(v[0], v[1], v[2]), new Point(v[3], v[4], v[5]),
+                    new Point(v[6], v[7], v[8]));
+
+            final Hit h = tri.hitWithin(new Ray(new Point(r[0], r[1], r[2]), new Vec3(r[3], r[4], r[5])), null, 0, INF);
+
+            assertEquals(!Float.isNaN(t), h.hits(), g::toString);
+            if (h.hits())
+                assertEquals(Float.floatToRawIntBits(t), Float.floatToRawIntBits(h.getParameter()));
+            hits += h.hits() ? 1 : 0;
+        }
+        assertTrue(hits > 1500, hits + " hits");
     }
 
     @Test

@@ -22,4 +22,15 @@ class SphereKernelTest {
     void intersect_grazingMiss_isNaN() {
         assertTrue(Float.isNaN(SphereKernel.intersect(1.5f, 0, -1e5f, 0, 0, 1, 0, 0, 0, 1, 0, Float.POSITIVE_INFINITY)));
     }
+
+    @Test
+    void intersect_rayOnlyTouchingTheSphere_misses() {
+        assertTrue(Float.isNaN(SphereKernel.intersect(1, 0, -10, 0, 0, 1, 0, 0, 0, 1, 0, Float.POSITIVE_INFINITY)));
+    }
+
+    @Test
+    void intersect_rayAHairOutsideWhereItsOffsetRoundsAway_misses() {
+        // Centre −1, radius 1: the sphere ends at x = 0, and the ray runs at x = 10⁻⁴⁰, where o − c rounds to 1.
+        assertTrue(Float.isNaN(SphereKernel.intersect(1e-40f, 0, -10, 0, 0, 1, -1, 0, 0, 1, 0, Float.POSITIVE_INFINITY)));
+    }
 }

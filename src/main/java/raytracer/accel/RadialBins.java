@@ -1,4 +1,4 @@
-package raytracer.engine;
+package raytracer.accel;
 
 import java.util.Arrays;
 
@@ -21,16 +21,17 @@ import java.util.Arrays;
  * beyond the centre (a box reaching the centre's side of the plane) are tested by every query.
  *
  * <p><b>Why the answer is the tree's.</b> A ray from the centre c with direction d reaches only
- * points X = c + t·d, whose image p(X) = p(d); a shape it hits has X in its box, so the shape is
- * binned in the cell of p(d). A shadow ray from a point towards the centre reaches, within the slab
+ * points X = c + t·d, whose image p(X) = p(d); a shape it hits has X in its box (the box holds every
+ * point at which the shape's kernel reports a hit: {@code raytracer.kernel.ShapeBounds}), so the
+ * shape is binned in the cell of p(d). A shadow ray from a point towards the centre reaches, within the slab
  * of k where shapes are, only points whose images lie on the segment between the images of its two
  * ends there; the cells around that segment hold every shape it can hit. Each cell lists its shapes
  * by a lower bound of their distance from the centre, so a nearest search stops once that bound
  * passes its best distance (ties included), and an any-hit search once it passes the far end of the
- * segment. The nearest search keeps the tie rule of {@link Shapes}, which does not depend on the
- * order of the candidates, so it finds what the tree finds, to the bit.
+ * segment. The engine's nearest search ({@code raytracer.engine.Shapes}) keeps a tie rule that does
+ * not depend on the order of the candidates, so it finds what its tree finds, to the bit.
  */
-final class RadialBins {
+public final class RadialBins {
 
     /** Shapes whose image or whose place near the centre keeps them out of the cells, at most. */
     private static final int MAX_EVERYWHERE = 64;
@@ -43,7 +44,7 @@ final class RadialBins {
     /** A shadow ray that would look in more cells than this is searched in the tree. */
     private static final int MAX_QUERY_CELLS = 16;
 
-    final float cx, cy, cz;
+    private final float cx, cy, cz;
     private final int k, a, b;
     /** σ: +1 when the shapes lie on the side of larger k, −1 on the smaller. */
     private final double side;
@@ -88,13 +89,13 @@ final class RadialBins {
     }
 
     /**
-     * Bins the items (leaf entries of {@link Shapes}: kind and index) whose boxes are
+     * Bins the items (numbers the caller gives its shapes: the engine's leaf entries) whose boxes are
      * {@code boxes[6i .. 6i+5]} around the centre; null where that does not pay or cannot be done
      * (no items, too many shapes around the centre, too many entries). A triangle item's vertices are
      * {@code corners[9i .. 9i+8]} (NaN for the other items): it is listed only in the cells its image
      * meets, not in every cell of its image's box.
      */
-    static RadialBins build(final float cx, final float cy, final float cz, final int[] items, final float[] boxes,
+    public static RadialBins build(final float cx, final float cy, final float cz, final int[] items, final float[] boxes,
             final float[] corners) {
         final int n = items.length;
         if (n == 0)
@@ -185,8 +186,9 @@ final class RadialBins {
         uHi += reach;
         vLo -= reach;
         vHi += reach;
-        // About sixteen cells per shape, as square as the image's box allows. On the course scene with the
-        // bunny a shadow ray then tests 2.1 triangles (four cells per shape: 3.4, 5 % slower; 64: 1.5, no faster).
+        // About sixteen cells per shape, as square as the image's box allows: fewer leave a shadow ray
+        // more shapes to test, more cost memory and building time without a faster search
+        // (docs/bench/README.md has the counts that chose it).
         final double aspect = (uHi - uLo) / (vHi - vLo);
         final double cells = 16.0 * binnedCount;
         final int nu = (int) Math.max(1, Math.min(1024, Math.round(Math.sqrt(cells * aspect))));
@@ -355,26 +357,26 @@ final class RadialBins {
         return f <= 0 ? 0 : f >= n ? n - 1 : (int) f;
     }
 
-    /** The shapes tested by every query (kind and index, as {@link Shapes}' items). */
-    int[] everywhere() {
+    /** The items tested by every query. */
+    public int[] everywhere() {
         return everywhere;
     }
 
     /** Entries of cell i: {@link #entry}(e) for e in [{@link #cellStart}(i), cellStart(i + 1)). */
-    int cellStart(final int cell) {
+    public int cellStart(final int cell) {
         return start[cell];
     }
 
-    int entry(final int e) {
+    public int entry(final int e) {
         return entries[e];
     }
 
-    float lowerBound(final int e) {
+    public float lowerBound(final int e) {
         return lowerBounds[e];
     }
 
     /** Whether the ray starts at the centre, to the bit (a camera ray). */
-    boolean startsAtCentre(final float ox, final float oy, final float oz) {
+    public boolean startsAtCentre(final float ox, final float oy, final float oz) {
         return ox == cx && oy == cy && oz == cz && Float.floatToRawIntBits(ox) == Float.floatToRawIntBits(cx)
                 && Float.floatToRawIntBits(oy) == Float.floatToRawIntBits(cy)
                 && Float.floatToRawIntBits(oz) == Float.floatToRawIntBits(cz);
@@ -384,7 +386,7 @@ final class RadialBins {
      * The cell of a ray from the centre with direction d; −1 when no binned shape can lie that way
      * (the ray leaves the side of the shapes, or points beyond their images).
      */
-    int cellOf(final float dx, final float dy, final float dz) {
+    public int cellOf(final float dx, final float dy, final float dz) {
         final double dk = side * pick(dx, dy, dz, k);
         if (!(dk > 0))
             return -1;
@@ -403,7 +405,7 @@ final class RadialBins {
      * or the ray does not run towards the centre's side, so the tree must be searched; −1 where the
      * ray cannot reach any binned shape.
      */
-    double cellsTowards(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz,
+    public double cellsTowards(final float ox, final float oy, final float oz, final float dx, final float dy, final float dz,
             final float tmax, final int[] range) {
         final double ok = side * (pick(ox, oy, oz, k) - pick(cx, cy, cz, k)), dk = side * pick(dx, dy, dz, k);
         if (!(dk < 0) || !(tmax >= 0))
@@ -439,22 +441,22 @@ final class RadialBins {
     }
 
     /** The cells of the grid. */
-    int cells() {
+    public int cells() {
         return nu * nv;
     }
 
     /** Shape–cell pairs listed. */
-    int entryCount() {
+    public int entryCount() {
         return entries.length;
     }
 
     /** Bytes held by the arrays (object headers aside). */
-    long bytes() {
+    public long bytes() {
         return 4L * (start.length + entries.length + lowerBounds.length + everywhere.length);
     }
 
     /** Columns of the grid (cell = row · columns + column). */
-    int columns() {
+    public int columns() {
         return nu;
     }
 

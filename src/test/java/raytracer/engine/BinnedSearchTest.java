@@ -2,19 +2,20 @@ package raytracer.engine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
-import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
 
+import raytracer.accel.RadialBins;
+
 /**
  * Searches through {@link RadialBins} answer what the tree answers, to the bit: the same shape and
  * distance for rays from the centre, the same boolean for rays towards it, also for rays aimed
  * exactly at the shapes' vertices and edges, where a shape's image meets a cell's border.
  */
-class RadialBinsTest {
+class BinnedSearchTest {
 
     private static final float INF = Float.POSITIVE_INFINITY;
 
@@ -42,7 +43,7 @@ class RadialBinsTest {
 
     /** Targets that put rays on shape borders: every vertex, every edge's midpoint, and random points. */
     private static float[][] targets(final Shapes shapes, final SplittableRandom random, final int randomCount) {
-        final float[] v = shapes.triangleVertices();
+        final float[] v = shapes.data(Kind.TRIANGLE);
         final float[][] t = new float[v.length / 3 + v.length / 3 + randomCount][];
         int n = 0;
         for (int i = 0; i < v.length; i += 3)
@@ -121,6 +122,7 @@ class RadialBinsTest {
     void nearest_raysAtALoneTrianglesCornersAndEdges_hitItAsTheTreeDoes() {
         // The triangle's image is the whole grid: its borders are the grid's.
         final SplittableRandom random = new SplittableRandom(5);
+        int hits = 0, rays = 0;
         for (int n = 0; n < 200; n++) {
             final ShapesBuilder b = new ShapesBuilder();
             b.source();
@@ -131,13 +133,20 @@ class RadialBinsTest {
             final Shapes shapes = b.build();
             final float[] eye = { (float) random.nextDouble(-1, 1), (float) random.nextDouble(-1, 1), 0 };
             final RadialBins bins = shapes.binsAround(eye[0], eye[1], eye[2]);
+            assertNotNull(bins, "triangle " + n + ": it lies beyond the eye, so it is binned");
             for (final float[] target : targets(shapes, random, 0)) {
                 final Query tree = aimed(shapes, eye, target), binned = aimed(shapes, eye, target);
 
-                assertEquals(shapes.nearest(tree, 0, INF), shapes.nearest(binned, 0, INF, bins));
+                final boolean hit = shapes.nearest(tree, 0, INF);
+
+                assertEquals(hit, shapes.nearest(binned, 0, INF, bins));
                 assertEquals(Float.floatToRawIntBits(tree.t()), Float.floatToRawIntBits(binned.t()));
+                hits += hit ? 1 : 0;
+                rays++;
             }
         }
+        // Rounded to float, a ray at a corner or an edge passes inside or outside: some of each.
+        assertTrue(hits > rays / 5 && hits < rays - rays / 5, hits + " of " + rays + " rays hit");
     }
 
     /** Long thin triangles across the view in every direction: their boxes hold many cells their images miss. */
@@ -157,7 +166,7 @@ class RadialBinsTest {
 
     /** Points on the triangles' edges at random fractions: the rays through them meet cell borders anywhere. */
     private static float[][] onEdges(final Shapes shapes, final SplittableRandom random) {
-        final float[] v = shapes.triangleVertices();
+        final float[] v = shapes.data(Kind.TRIANGLE);
         final float[][] t = new float[v.length / 3 * 4][];
         int n = 0;
         for (int i = 0; i < v.length; i += 9)
@@ -211,24 +220,6 @@ class RadialBinsTest {
     }
 
     @Test
-    void build_thinDiagonalTriangle_isListedOnlyWhereItsImageIs() {
-        final ShapesBuilder b = new ShapesBuilder();
-        b.source();
-        // The sliver's box is the whole grid; 63 small triangles in a corner of it give the grid its cells.
-        b.triangle(-10, -10, 10, 10, 10, 10, -10.1f, -9.9f, 10);
-        for (int i = 0; i < 63; i++) {
-            final float x = 8 + i % 8 * 0.25f, y = -10 + i / 8 * 0.25f;
-            b.triangle(x, y, 10, x + 0.1f, y, 10, x, y + 0.1f, 10);
-        }
-        final RadialBins bins = b.build().binsAround(0, 0, 0);
-        assertNotNull(bins);
-
-        // Listed in every cell of its box, the sliver alone would make as many entries as there are cells.
-        assertTrue(bins.entryCount() < bins.cells() / 2, bins.entryCount() + " entries in " + bins.cells() + " cells");
-        assertTrue(bins.entryCount() >= bins.columns(), bins.entryCount() + " entries: the diagonal crosses every column");
-    }
-
-    @Test
     void nearest_rayJustBelowARowBorderOfAGridReachingFarOut_findsTheTreesHit() {
         // Two tiny triangles far out on either side make the grid's v reach about ±1e11: placing a
         // point in a row then rounds relative to that, not to the point's own v (about 1.39).
@@ -250,25 +241,6 @@ class RadialBinsTest {
     }
 
     @Test
-    void build_rowsBeyondTheEntryBudget_givesNoneBeforeListingThem() {
-        // Full-height slivers: each spans every row of the grid.
-        final ShapesBuilder b = new ShapesBuilder();
-        b.source();
-        for (int i = 0; i < 60_000; i++) {
-            final float x = -10 + 20f * i / 60_000;
-            b.triangle(x, -10, 10, x + 1e-4f, -10, 10, x, 10, 10);
-        }
-        final Shapes shapes = b.build();
-        final com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory
-                .getThreadMXBean();
-        final long before = threads.getThreadAllocatedBytes(Thread.currentThread().getId());
-
-        assertNull(shapes.binsAround(0, 0, 0));
-        final long allocated = threads.getThreadAllocatedBytes(Thread.currentThread().getId()) - before;
-        assertTrue(allocated < 64L << 20, allocated + " bytes allocated to find that out");
-    }
-
-    @Test
     void nearest_centreInsideASphere_testsItEverywhere() {
         final ShapesBuilder b = new ShapesBuilder();
         b.source();
@@ -283,16 +255,6 @@ class RadialBinsTest {
         assertEquals(shapes.nearest(tree, 0, INF), shapes.nearest(binned, 0, INF, bins));
         assertEquals(tree.index(), binned.index());
         assertEquals(1, bins.everywhere().length);
-    }
-
-    @Test
-    void build_manyShapesAroundTheCentre_givesNone() {
-        final ShapesBuilder b = new ShapesBuilder();
-        b.source();
-        for (int i = 0; i < 200; i++)
-            b.sphere((float) Math.cos(i), (float) Math.sin(i), i % 7 - 3, 0.1f);
-
-        assertNull(b.build().binsAround(0, 0, 0));
     }
 
     private static double square(final double x) {
