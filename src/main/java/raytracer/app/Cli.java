@@ -69,6 +69,12 @@ public final class Cli {
     }
 
     private static int run(final String[] args, final PrintStream out, final PrintStream err, final ShortRunJit jit) {
+        final CommandLine cli = commandLine(out, err, jit);
+        return cli.execute(subcommandFirst(cli, args));
+    }
+
+    /** The command line and its subcommands, printing to out and err, with their handlers of errors. */
+    static CommandLine commandLine(final PrintStream out, final PrintStream err, final ShortRunJit jit) {
         final CommandLine cli = new CommandLine(new Cli(), new CommandLine.IFactory() {
             @Override
             public <K> K create(final Class<K> type) throws Exception {
@@ -95,7 +101,7 @@ public final class Cli {
             err.println("raytracer: failed: " + e);
             return RenderCommand.FAILED;
         });
-        return cli.execute(subcommandFirst(cli, args));
+        return cli;
     }
 
     /**

@@ -41,6 +41,9 @@ class CheckerTest {
         assertStatus(Status.PASS, r.get("sphere-hits"));
         assertStatus(Status.FAIL, r.get("sphere-misses"));
         assertTrue(r.get("sphere-misses").figure().contains("rays missed at 1e5 radii"), r.get("sphere-misses").figure());
+        assertStatus(Status.FAIL, r.get("sphere-false-hits"));
+        assertTrue(r.get("sphere-false-hits").figure().contains("rays beside the sphere hit it at 1e5 radii"),
+                r.get("sphere-false-hits").figure());
         assertStatus(Status.FAIL, r.get("sphere-distance"));
         assertStatus(Status.PASS, r.get("plane-grazing"));
     }

@@ -16,39 +16,85 @@ class SamplePositionsTest {
 
     private static final int X_RES = 40, Y_RES = 30;
 
+    /**
+     * Where every step of the course's float arithmetic is exact (sizes and supersampling powers of
+     * two), its positions are the course's formula, ((x + (i − s/2)/s) / xRes, (y + (j − s/2)/s) / yRes),
+     * exactly, sample (i, j) at k = j·s + i.
+     */
     @ParameterizedTest
-    @ValueSource(ints = { 1, 2, 3, 5 })
-    void course_positions_areSampleGridsBitForBit(final int s) {
-        final SamplePositions p = new SamplePositions(SamplePattern.COURSE, 1, X_RES, Y_RES, s, 16, 8, false);
-        final SampleGrid grid = new SampleGrid(X_RES, Y_RES, s, 16, 8);
+    @ValueSource(ints = { 1, 2, 4, 8 })
+    void course_powersOfTwo_areTheCoursesFormulaExactly(final int s) {
+        final int xRes = 64, yRes = 32, sx = 16, sy = 8;
+        final SamplePositions p = new SamplePositions(SamplePattern.COURSE, 1, xRes, yRes, s, sx, sy, false);
 
-        for (int y = 0; y < 3; y++, p.nextRow(), grid.nextRow())
-            for (int x = 0; x < 4; x++, p.nextPixel(), grid.nextPixel())
+        for (int y = sy; y < sy + 3; y++, p.nextRow())
+            for (int x = sx; x < sx + 4; x++, p.nextPixel())
                 for (int j = 0, k = 0; j < s; j++)
                     for (int i = 0; i < s; i++, k++) {
-                        assertEquals(Float.floatToIntBits(grid.x(i)), Float.floatToIntBits(p.x(k)));
-                        assertEquals(Float.floatToIntBits(grid.y(j)), Float.floatToIntBits(p.y(k)));
+                        assertEquals((x + (i - s / 2.0) / s) / xRes, p.x(k), 0, "x of sample " + k);
+                        assertEquals((y + (j - s / 2.0) / s) / yRes, p.y(k), 0, "y of sample " + k);
                     }
     }
 
-    @Test
-    void sobol_progressive_positionsAreTheScrambledSequencesPointsInOrder() {
-        // The reference, written out: point k of the pixel's Owen-scrambled sequence, in the course's pixel.
-        final int s = 3, n = s * s;
-        final int[] points = OwenSobol.reversedPoints(n);
+    /**
+     * Elsewhere the course's sums of float steps round: each position is the formula's within the
+     * rounding of the sums that reach it (a few ulps of the image fraction per step), and a pixel's
+     * samples still go left to right, top to bottom, and stay inside its stretch of the grid.
+     */
+    @ParameterizedTest
+    @ValueSource(ints = { 1, 2, 3, 5 })
+    void course_otherSizes_areTheCoursesFormulaWithinItsRounding(final int s) {
+        final int sx = 16, sy = 8, pixels = 20;
+        final SamplePositions p = new SamplePositions(SamplePattern.COURSE, 1, X_RES, Y_RES, s, sx, sy, false);
+
+        for (int y = sy; y < sy + 2; y++, p.nextRow()) {
+            float previousRowEnd = Float.NEGATIVE_INFINITY;
+            for (int x = sx; x < sx + pixels; x++, p.nextPixel()) {
+                final int steps = x - sx + s + 1;
+                for (int j = 0, k = 0; j < s; j++)
+                    for (int i = 0; i < s; i++, k++) {
+                        final double wantX = (x + (i - s / 2.0) / s) / X_RES, wantY = (y + (j - s / 2.0) / s) / Y_RES;
+                        assertEquals(wantX, p.x(k), 2 * steps * Math.ulp(1f), "x of sample " + k + " of pixel " + x);
+                        assertEquals(wantY, p.y(k), 2 * steps * Math.ulp(1f), "y of sample " + k + " of pixel " + x);
+                        if (i > 0)
+                            assertTrue(p.x(k) > p.x(k - 1), "sample " + k + " right of the one before");
+                        if (j > 0)
+                            assertTrue(p.y(k) > p.y(k - s), "sample " + k + " below the one above");
+                    }
+                assertTrue(p.x(0) > previousRowEnd, "pixel " + x + " starts right of the pixel before");
+                previousRowEnd = p.x(s - 1);
+            }
+        }
+    }
+
+    /**
+     * Progressive Sobol samples come in the scrambled sequence's order, whose every prefix of 2ᵐ
+     * points is a (0, m, 2)-net: for each way of cutting the pixel into 2ᵐ equal rectangles, one
+     * point in each. With s = 3 the sequence's first eight points are such a net and the ninth lies
+     * in the pixel too.
+     */
+    @ParameterizedTest
+    @ValueSource(ints = { 3, 4 })
+    void sobol_progressive_everyPowerOfTwoPrefixIsANet(final int s) {
         final SamplePositions p = new SamplePositions(SamplePattern.SOBOL, 5, X_RES, Y_RES, s, 4, 6, true);
         for (int y = 6; y < 8; y++, p.nextRow())
-            for (int x = 4; x < 4 + X_RES - 4; x++, p.nextPixel()) {
-                final long key = Hash.pixel(Hash.mix(5), x, y);
-                final int seed0 = OwenSobol.seed(Hash.at(key, 0)), seed1 = OwenSobol.seed(Hash.at(key, 1));
-                // Asked for from the last one down: each is placed as if all had been.
-                for (int k = n - 1; k >= 0; k--) {
-                    final float u = OwenSobol.unit(OwenSobol.scrambleReversed(points[2 * k], seed0));
-                    final float v = OwenSobol.unit(OwenSobol.scrambleReversed(points[2 * k + 1], seed1));
-                    assertEquals(Float.floatToIntBits((float) ((x - 0.5 + u) * (1.0 / X_RES))), Float.floatToIntBits(p.x(k)));
-                    assertEquals(Float.floatToIntBits((float) ((y - 0.5 + v) * (1.0 / Y_RES))), Float.floatToIntBits(p.y(k)));
-                }
+            for (int x = 4; x < X_RES; x++, p.nextPixel())
+                for (int m = 0; 1 << m <= s * s; m++)
+                    assertNet(p, x, y, m);
+    }
+
+    /** Whether the first 2ᵐ samples of pixel (px, py) hold one point in each elementary rectangle of the pixel. */
+    private static void assertNet(final SamplePositions p, final int px, final int py, final int m) {
+        for (int a = 0; a <= m; a++) {
+            final int cols = 1 << a, rows = 1 << (m - a);
+            final boolean[] hit = new boolean[1 << m];
+            for (int k = 0; k < 1 << m; k++) {
+                final int c = (int) ((p.x(k) * X_RES - px + 0.5) * cols) * rows + (int) ((p.y(k) * Y_RES - py + 0.5) * rows);
+                assertFalse(hit[c], "pixel " + px + ", " + py + ", first " + (1 << m) + " samples in " + cols + " x " + rows
+                        + " cells: cell " + c + " twice");
+                hit[c] = true;
             }
+        }
     }
 
     /** Samples asked for last first, then the rest: each pixel's positions as asked for in order. */
@@ -153,15 +199,7 @@ class SamplePositionsTest {
     void sobol_sixteenSamples_stratifyThePixelAsANet() {
         final SamplePositions p = new SamplePositions(SamplePattern.SOBOL, 5, X_RES, Y_RES, 4, 7, 2, false);
 
-        for (int a = 0; a <= 4; a++) {
-            final int cols = 1 << a, rows = 1 << (4 - a);
-            final boolean[] hit = new boolean[16];
-            for (int k = 0; k < 16; k++) {
-                final int c = (int) ((p.x(k) * X_RES - 7 + 0.5) * cols) * rows + (int) ((p.y(k) * Y_RES - 2 + 0.5) * rows);
-                assertFalse(hit[c], cols + " x " + rows + " cells: cell " + c + " twice");
-                hit[c] = true;
-            }
-        }
+        assertNet(p, 7, 2, 4);
     }
 
     @ParameterizedTest

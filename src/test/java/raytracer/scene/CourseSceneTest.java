@@ -56,17 +56,14 @@ class CourseSceneTest {
     }
 
     @Test
-    void render_compiledEngineAndMesh_matchTheCoursePath() throws Exception {
+    void render_compiledEngineAndMesh_areTheCoursePathsPixels() throws Exception {
         final int[] course = render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2, CourseScene.ModelForm.COURSE_BVH,
                 Renderer.Engine.COURSE);
 
-        final ImageDiff compiled = ImageDiff.of(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2,
-                CourseScene.ModelForm.COURSE_BVH, Renderer.Engine.COMPILED));
-        final ImageDiff mesh = ImageDiff.of(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2,
-                CourseScene.ModelForm.MESH, Renderer.Engine.COMPILED));
-
-        assertTrue(compiled.maxError() <= 1, "compiled engine off by " + compiled.maxError() + " levels");
-        assertTrue(mesh.maxError() <= 1, "mesh off by " + mesh.maxError() + " levels");
+        assertArrayEquals(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2, CourseScene.ModelForm.COURSE_BVH,
+                Renderer.Engine.COMPILED), "the compiled engine");
+        assertArrayEquals(course, render(null, CourseScene.WIDTH, CourseScene.HEIGHT, 2, CourseScene.ModelForm.MESH,
+                Renderer.Engine.COMPILED), "the model as one mesh");
     }
 
     @Test
