@@ -12,8 +12,10 @@ import java.util.Arrays;
  * <p>Nodes are stored in depth-first order, so an inner node's first child directly follows it.
  * Node i takes {@link #NODE} floats from {@code nodes[NODE·i]}: its box (min x, y, z, max x, y,
  * z), then two ints as float bits: for an inner node its second child and the split axis, for a
- * leaf −1 − (its first position in {@link #order}) and its item count. A node and its first child
- * are usually in one cache line. The builders use work lists, not recursion, so any depth is safe.
+ * leaf −1 − (its first position in {@link #order}) and its item count. At an inner node a traversal
+ * reads the second child's index and then tests both children's boxes: the first child's directly
+ * after the node in memory, the second child's where its subtree starts, usually elsewhere. The
+ * builders use work lists, not recursion, so any depth is safe.
  */
 public final class FlatBvh {
 

@@ -1,5 +1,6 @@
 /**
- * The course Main's scene, built with nothing but the course's API, so that the same class builds
- * it on the project's framework and on a student's copy of the course's framework.
+ * The course Main's scene written with the course's API alone, so that the one class builds it on
+ * the project's framework and on a student's copy of the course's framework (where {@code check}
+ * builds it); the project's own scenes are in {@code raytracer.scene}.
  */
 package raytracer.course;

@@ -6,8 +6,10 @@ package raytracer.kernel;
  * ray runs along +z from the origin, and the signs of three 2D edge functions decide the hit. Edges
  * shared by two triangles are evaluated identically for both, so a ray through an edge or vertex
  * hits at least one of them. The computation is in double, so the decision is also (nearly) exact for
- * the float inputs, and the distance of a hit comes from the triangle's plane equation, so it agrees
- * with the conservative box test ({@link BoxKernel}) even for rays grazing the triangle.
+ * the float inputs, and the distance of a hit comes from the triangle's plane equation (its accuracy:
+ * in {@link #intersect}). A hit lies in the triangle's box ({@link ShapeBounds}): the conservative box
+ * test ({@link BoxKernel}) passes it up to its distance, for rays grazing the triangle too
+ * ({@code ShapeBoundsTest} tries them at every scale).
  *
  * <p>What depends only on the ray (the axis permutation and the shear) is computed once in a
  * {@link PreparedRay}, at its first triangle test, and reused for every triangle it tests.
@@ -118,9 +120,12 @@ public final class TriangleKernel {
         if (det == 0)
             return false;
 
-        // The line meets the triangle. Its distance is the ray–plane distance in double: differences
-        // of float coordinates and their products are exact there, so the result is correctly
-        // rounded for all practical purposes, and its sign says reliably whether the hit is ahead.
+        // The line meets the triangle. Its distance is the ray–plane distance in double. The numerator,
+        // the origin's height above the plane, comes from exact differences of float coordinates: it
+        // is accurate, and its sign says reliably whether the hit is ahead. The denominator n·d cancels
+        // for a ray grazing the plane: its relative error, about 10⁻¹⁶ over the cosine of the ray's
+        // angle to the normal, stays below a float's rounding only while that cosine exceeds about
+        // 10⁻⁸; nearer the plane's direction the distance may be off by more than an ulp.
         final double ax = v[i], ay = v[i + 1], az = v[i + 2];
         final double ux = v[i + 3] - ax, uy = v[i + 4] - ay, uz = v[i + 5] - az;
         final double wx = v[i + 6] - ax, wy = v[i + 7] - ay, wz = v[i + 8] - az;

@@ -10,7 +10,10 @@ import java.util.Locale;
  * sample on the left and upper edge of its cell, so that its mean is shifted by half a cell.
  */
 public enum SamplePattern {
-    /** The course's regular grid ({@link SampleGrid}): the course's picture, exactly. */
+    /**
+     * The course's regular grid ({@link SampleGrid}), in the course's float arithmetic: the samples
+     * where the course's renderer casts them.
+     */
     COURSE {
         @Override
         Placement placement(final SamplePositions at, final boolean progressive) {
