@@ -14,8 +14,8 @@ import javax.management.ObjectName;
 import com.sun.management.HotSpotDiagnosticMXBean;
 
 /**
- * The JIT policy of a render run as its own process. HotSpot's optimising compiler (C2) spends about
- * half a second of CPU compiling a render's hot code, and on a machine of two cores it takes that
+ * The JIT policy of a render run as its own process. HotSpot's optimising compiler (C2) spends a
+ * short render's worth of CPU compiling its hot code, and on a machine of two cores it takes that
  * time from the render threads; its first tier (C1) compiles at once, to slower code. Measured whole
  * (the start-up pairs in docs/bench/README.md), C1 alone is the faster up to renders of several
  * seconds. So for a render of at most {@link #SHORT_SAMPLES} samples the command line asks the JVM,

@@ -33,9 +33,7 @@ public final class CourseBvhOrder {
         final float[] mins = new float[3 * mesh.triangleCount()];
         final float[] vertices = new float[9], box = new float[6];
         for (int t = 0; t < mesh.triangleCount(); t++) {
-            for (int c = 0; c < 3; c++)
-                for (int k = 0; k < 3; k++)
-                    vertices[3 * c + k] = mesh.coordinate(mesh.corner(t, c), k);
+            mesh.vertices(t, vertices);
             ShapeBounds.triangle(vertices, 0, box, 0);
             System.arraycopy(box, 0, mins, 3 * t, 3);
         }

@@ -6,6 +6,7 @@ import raytracer.geom.BBox;
 import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeometrySink;
 import raytracer.geom.TriangleHit;
+import raytracer.kernel.ShapeBounds;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 
@@ -26,9 +27,23 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     public MeshPrimitive(final TriangleMesh mesh) {
         this.mesh = mesh;
-        final float[] b = mesh.bounds();
-        this.bbox = mesh.triangleCount() == 0 ? BBox.EMPTY
-                : BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
+        this.bbox = mesh.triangleCount() == 0 ? BBox.EMPTY : box(mesh);
+    }
+
+    /** The box around its triangles' boxes, each as every search boxes a triangle ({@link ShapeBounds}). */
+    private static BBox box(final TriangleMesh mesh) {
+        final float[] b = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
+                Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY };
+        final float[] vertices = new float[9], box = new float[6];
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            mesh.vertices(t, vertices);
+            ShapeBounds.triangle(vertices, 0, box, 0);
+            for (int k = 0; k < 3; k++) {
+                b[k] = Math.min(b[k], box[k]);
+                b[3 + k] = Math.max(b[3 + k], box[3 + k]);
+            }
+        }
+        return BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
     }
 
     public TriangleMesh mesh() {
@@ -55,11 +70,10 @@ public final class MeshPrimitive implements FlatPrimitive {
 
     @Override
     public void flatten(final GeometrySink sink) {
+        final float[] v = new float[9];
         for (int t = 0; t < mesh.triangleCount(); t++) {
-            final int a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
-            sink.triangle(mesh.coordinate(a, 0), mesh.coordinate(a, 1), mesh.coordinate(a, 2), mesh.coordinate(b, 0),
-                    mesh.coordinate(b, 1), mesh.coordinate(b, 2), mesh.coordinate(c, 0), mesh.coordinate(c, 1),
-                    mesh.coordinate(c, 2));
+            mesh.vertices(t, v);
+            sink.triangle(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
         }
     }
 

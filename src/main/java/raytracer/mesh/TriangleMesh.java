@@ -84,6 +84,12 @@ public final class TriangleMesh {
         return triangles[3 * t + c];
     }
 
+    /** Triangle t's vertices a, b, c, 9 floats, into v[0..8]. */
+    public void vertices(final int t, final float[] v) {
+        for (int c = 0; c < 3; c++)
+            System.arraycopy(vertices, 3 * triangles[3 * t + c], v, 3 * c, 3);
+    }
+
     /** The box around the vertices: min x, y, z, max x, y, z (min above max without vertices). */
     public float[] bounds() {
         final float[] b = { Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,

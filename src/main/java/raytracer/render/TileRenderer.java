@@ -63,8 +63,8 @@ public final class TileRenderer {
      * The step through the tiles, coprime to their count so that every tile comes once: about the
      * golden section of the count, so that the first tiles lie all over the image. The JIT compiles
      * the tracer for what its first samples meet; in rows from the top, that is the sky, and code
-     * compiled for the sky alone is thrown away and compiled again at the first hit of each kind (on
-     * 1920×1080, Shapes.search was compiled 8 times).
+     * compiled for the sky alone is thrown away and compiled again at the first hit of each kind
+     * (docs/engine.md counts the compiles both ways).
      */
     static int spreadingStride(final int total) {
         int stride = Math.max(1, (int) Math.round(total * 0.6180339887498949));
