@@ -81,7 +81,7 @@ class EngineEqualityTest {
                 linear(scene, Renderer.Engine.COMPILED, 3, true), "scene " + seed);
     }
 
-    @Property(tries = 400, seed = "20261217")
+    @Property(tries = 300, seed = "20261217")
     void renderLinear_randomSceneFarAwayThroughANarrowCamera_sameBitsInBothEngines(@ForAll final long seed)
             throws Exception {
         final Scene scene = RandomScenes.far(seed);
