@@ -118,6 +118,8 @@ final class ImageOutput {
         }
         if (Files.isDirectory(target))
             throw new UsageException("cannot write '" + path + "': it is a directory");
+        if (AtomicFile.isWriteProtected(target))
+            throw new UsageException("cannot write '" + path + "': the file is write-protected");
         final Path dir = target.getParent();
         if (!Files.isDirectory(dir))
             throw new UsageException("cannot write '" + path + "': the directory " + dir + " does not exist");

@@ -20,7 +20,7 @@ final class ProgressBar implements TileRenderer.Progress {
     private final long start;
     private final boolean shown;
     private long lastDraw;
-    private boolean drawn;
+    private boolean drawn, closed;
 
     private ProgressBar(final PrintStream out, final LongSupplier rays, final long start, final boolean shown) {
         this.out = out;
@@ -41,7 +41,7 @@ final class ProgressBar implements TileRenderer.Progress {
     @Override
     public synchronized void tilesDone(final int done, final int total) {
         final long now = System.nanoTime();
-        if (!shown || (now - lastDraw < REDRAW_NANOS && done < total))
+        if (!shown || closed || (now - lastDraw < REDRAW_NANOS && done < total))
             return;
         lastDraw = now;
         drawn = true;
@@ -59,5 +59,11 @@ final class ProgressBar implements TileRenderer.Progress {
         if (drawn)
             out.println();
         drawn = false;
+    }
+
+    /** Ends the bar's line and draws no more: the render threads may still report tiles while the process stops. */
+    synchronized void close() {
+        finish();
+        closed = true;
     }
 }

@@ -114,6 +114,12 @@ public final class RenderCommand implements Callable<Integer> {
     public Integer call() throws UsageException, IOException, InterruptedException {
         if (impl != null)
             return ImplRun.render(impl, spec.commandLine().getParseResult().originalArgs(), model != null, out, err);
+        try (Interruption interruption = new Interruption(err)) {
+            return render(interruption);
+        }
+    }
+
+    private int render(final Interruption interruption) throws UsageException, IOException {
         final boolean courseEngine = check();
         final Job job = load(courseEngine);
         if (jit != null)
@@ -127,6 +133,7 @@ public final class RenderCommand implements Callable<Integer> {
         final Renderer renderer = renderer(job, compiled != null ? compiled : job.scene, courseEngine);
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
+        interruption.showing(bar);
         try {
             if (output.linear())
                 output.writePfm(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,

@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
+import java.nio.file.attribute.PosixFilePermission;
 import java.util.concurrent.ThreadLocalRandom;
 
 /**
@@ -18,7 +19,7 @@ import java.util.concurrent.ThreadLocalRandom;
  * its way out; a failed write leaves the target untouched. A symbolic link is followed and its
  * target written (the link stays); something that is not a regular file (a FIFO, a device) is
  * written into directly, never replaced. A new file gets the permissions the user's umask gives;
- * a replaced one keeps its own.
+ * a replaced one keeps its own. A write-protected file ({@link #isWriteProtected}) is not replaced.
  */
 public final class AtomicFile {
 
@@ -42,6 +43,8 @@ public final class AtomicFile {
             return;
         }
         final Path file = Files.exists(target) ? target.toRealPath() : followLinks(target.toAbsolutePath());
+        if (isWriteProtected(file))
+            throw new IOException("the file is write-protected");
         final Path temp = createTemp(file);
         temp.toFile().deleteOnExit();
         try {
@@ -67,6 +70,26 @@ public final class AtomicFile {
      */
     public static boolean isStream(final Path target) {
         return Files.exists(target) && !Files.isRegularFile(target) && !Files.isDirectory(target);
+    }
+
+    /**
+     * Whether an existing file must not be replaced: the user may not write it, or its mode gives its
+     * owner no write permission ({@code chmod 444}), which even the superuser, whom the system lets
+     * write anything, is meant to respect, as {@code rm} asks before removing such a file. Replacing
+     * by a move needs only the directory's permission, so without this check such a file would be
+     * replaced silently.
+     */
+    public static boolean isWriteProtected(final Path file) {
+        if (!Files.isRegularFile(file))
+            return false;
+        if (!Files.isWritable(file))
+            return true;
+        try {
+            final PosixFileAttributeView posix = Files.getFileAttributeView(file, PosixFileAttributeView.class);
+            return posix != null && !posix.readAttributes().permissions().contains(PosixFilePermission.OWNER_WRITE);
+        } catch (final IOException e) {
+            return false;
+        }
     }
 
     /** The file a chain of symbolic links ends at (which need not exist yet). */

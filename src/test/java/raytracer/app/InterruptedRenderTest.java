@@ -17,10 +17,8 @@ import org.junit.jupiter.api.io.TempDir;
 /** A render stopped from outside (as by Ctrl-C or kill) leaves the previous picture and no debris. */
 class InterruptedRenderTest {
 
-    @Test
-    void main_terminatedWhileRendering_keepsThePreviousOutput(@TempDir final Path dir) throws Exception {
-        final Path png = dir.resolve("picture.png");
-        Files.writeString(png, "the previous picture");
+    /** A render of the course scene into png, stopped from outside once its progress bar shows; what it printed after that. */
+    private static String stoppedWhileRendering(final Path png) throws Exception {
         final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         final Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "raytracer.core.def.Main",
                 "--engine", "course", "-s", "8", "--progress", "-o", png.toString()).redirectErrorStream(true).start();
@@ -30,12 +28,32 @@ class InterruptedRenderTest {
         for (int c = out.read(); c != -1 && c != '['; c = out.read())
             continue;
         assertTrue(p.isAlive(), "the render ended before it could be interrupted");
-        p.destroy();
+        // Through the handle, which only signals: Process.destroy would also close the output before it is read.
+        p.toHandle().destroy();
         assertTrue(p.waitFor(20, TimeUnit.SECONDS));
+        final StringBuilder rest = new StringBuilder("[");
+        for (int c = out.read(); c != -1; c = out.read())
+            rest.append((char) c);
+        return rest.toString();
+    }
+
+    @Test
+    void main_terminatedWhileRendering_keepsThePreviousOutput(@TempDir final Path dir) throws Exception {
+        final Path png = dir.resolve("picture.png");
+        Files.writeString(png, "the previous picture");
+
+        stoppedWhileRendering(png);
 
         assertEquals("the previous picture", Files.readString(png));
         try (var files = Files.list(dir)) {
             assertEquals(List.of(png), files.toList());
         }
+    }
+
+    @Test
+    void main_terminatedWhileRendering_endsTheProgressLineAndSaysInterrupted(@TempDir final Path dir) throws Exception {
+        final String printed = stoppedWhileRendering(dir.resolve("picture.png"));
+
+        assertTrue(printed.endsWith(" left \nraytracer: interrupted\n"), printed);
     }
 }

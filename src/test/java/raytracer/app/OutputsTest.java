@@ -10,6 +10,7 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.Arrays;
 
 import org.junit.jupiter.api.Test;
@@ -92,5 +93,29 @@ class OutputsTest {
 
         assertTrue(Files.isSymbolicLink(link));
         assertArrayEquals(PNG_SIGNATURE, Arrays.copyOf(Files.readAllBytes(real), 8));
+    }
+
+    @Test
+    void render_writeProtectedOutput_exitsTwoAndLeavesIt() throws Exception {
+        final Path png = dir.resolve("kept.png");
+        Files.writeString(png, "the previous picture");
+        Files.setPosixFilePermissions(png, PosixFilePermissions.fromString("r--r--r--"));
+
+        assertEquals(RenderCommand.USAGE, run("-o", png.toString()));
+
+        assertTrue(errors().contains("cannot write '" + png + "': the file is write-protected"), errors());
+        assertEquals("the previous picture", Files.readString(png));
+    }
+
+    @Test
+    void render_writeProtectedThroughALink_exitsTwoAndLeavesTheTarget() throws Exception {
+        final Path real = dir.resolve("real.png");
+        Files.writeString(real, "the previous picture");
+        Files.setPosixFilePermissions(real, PosixFilePermissions.fromString("r--r--r--"));
+        final Path link = Files.createSymbolicLink(dir.resolve("link.png"), real.getFileName());
+
+        assertEquals(RenderCommand.USAGE, run("-o", link.toString()));
+
+        assertEquals("the previous picture", Files.readString(real));
     }
 }
