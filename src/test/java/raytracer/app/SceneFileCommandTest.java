@@ -107,7 +107,7 @@ class SceneFileCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(cli.errors().contains("scene.yaml:1: 'camra': is not a known key"), cli.errors());
+        assertTrue(cli.errors().contains("scene.yaml:1:1: 'camra': is not a known key (did you mean camera?)"), cli.errors());
     }
 
     @Test
@@ -126,7 +126,7 @@ class SceneFileCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(cli.errors().contains("scene.yaml:3: 'objects.material': a material needs exactly one of color,"
+        assertTrue(cli.errors().contains("scene.yaml:3:59: 'objects.material': a material needs exactly one of color,"
                 + " checkerboard, phong; found color, phong"), cli.errors());
     }
 

@@ -49,7 +49,8 @@ class SceneLimitsTest {
 
         final String errors = err.toString(StandardCharsets.UTF_8);
         assertEquals(RenderCommand.USAGE, code, errors);
-        assertEquals(1, errors.lines().count(), errors);
+        // The message, then the file's line with a caret under the place.
+        assertEquals(3, errors.lines().count(), errors);
         assertTrue(errors.contains(message), errors);
         assertFalse(Files.exists(png));
     }

@@ -51,7 +51,8 @@ class WildFilesTest {
 
         final String errors = cli.errors();
         assertEquals(RenderCommand.USAGE, code, errors);
-        assertEquals(1, errors.lines().count(), errors);
+        // One line; a scene file's message also shows the file's line, with a caret under the place.
+        assertEquals(message.contains(".yaml:") ? 3 : 1, errors.lines().count(), errors);
         assertTrue(errors.contains(message), errors);
         assertFalse(Files.exists(png), "nothing is written");
     }
@@ -112,6 +113,6 @@ class WildFilesTest {
                 "camera: { position: [0, 0, -5], lookAt: [0, 0, 0], up: [0, 1, 0], fov: 40 }", "objects:",
                 "  - { mesh: { file: adir.obj }, material: white }", "").getBytes(StandardCharsets.US_ASCII));
 
-        assertRejected("dir.yaml:4: 'objects.mesh.file': the model file", scene.toString());
+        assertRejected("dir.yaml:4:15: 'objects.mesh.file': the model file", scene.toString());
     }
 }

@@ -1,10 +1,12 @@
 package raytracer.scene.file;
 
+import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.TreeSet;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
@@ -48,7 +50,7 @@ final class SceneMaterials {
                 return known;
             final YamlNode def = nodes.get(ref);
             if (def == null)
-                throw s.error(node, key, "no material is named '" + ref + "'", null);
+                throw s.error(node, key, "no material is named '" + ref + "'" + Nearest.suggestion(ref, names()), null);
             if (!resolving.add(ref))
                 throw s.error(node, key, "material '" + ref + "' refers to itself", null);
             final Shader shader = define(new Section(file, "materials." + ref, def, materialKeys()));
@@ -57,6 +59,13 @@ final class SceneMaterials {
             return shader;
         }
         return define(new Section(file, s.qualified(key), node, materialKeys()));
+    }
+
+    /** The names a material may be referred to by: the predefined and the file's, in order. */
+    private List<String> names() {
+        final List<String> names = new ArrayList<>(List.of("black", "white"));
+        names.addAll(new TreeSet<>(nodes.keySet()));
+        return names;
     }
 
     private static String[] materialKeys() {

@@ -95,7 +95,8 @@ final class SceneMeshes {
             final String generator = m.string("generate");
             final TriangleMesh generated = SceneKinds.GENERATORS.stream().filter(g -> g.name().equals(generator))
                     .findFirst().orElseThrow(() -> m.error("generate", "should be " + SceneKinds.generatorNames()
-                            + ", found '" + generator + "'"))
+                            + ", found '" + generator + "'" + Nearest.suggestion(generator,
+                                    SceneKinds.GENERATORS.stream().map(MeshGenerator::name).toList())))
                     .generate(m);
             mesh = placed ? place(generated, scale, rotate, fit, translate, m)
                     : generated.transformed(scale[0], translate.x(), translate.y(), translate.z());

@@ -23,7 +23,7 @@ final class Section {
 
     Section(final String file, final String path, final YamlNode node, final String... allowed) {
         if (node.kind != YamlNode.Kind.MAP)
-            throw new SceneFileException(file, node.line, path, "should be a mapping, found " + node.describe(), null);
+            throw node.error(path, "should be a mapping, found " + node.describe(), null);
         this.file = file;
         this.path = path;
         this.node = node;
@@ -32,21 +32,29 @@ final class Section {
         if (allowed.length > 0)
             for (final String key : node.map.keySet())
                 if (!this.allowed.contains(key))
-                    throw error(key, "is not a known key; expected " + String.join(", ", this.allowed));
+                    throw unknown(key);
     }
 
     /** A section the file leaves out: every key has its default. */
     static Section empty(final String file, final String path) {
-        return new Section(file, path, YamlNode.emptyMap(1));
+        return new Section(file, path, YamlNode.emptyMap(file));
     }
 
+    /** An error at the key (where it stands, or at the section when it is missing). */
     SceneFileException error(final String key, final String problem) {
-        final Integer line = node.keyLines.get(key);
-        return new SceneFileException(file, line == null ? node.line : line, qualified(key), problem, null);
+        final int[] place = node.keyPlaces.get(key);
+        return place == null ? node.error(qualified(key), problem, null)
+                : node.source.error(place[0], place[1], qualified(key), problem, null);
     }
 
+    /** An error at the value at, about the key. */
     SceneFileException error(final YamlNode at, final String key, final String problem, final Throwable cause) {
-        return new SceneFileException(file, at.line, qualified(key), problem, cause);
+        return at.error(qualified(key), problem, cause);
+    }
+
+    private SceneFileException unknown(final String key) {
+        return error(key, "is not a known key" + Nearest.suggestion(key, allowed) + "; expected "
+                + String.join(", ", allowed));
     }
 
     String qualified(final String key) {
@@ -182,7 +190,6 @@ final class Section {
     void done() {
         for (final String key : node.map.keySet())
             if (!read.contains(key))
-                throw error(key, allowed.contains(key) ? "is not used here"
-                        : "is not a known key; expected " + String.join(", ", allowed));
+                throw allowed.contains(key) ? error(key, "is not used here") : unknown(key);
     }
 }

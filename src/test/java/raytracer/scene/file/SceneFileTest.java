@@ -9,6 +9,7 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -46,6 +47,57 @@ class SceneFileTest {
         return assertThrows(SceneFileException.class, () -> SceneFile.load(file, null));
     }
 
+    /** The message's first line: the place and the problem, before the file's line and the caret. */
+    private static String firstLine(final SceneFileException e) {
+        return e.getMessage().lines().findFirst().orElseThrow();
+    }
+
+    @Test
+    void load_tabIndentation_namesTheTabsLineAndColumn() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects:\n\t- { sphere: { center: [0, 1, 0], radius: 1 } }\n");
+
+        assertTrue(firstLine(e).contains("scene.yaml:6:1: not valid YAML: found character 'tab' that cannot start any "
+                + "token"), e.getMessage());
+        assertEquals(6, e.line());
+    }
+
+    @Test
+    void load_syntaxError_showsTheLineWithACaretOnALineOfItsOwn() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects:\n  - { sphere: { radius: 1 }, material: white\n"
+                + "  - { sphere: { radius: 2 }, material: white }\n");
+
+        assertEquals(List.of(e.getMessage().lines().findFirst().orElseThrow(), "  - { sphere: { radius: 2 }, material: white }",
+                "    ^"), e.getMessage().lines().toList());
+        assertTrue(firstLine(e).contains("scene.yaml:7:5: not valid YAML: expected ',' or '}', but got { (while parsing a "
+                + "flow mapping that begins at line 6, column 5)"), e.getMessage());
+    }
+
+    @Test
+    void load_errorOnAKey_putsTheCaretUnderItTabsKept() throws Exception {
+        final SceneFileException e = rejected("image:\n  width: 64\n  heigth: 48\t# tall\n");
+
+        assertEquals(List.of("  heigth: 48\t# tall", "  ^"), e.getMessage().lines().skip(1).toList());
+        assertEquals(3, e.column());
+    }
+
+    @Test
+    void load_misspeltKey_suggestsTheNearestKnownKey() throws Exception {
+        final SceneFileException e = rejected(HEAD + "objects:\n  - { mesh: { generate: pebble, smoth: true }, "
+                + "material: white }\n");
+
+        assertTrue(firstLine(e).contains("'objects.mesh.smoth': is not a known key (did you mean smooth?); expected "),
+                e.getMessage());
+    }
+
+    @Test
+    void load_misspeltMaterialName_suggestsTheNearestName() throws Exception {
+        final SceneFileException e = rejected(HEAD + "materials:\n  blue: { color: [0, 0, 1] }\nobjects:\n"
+                + "  - { sphere: { center: [0, 0, 0], radius: 1 }, material: bleu }\n");
+
+        assertTrue(firstLine(e).endsWith("'objects.material': no material is named 'bleu' (did you mean blue?)"),
+                e.getMessage());
+    }
+
     @Test
     void load_smallScene_buildsWhatItSays() throws Exception {
         final SceneFile.Loaded s = SceneFile.load(write(HEAD + "objects:\n  - { sphere: { center: [0, 0, 0], radius: 1 },"
@@ -69,8 +121,8 @@ class SceneFileTest {
     void load_unknownKey_namesLineAndKey() throws Exception {
         final SceneFileException e = rejected("image: { width: 64, heigth: 48 }\n");
 
-        assertTrue(e.getMessage().endsWith("scene.yaml:1: 'image.heigth': is not a known key; expected background, "
-                + "height, max-error, min-samples, sampler, seed, supersample, width"), e.getMessage());
+        assertTrue(firstLine(e).endsWith("scene.yaml:1:21: 'image.heigth': is not a known key (did you mean height?); "
+                + "expected background, height, max-error, min-samples, sampler, seed, supersample, width"), e.getMessage());
     }
 
     @Test
@@ -92,7 +144,7 @@ class SceneFileTest {
     void load_unknownSampler_namesLineKeyAndChoices() throws Exception {
         final SceneFileException e = rejected("image: { width: 64,\n  sampler: halton }\n");
 
-        assertTrue(e.getMessage().endsWith("scene.yaml:2: 'image.sampler': should be course, jitter or sobol, found 'halton'"),
+        assertTrue(firstLine(e).endsWith("scene.yaml:2:3: 'image.sampler': should be course, jitter or sobol, found 'halton'"),
                 e.getMessage());
     }
 
@@ -100,7 +152,7 @@ class SceneFileTest {
     void load_missingField_namesIt() throws Exception {
         final SceneFileException e = rejected("image: { width: 64 }\ncamera: { lookAt: [0, 0, 0], fov: 40 }\nobjects: []\n");
 
-        assertTrue(e.getMessage().contains("scene.yaml:2: 'camera.position': is missing"), e.getMessage());
+        assertTrue(e.getMessage().contains("scene.yaml:2:9: 'camera.position': is missing"), e.getMessage());
     }
 
     @Test
@@ -117,7 +169,7 @@ class SceneFileTest {
         final SceneFileException e = rejected(HEAD + "objects:\n  - { sphere: { center: [0, 0, 0], radius: -1 }, "
                 + "material: white }\n");
 
-        assertTrue(e.getMessage().contains("scene.yaml:6: 'objects.sphere': the sphere radius -1.0 is not positive"),
+        assertTrue(e.getMessage().contains("scene.yaml:6:15: 'objects.sphere': the sphere radius -1.0 is not positive"),
                 e.getMessage());
         assertTrue(rejected(HEAD + "objects:\n  - { plane: { normal: [0, 1, 0], point: [0, 0, 0] },"
                 + " material: { checkerboard: { a: black, b: white, scale: 0 } } }\n").getMessage()
@@ -205,7 +257,8 @@ class SceneFileTest {
                 new PrintStream(new ByteArrayOutputStream()), new PrintStream(err, true, StandardCharsets.UTF_8));
 
         assertEquals(RenderCommand.USAGE, code);
-        assertEquals(1, err.toString(StandardCharsets.UTF_8).lines().count(), err.toString(StandardCharsets.UTF_8));
+        // The message, then the file's line with a caret under the place.
+        assertEquals(3, err.toString(StandardCharsets.UTF_8).lines().count(), err.toString(StandardCharsets.UTF_8));
         assertTrue(err.toString(StandardCharsets.UTF_8).contains(message), err.toString(StandardCharsets.UTF_8));
         assertTrue(!Files.exists(dir.resolve("x.png")));
     }
