@@ -57,7 +57,8 @@ public class OBJReader implements Own {
     }
 
     private static void addAll(final TriangleMesh mesh, final Accelerator accelerator, final Shader shader) {
-        // The course's triangles are flat: the file's normals are not theirs to use.
-        CourseTriangles.add(mesh.flat(), accelerator, shader, triangle -> triangle);
+        // The course's triangles are flat, with barycentric texture coordinates: the file's normals and
+        // texture coordinates are not theirs to use.
+        CourseTriangles.add(mesh.flat().untextured(), accelerator, triangle -> shader, triangle -> triangle);
     }
 }

@@ -75,7 +75,7 @@ public final class Cli {
                 if (type == RenderCommand.class)
                     return type.cast(new RenderCommand(out, err, jit));
                 if (type == InfoCommand.class)
-                    return type.cast(new InfoCommand(out));
+                    return type.cast(new InfoCommand(out, err));
                 if (type == CheckCommand.class)
                     return type.cast(new CheckCommand(out));
                 return CommandLine.defaultFactory().create(type);

@@ -15,6 +15,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 import raytracer.compile.CompiledScene;
+import raytracer.course.MainScene;
 import raytracer.core.Scene;
 import raytracer.engine.EngineScene;
 import raytracer.engine.Shapes;
@@ -23,6 +24,7 @@ import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
+import raytracer.scene.ModelMaterials;
 import raytracer.scene.ModelSource;
 import raytracer.scene.file.SceneFile;
 
@@ -36,10 +38,11 @@ final class InfoCommand implements Callable<Integer> {
     @Option(names = "--model", paramLabel = "FILE", description = "OBJ model in the bunny's place")
     Path model;
 
-    private final PrintStream out;
+    private final PrintStream out, err;
 
-    InfoCommand(final PrintStream out) {
+    InfoCommand(final PrintStream out, final PrintStream err) {
         this.out = out;
+        this.err = err;
     }
 
     @Override
@@ -93,17 +96,30 @@ final class InfoCommand implements Callable<Integer> {
     /** An OBJ model: what it holds, how large it is, and where the course scene would put it. */
     private int describeModel(final Path file) throws UsageException {
         final ObjParser.Result read;
+        final ModelSource source = ModelSource.file(file.toString());
         try {
-            read = ModelSource.file(file.toString()).mesh(1, Vec3.ZERO);
+            read = source.mesh(1, Vec3.ZERO);
         } catch (final FileNotFoundException e) {
             throw new UsageException("cannot read the model: " + e.getMessage());
         }
         final TriangleMesh mesh = read.mesh();
-        final MeshStats stats = MeshStats.of(file.toString(), read);
+        final ModelMaterials materials = source.materials(read.materials(), MainScene.modelShader());
+        final MeshStats stats = MeshStats.of(file.toString(), read, materials);
+        for (final String w : stats.warnings())
+            err.println("raytracer: warning: " + w);
         out.println("model " + stats.describe());
         if (!stats.ignored().isEmpty())
             out.println("ignored: " + stats.ignored());
         out.println("normals: " + (mesh.hasNormals() ? "from the file (vn), shaded smooth" : "none, shaded flat"));
+        final int textured = mesh.texturedTriangles();
+        out.println("texture coordinates: " + (textured == 0 ? "none"
+                : String.format(Locale.ROOT, "%,d (vt), on %s", mesh.textureCoordinates().length / 2,
+                        textured == mesh.triangleCount() ? "every triangle"
+                                : MeshStats.count(textured, "triangle", "triangles") + " of " + mesh.triangleCount())));
+        if (!read.materials().any())
+            out.println("materials: none (the model renders in the course's green, or a scene file's material)");
+        for (final String line : materials.description())
+            out.println(line);
         final float[] b = mesh.bounds();
         out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s), size %s × %s × %s%n", shown(b[0]), shown(b[1]),
                 shown(b[2]), shown(b[3]), shown(b[4]), shown(b[5]), shown(b[3] - b[0]), shown(b[4] - b[1]),

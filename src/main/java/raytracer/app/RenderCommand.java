@@ -22,7 +22,6 @@ import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
 import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
-import raytracer.scene.MeshStats;
 import raytracer.scene.file.SceneFile;
 
 /** {@code render [SCENE]}: renders a scene file, or the course scene, to an image file. */
@@ -107,7 +106,7 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** What is rendered, ready, with how it was made. */
     private record Job(Scene scene, String what, int width, int height, int superSample, Sampling sampling,
-            long loadNanos, long buildNanos, int skippedFaces, int meshesSkipping) {
+            long loadNanos, long buildNanos) {
     }
 
     @Override
@@ -216,10 +215,6 @@ public final class RenderCommand implements Callable<Integer> {
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
                 samplingReport(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
-        if (job.skippedFaces > 0)
-            report.printf(Locale.ROOT, "skipped %s that %s no area, in %s%n",
-                    MeshStats.count(job.skippedFaces, "face", "faces"), job.skippedFaces == 1 ? "has" : "have",
-                    sceneFile == null ? "the model" : MeshStats.count(job.meshesSkipping, "mesh", "meshes"));
         final long rays = renderer.primaryRays() + renderer.shadowRays();
         final double millionsPerSecond = rays / (renderNanos / 1e3);
         // A slow implementation of the user's own traces thousands, not millions, of rays a second.
@@ -292,7 +287,7 @@ public final class RenderCommand implements Callable<Integer> {
                 new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
                 courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
         return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(), sampling(s.sampling()),
-                s.loadNanos(), s.buildNanos(), s.skippedFaces(), s.meshesSkipping());
+                s.loadNanos(), s.buildNanos());
     }
 
 }

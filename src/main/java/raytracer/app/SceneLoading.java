@@ -17,8 +17,9 @@ import raytracer.scene.file.SceneFile;
 /**
  * The scene a command names, loaded the one way {@code render} and {@code info} share: a scene file,
  * or the course scene with the model (or the bundled one) in the bunny's place. What the user should
- * know about it (a model the file does not use, statements left out of a model, a model read by the
- * class path's own reader) goes to err as warnings.
+ * know about it (a model the file does not use, statements left out of a model, faces skipped,
+ * materials missing, a model read by the class path's own reader) goes to err as warnings, each
+ * naming the model or file it concerns.
  */
 final class SceneLoading {
 
@@ -28,16 +29,6 @@ final class SceneLoading {
     /** A loaded scene, how it wants to be rendered, and what it took to load and build. */
     record Loaded(Scene scene, String description, int width, int height, int superSample, Sampling sampling,
             List<MeshStats> meshes, long loadNanos, long buildNanos) {
-
-        /** Faces of the meshes skipped for having no area. */
-        int skippedFaces() {
-            return meshes.stream().mapToInt(MeshStats::skippedFaces).sum();
-        }
-
-        /** The meshes that skipped some. */
-        int meshesSkipping() {
-            return (int) meshes.stream().filter(m -> m.skippedFaces() > 0).count();
-        }
     }
 
     /**
@@ -57,7 +48,7 @@ final class SceneLoading {
             if (model != null && !s.modelReplaced())
                 err.println("raytracer: warning: " + sceneFile + " marks no mesh 'model: true', so --model " + model
                         + " is not used");
-            s.meshes().forEach(m -> warnIgnored(m, err));
+            s.meshes().forEach(m -> warn(m, err));
             return new Loaded(s.scene(), sceneFile + " (" + MeshStats.count(s.objects(), "object", "objects") + ", "
                     + MeshStats.count(s.triangles(), "mesh triangle", "mesh triangles") + ")", s.width(), s.height(),
                     s.superSample(), s.sampling(), s.meshes(), System.nanoTime() - t0, 0);
@@ -68,7 +59,7 @@ final class SceneLoading {
             final ModelSource source = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
             final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
                     form, smooth);
-            warnIgnored(scene.modelStats(), err);
+            warn(scene.modelStats(), err);
             if (scene.modelWarning() != null)
                 err.println("raytracer: warning: " + scene.modelWarning());
             if (!scene.userClasses().isEmpty() && smooth != null)
@@ -88,8 +79,8 @@ final class SceneLoading {
         }
     }
 
-    private static void warnIgnored(final MeshStats mesh, final PrintStream err) {
-        if (mesh.ignoredWarning() != null)
-            err.println("raytracer: warning: " + mesh.ignoredWarning());
+    private static void warn(final MeshStats mesh, final PrintStream err) {
+        for (final String w : mesh.warnings())
+            err.println("raytracer: warning: " + w);
     }
 }

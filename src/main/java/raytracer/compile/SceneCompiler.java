@@ -18,6 +18,7 @@ import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.core.def.StandardScene;
 import raytracer.engine.CornerNormals;
+import raytracer.engine.CornerTextures;
 import raytracer.engine.EngineScene;
 import raytracer.engine.PartOrder;
 import raytracer.engine.PinholeCamera;
@@ -53,6 +54,7 @@ final class SceneCompiler {
     private final List<Obj> sourceObj = new ArrayList<>();
     private final List<FlatPrimitive> sourcePrimitive = new ArrayList<>();
     private final List<CornerNormals> sourceNormals = new ArrayList<>();
+    private final List<CornerTextures> sourceTextures = new ArrayList<>();
     private int[] sourceMaterial = new int[16];
     private boolean[] sourceTwoSided = new boolean[16];
 
@@ -91,7 +93,8 @@ final class SceneCompiler {
         final Color bg = scene.getBackground();
         final EngineScene engine = new EngineScene(built, c.materials.materials(),
                 Arrays.copyOf(c.sourceMaterial, c.sourceObj.size()), Arrays.copyOf(c.sourceTwoSided, c.sourceObj.size()),
-                c.sourceNormals.toArray(new CornerNormals[0]), lights, pinhole,
+                c.sourceNormals.toArray(new CornerNormals[0]), c.sourceTextures.toArray(new CornerTextures[0]), lights,
+                pinhole,
                 new float[] { bg.x(), bg.y(), bg.z() });
         return new CompiledScene(scene, engine, c.sourceObj.toArray(new Obj[0]),
                 c.sourcePrimitive.toArray(new FlatPrimitive[0]));
@@ -177,7 +180,8 @@ final class SceneCompiler {
         FlatPrimitive shaped = primitive;
         while (shaped instanceof TwoSided)
             shaped = ((TwoSided) shaped).inner();
-        addSource(o, primitive, materials.of(o.getShader()), shaped != primitive, cornerNormals(shaped));
+        addSource(o, primitive, materials.of(o.getShader()), shaped != primitive, cornerNormals(shaped),
+                cornerTextures(shaped));
         final PartOrder order = CourseBvhOrder.of(shaped);
         if (order != null)
             shapes.partOrder(order);
@@ -196,12 +200,25 @@ final class SceneCompiler {
         return new CornerNormals(mesh.normals(), corners);
     }
 
+    /** A mesh's corner texture coordinates, for the engine; null for anything without. */
+    private static CornerTextures cornerTextures(final FlatPrimitive p) {
+        if (!(p instanceof MeshPrimitive) || ((MeshPrimitive) p).mesh().texturedTriangles() == 0)
+            return null;
+        final TriangleMesh mesh = ((MeshPrimitive) p).mesh();
+        final int[] corners = new int[3 * mesh.triangleCount()];
+        for (int t = 0; t < mesh.triangleCount(); t++)
+            for (int c = 0; c < 3; c++)
+                corners[3 * t + c] = mesh.isTextured(t) ? mesh.cornerTexture(t, c) : -1;
+        return new CornerTextures(mesh.textureCoordinates(), corners);
+    }
+
     private void addSource(final Obj obj, final FlatPrimitive primitive, final int material, final boolean twoSided,
-            final CornerNormals normals) {
+            final CornerNormals normals, final CornerTextures textures) {
         final int source = shapes.source();
         sourceObj.add(obj);
         sourcePrimitive.add(primitive);
         sourceNormals.add(normals);
+        sourceTextures.add(textures);
         if (source == sourceMaterial.length) {
             sourceMaterial = Arrays.copyOf(sourceMaterial, 2 * source);
             sourceTwoSided = Arrays.copyOf(sourceTwoSided, 2 * source);

@@ -80,10 +80,14 @@ public final class MainScene {
                 ShaderFactory.createPhong(new SingleColor(Color.BLUE), ambient, 0.4f, 1.0f, 15)));
         accel.add(new StandardObj(GeomFactory.createSphere(at(1, 1.3f, 0, offset), 1),
                 ShaderFactory.createPhong(new SingleColor(Color.RED), ambient, 0.4f, 1.0f, 15)));
-        final Shader green = ShaderFactory.createPhong(new SingleColor(Color.GREEN), ambient, 1.f, .5f, 50);
-        model.addTo(accel, green, MODEL_SCALE, MODEL_TRANSLATE.add(offset));
+        model.addTo(accel, modelShader(), MODEL_SCALE, MODEL_TRANSLATE.add(offset));
         return new StandardScene(new PerspectiveCamera(at(0, 4, -10, offset), at(0, 0, 0, offset), new Vec3(0, 5, 0),
                 3, 4, 4f * height / width), List.of(light), accel);
+    }
+
+    /** The course's shader of the model: green Phong, as the course's Main shades the bunny. */
+    public static Shader modelShader() {
+        return ShaderFactory.createPhong(new SingleColor(Color.GREEN), Color.WHITE.scale(0.05f), 1.f, .5f, 50);
     }
 
     private static Point at(final float x, final float y, final float z, final Vec3 offset) {

@@ -21,6 +21,8 @@ public final class EngineScene {
     final boolean[] twoSided;
     /** A smooth-shaded source's corner normals; null for flat shading. */
     final CornerNormals[] normals;
+    /** A textured source's corner texture coordinates; null where the barycentric ones serve. */
+    final CornerTextures[] textures;
     /** Per light: position x, y, z, colour r, g, b. */
     final float[] lights;
     /** Per plane: the texture axes u and v of {@code ONB.fromW(normal)}, as the course's plane has them. */
@@ -36,17 +38,18 @@ public final class EngineScene {
      * @param sourceMaterial the material of each source of the shapes
      * @param twoSided       whether each source is seen from both sides
      * @param normals        each source's corner normals, null where it is shaded flat
+     * @param textures       each source's corner texture coordinates, null where it has none
      * @param lights         per point light: position x, y, z, colour r, g, b
      * @param camera         the camera, or null when rays come from elsewhere
      * @param background     the colour of rays that hit nothing (r, g, b)
      */
     public EngineScene(final Shapes shapes, final Materials materials, final int[] sourceMaterial,
-            final boolean[] twoSided, final CornerNormals[] normals, final float[] lights, final PinholeCamera camera,
-            final float[] background) {
+            final boolean[] twoSided, final CornerNormals[] normals, final CornerTextures[] textures,
+            final float[] lights, final PinholeCamera camera, final float[] background) {
         final int n = shapes.sourceCount();
-        if (sourceMaterial.length != n || twoSided.length != n || normals.length != n)
-            throw new IllegalArgumentException(n + " sources need as many materials, sides and normals, got "
-                    + sourceMaterial.length + ", " + twoSided.length + " and " + normals.length);
+        if (sourceMaterial.length != n || twoSided.length != n || normals.length != n || textures.length != n)
+            throw new IllegalArgumentException(n + " sources need as many materials, sides, normals and textures, got "
+                    + sourceMaterial.length + ", " + twoSided.length + ", " + normals.length + " and " + textures.length);
         for (final int m : sourceMaterial)
             if (m < 0 || m >= materials.count())
                 throw new IllegalArgumentException("material " + m + " is not one of the " + materials.count() + " defined");
@@ -57,6 +60,7 @@ public final class EngineScene {
         this.sourceMaterial = sourceMaterial.clone();
         this.twoSided = twoSided.clone();
         this.normals = normals.clone();
+        this.textures = textures.clone();
         this.lights = lights.clone();
         this.camera = camera;
         this.backgroundR = background[0];

@@ -20,7 +20,7 @@ public final class SampleTracer {
     private final Materials materials;
     private final Query primary, shadow;
     private final float[] surface = new float[SurfaceKernel.SIZE], shading = new float[SurfaceKernel.SIZE];
-    private final float[] local = new float[3], origin = new float[3], colour = new float[3];
+    private final float[] local = new float[3], origin = new float[3], colour = new float[3], texel = new float[3];
     private boolean haveSurface, haveUV;
     /** The source of the primary ray's hit. */
     private int source;
@@ -122,6 +122,23 @@ public final class SampleTracer {
             case Materials.PHONG:
                 phong(m);
                 return;
+            case Materials.TEXTURE:
+                uv();
+                ShadingKernel.texture(materials.table(m), materials.first(m), materials.second(m),
+                        surface[SurfaceKernel.UV], surface[SurfaceKernel.UV + 1], materials.param(m, 0),
+                        materials.param(m, 1), materials.param(m, 2), texel);
+                r = texel[0];
+                g = texel[1];
+                b = texel[2];
+                return;
+            case Materials.BY_TRIANGLE: {
+                final Query q = primary;
+                if (q.kind != Shapes.TRIANGLE)
+                    throw new IllegalStateException("material " + m + " chooses by triangle, and a shape of kind "
+                            + q.kind + " was hit");
+                evaluate(materials.table(m)[shapes.part(q.kind, q.index)]);
+                return;
+            }
             default:
                 throw new IllegalStateException("material " + m + " is of no kind the tracer shades: " + materials.kind(m));
         }
@@ -290,10 +307,18 @@ public final class SampleTracer {
         haveUV = true;
         final Query q = primary;
         switch (q.kind) {
-            case Shapes.TRIANGLE:
+            case Shapes.TRIANGLE: {
+                final CornerTextures t = scene.textures[source];
+                final int part = t == null ? -1 : shapes.part(q.kind, q.index);
+                if (t != null && t.textured(part)) {
+                    SurfaceKernel.triangleUV(t.textures, 2 * t.corners[3 * part], 2 * t.corners[3 * part + 1],
+                            2 * t.corners[3 * part + 2], q.u, q.v, surface);
+                    return;
+                }
                 surface[SurfaceKernel.UV] = q.u;
                 surface[SurfaceKernel.UV + 1] = q.v;
                 return;
+            }
             case Shapes.SPHERE:
                 surface();
                 SurfaceKernel.sphereUV(surface[SurfaceKernel.NORMAL], surface[SurfaceKernel.NORMAL + 1],

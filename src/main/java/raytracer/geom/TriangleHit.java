@@ -15,7 +15,9 @@ import raytracer.math.Vec3;
  * lifted 10<sup>−4</sup> along the triangle's own normal, {@link FloatError#coursePoint}) and the
  * point on the triangle interpolated from the vertices ({@link #getSurfacePoint()}). A
  * smooth-shaded triangle also has corner normals, at n[na], n[nb], n[nc]: its {@link #getNormal()}
- * is then their interpolation, and its {@link #getGeometricNormal()} the triangle's own. The arrays
+ * is then their interpolation, and its {@link #getGeometricNormal()} the triangle's own. A triangle
+ * of a mesh with texture coordinates ({@code vt}) at t[ta], t[tb], t[tc] reports their interpolation
+ * as {@link #getUV()}, and every triangle of a mesh its number there ({@link #part()}). The arrays
  * are read, not copied, so they must not change.
  */
 public final class TriangleHit implements Hit {
@@ -28,6 +30,9 @@ public final class TriangleHit implements Hit {
     /** Corner normals, or null for flat shading. */
     private final float[] n;
     private final int na, nb, nc;
+    /** Corner texture coordinates, or null for the barycentric ones. */
+    private final float[] tex;
+    private final int ta, tb, tc, part;
     private Vec3 normal, shadingNormal;
     private Point coursePoint;
     /** Point and error bound, computed together on first use. */
@@ -35,24 +40,23 @@ public final class TriangleHit implements Hit {
 
     public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
             final int a, final int b, final int c, final Vec3 normal) {
-        this(ray, obj, t, s, r, v, a, b, c, normal, null, 0, 0, 0);
+        this(ray, obj, t, s, r, v, a, b, c, normal, null, 0, 0, 0, null, 0, 0, 0, -1);
     }
 
-    /** A hit whose normal is computed from the vertices when asked for. */
+    /**
+     * A hit on triangle number part of a mesh, its normal computed from the vertices when asked for:
+     * smooth-shaded with corner normals at n[na], n[nb], n[nc] (n null: flat), with texture
+     * coordinates at tex[ta], tex[tb], tex[tc] (tex null: the barycentric ones).
+     */
     public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
-            final int a, final int b, final int c) {
-        this(ray, obj, t, s, r, v, a, b, c, null, null, 0, 0, 0);
-    }
-
-    /** A smooth-shaded hit, with corner normals at n[na], n[nb], n[nc]. */
-    public TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
-            final int a, final int b, final int c, final float[] n, final int na, final int nb, final int nc) {
-        this(ray, obj, t, s, r, v, a, b, c, null, n, na, nb, nc);
+            final int a, final int b, final int c, final float[] n, final int na, final int nb, final int nc,
+            final float[] tex, final int ta, final int tb, final int tc, final int part) {
+        this(ray, obj, t, s, r, v, a, b, c, null, n, na, nb, nc, tex, ta, tb, tc, part);
     }
 
     private TriangleHit(final Ray ray, final Obj obj, final float t, final float s, final float r, final float[] v,
             final int a, final int b, final int c, final Vec3 normal, final float[] n, final int na, final int nb,
-            final int nc) {
+            final int nc, final float[] tex, final int ta, final int tb, final int tc, final int part) {
         this.ray = ray;
         this.obj = obj;
         this.t = t;
@@ -67,6 +71,11 @@ public final class TriangleHit implements Hit {
         this.na = na;
         this.nb = nb;
         this.nc = nc;
+        this.tex = tex;
+        this.ta = ta;
+        this.tb = tb;
+        this.tc = tc;
+        this.part = part;
     }
 
     /** The course's triangle normal of the vertices at v[a], v[b], v[c]: ((c − a) × (b − a)) normalised. */
@@ -165,9 +174,19 @@ public final class TriangleHit implements Hit {
         return point(out, SurfaceKernel.POINT);
     }
 
+    /** The texture coordinates: the corners' interpolated where the mesh has them, else the barycentric weights. */
     @Override
     public Vec2 getUV() {
-        return new Vec2(s, r);
+        if (tex == null)
+            return new Vec2(s, r);
+        final float[] f = new float[SurfaceKernel.SIZE];
+        SurfaceKernel.triangleUV(tex, ta, tb, tc, s, r, f);
+        return new Vec2(f[SurfaceKernel.UV], f[SurfaceKernel.UV + 1]);
+    }
+
+    /** The triangle's number in its mesh; −1 for a triangle of its own. */
+    public int part() {
+        return part;
     }
 
     @Override

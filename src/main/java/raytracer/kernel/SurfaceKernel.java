@@ -189,4 +189,17 @@ public final class SurfaceKernel {
         out[UV] = x * ux + y * uy + z * uz;
         out[UV + 1] = x * wx + y * wy + z * wz;
     }
+
+    /**
+     * The texture coordinates at barycentric weights (s, r) of the second and third corner of a
+     * triangle whose corners' coordinates (u, v) start at t[ta], t[tb], t[tc] (a mesh's {@code vt}):
+     * mixed with weights (1 − s − r, s, r) in double, as {@link #trianglePoint} mixes the vertices.
+     * Into out[UV ..].
+     */
+    public static void triangleUV(final float[] t, final int ta, final int tb, final int tc, final float s,
+            final float r, final float[] out) {
+        final double w = 1.0 - s - r;
+        out[UV] = (float) (w * t[ta] + s * (double) t[tb] + r * (double) t[tc]);
+        out[UV + 1] = (float) (w * t[ta + 1] + s * (double) t[tb + 1] + r * (double) t[tc + 1]);
+    }
 }

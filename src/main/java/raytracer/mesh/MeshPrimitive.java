@@ -15,7 +15,8 @@ import raytracer.math.Ray;
  * bounds the distance, as {@link FlatPrimitive#hitWithin} does), without an
  * object per triangle; a triangle with corner normals is shaded smooth (its hit's normal is their
  * interpolation). Of triangles hit at the same distance, the one the course's BVH of the mesh tries
- * first wins, as it would there. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
+ * first wins, as it would there. A triangle with texture coordinates reports them as its hit's
+ * {@code getUV()}. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
  * searches a tree built on first use; a compiled scene copies its triangles instead.
  */
 public final class MeshPrimitive implements FlatPrimitive {
@@ -66,9 +67,11 @@ public final class MeshPrimitive implements FlatPrimitive {
     @Override
     public Hit hitAt(final Ray ray, final Obj obj, final int part, final float t, final float u, final float v) {
         final int a = 3 * mesh.corner(part, 0), b = 3 * mesh.corner(part, 1), c = 3 * mesh.corner(part, 2);
-        if (mesh.isSmooth(part))
-            return new TriangleHit(ray, obj, t, u, v, mesh.vertexArray(), a, b, c, mesh.normalArray(),
-                    3 * mesh.cornerNormal(part, 0), 3 * mesh.cornerNormal(part, 1), 3 * mesh.cornerNormal(part, 2));
-        return new TriangleHit(ray, obj, t, u, v, mesh.vertexArray(), a, b, c);
+        final boolean smooth = mesh.isSmooth(part), textured = mesh.isTextured(part);
+        return new TriangleHit(ray, obj, t, u, v, mesh.vertexArray(), a, b, c, smooth ? mesh.normalArray() : null,
+                smooth ? 3 * mesh.cornerNormal(part, 0) : 0, smooth ? 3 * mesh.cornerNormal(part, 1) : 0,
+                smooth ? 3 * mesh.cornerNormal(part, 2) : 0, textured ? mesh.textureArray() : null,
+                textured ? 2 * mesh.cornerTexture(part, 0) : 0, textured ? 2 * mesh.cornerTexture(part, 1) : 0,
+                textured ? 2 * mesh.cornerTexture(part, 2) : 0, part);
     }
 }

@@ -5,8 +5,11 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
+import java.util.HashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
@@ -14,12 +17,13 @@ import java.util.TreeMap;
 import java.util.stream.Collectors;
 
 /**
- * Reads the geometry of a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and
- * {@code f} faces, and {@code vn} normals for smooth shading; {@code vt} lines are checked (their
- * count of numbers, and that the numbers are finite) but not kept; everything else
- * ({@code o g s usemtl mtllib l p}, unknown statements, comments) is ignored. Face corners may be
- * written {@code v}, {@code v/vt}, {@code v//vn} or {@code v/vt/vn}; the vertex and normal indices
- * are used, 1-based or negative (relative to those defined so far). Polygons with more than three corners are split into a fan; faces of zero
+ * Reads a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and {@code f} faces,
+ * {@code vn} normals for smooth shading, {@code vt u v} texture coordinates (checked: 1 to 3 finite
+ * numbers; a missing v is 0, w is dropped), and which materials the faces use ({@code mtllib} and
+ * {@code usemtl}, see {@link MaterialUse}; the material files themselves are read elsewhere);
+ * everything else ({@code o g s l p}, unknown statements, comments) is ignored. Face corners may be
+ * written {@code v}, {@code v/vt}, {@code v//vn} or {@code v/vt/vn}; the indices are used, 1-based
+ * or negative (relative to those defined so far). Polygons with more than three corners are split into a fan; faces of zero
  * area are skipped and counted. A UTF-8 byte-order mark is skipped; lines may end in LF, CRLF or a
  * lone CR; fields may be separated by any blanks, a comment may follow a statement, and a
  * backslash at the end of a line (not a comment line) continues it on the next. Numbers are
@@ -35,20 +39,31 @@ public final class ObjParser {
 
     /**
      * What was read: the mesh, how many faces the file has, how many were skipped for having no area,
-     * and how many statements of each kind that carry something the renderer leaves out (materials,
-     * texture coordinates, lines, points, unknown ones; not the mere grouping of o and g) were ignored.
+     * how many statements of each kind that carry something the renderer leaves out (lines, points,
+     * unknown ones; not the mere grouping of o and g) were ignored, and the materials the triangles use.
      */
-    public record Result(TriangleMesh mesh, int faces, int degenerateFaces, Map<String, Integer> ignored) {
+    public record Result(TriangleMesh mesh, int faces, int degenerateFaces, Map<String, Integer> ignored,
+            MaterialUse materials) {
 
         public Result(final TriangleMesh mesh, final int faces, final int degenerateFaces) {
-            this(mesh, faces, degenerateFaces, Map.of());
+            this(mesh, faces, degenerateFaces, Map.of(), MaterialUse.none(mesh.triangleCount()));
         }
 
-        /** "1 mtllib, 12 usemtl, 3,000 vt", or "" when nothing was ignored. */
-        public String describeIgnored() {
-            return ignored.entrySet().stream().map(e -> String.format(Locale.ROOT, "%,d %s", e.getValue(), e.getKey()))
-                    .collect(Collectors.joining(", "));
+        /** The same file read, its mesh replaced by the same triangles placed elsewhere. */
+        public Result placed(final TriangleMesh moved) {
+            return new Result(moved, faces, degenerateFaces, ignored, materials);
         }
+
+        /** "3 l, 12 p", or "" when nothing was ignored. */
+        public String describeIgnored() {
+            return counted(ignored);
+        }
+    }
+
+    /** Counts by keyword as "3 l, 1,200 p": "" for none. */
+    static String counted(final Map<String, Integer> counts) {
+        return counts.entrySet().stream().map(e -> String.format(Locale.ROOT, "%,d %s", e.getValue(), e.getKey()))
+                .collect(Collectors.joining(", "));
     }
 
     /** Statements that only group faces: nothing is lost when they are ignored. */
@@ -71,13 +86,20 @@ public final class ObjParser {
     private int vertexValues;
     private int[] triangles = new int[3 * 2048];
     private int triangleValues;
-    private int[] polygon = new int[8], polygonNormals = new int[8];
+    private int[] polygon = new int[8], polygonNormals = new int[8], polygonTextures = new int[8];
     private float[] normals = new float[0];
-    private int normalValues, textureCoordinates;
+    private int normalValues;
+    private float[] textures = new float[0];
+    private int textureValues;
     /** The ignored statements by keyword, in the order of the keywords' names. */
     private final Map<String, Integer> ignored = new TreeMap<>();
-    private int[] cornerNormals = new int[3 * 2048];
-    private boolean anyCornerNormal;
+    private int[] cornerNormals = new int[3 * 2048], cornerTextures = new int[3 * 2048];
+    private boolean anyCornerNormal, anyCornerTexture;
+    private final List<MaterialUse.Named> libraries = new ArrayList<>(), materialNames = new ArrayList<>();
+    private final Map<String, Integer> materialIndex = new HashMap<>();
+    /** The material of the faces being read (an index into materialNames, −1 for none), and each triangle's. */
+    private int material = -1;
+    private int[] triangleMaterials = new int[2048];
     private int degenerate, faces;
 
     private ObjParser(final String source, final byte[] in, final float scale, final float tx, final float ty,
@@ -153,11 +175,15 @@ public final class ObjParser {
         p.parseAll();
         final float[] vertices = Arrays.copyOf(p.vertices, p.vertexValues);
         final int[] triangles = Arrays.copyOf(p.triangles, p.triangleValues);
-        final TriangleMesh mesh = p.anyCornerNormal
-                ? new TriangleMesh(vertices, triangles, Arrays.copyOf(p.normals, p.normalValues),
-                        Arrays.copyOf(p.cornerNormals, p.triangleValues))
-                : new TriangleMesh(vertices, triangles);
-        return new Result(mesh, p.faces, p.degenerate, Collections.unmodifiableMap(p.ignored));
+        final int[] none = new int[0];
+        final TriangleMesh mesh = new TriangleMesh(vertices, triangles,
+                p.anyCornerNormal ? Arrays.copyOf(p.normals, p.normalValues) : new float[0],
+                p.anyCornerNormal ? Arrays.copyOf(p.cornerNormals, p.triangleValues) : none,
+                p.anyCornerTexture ? Arrays.copyOf(p.textures, p.textureValues) : new float[0],
+                p.anyCornerTexture ? Arrays.copyOf(p.cornerTextures, p.triangleValues) : none);
+        return new Result(mesh, p.faces, p.degenerate, Collections.unmodifiableMap(p.ignored),
+                new MaterialUse(List.copyOf(p.libraries), List.copyOf(p.materialNames),
+                        Arrays.copyOf(p.triangleMaterials, p.triangleValues / 3)));
     }
 
     /** A CR not followed by LF ends a line (old Mac files): it becomes LF, in place. */
@@ -195,14 +221,20 @@ public final class ObjParser {
                 normal();
             } else if (first == 'v' && pos + 1 < in.length && in[pos + 1] == 't' && endsField(pos + 2)) {
                 pos += 2;
-                numbers(1, 3, "a texture coordinate needs 1 to 3 numbers");
-                textureCoordinates++;
-                ignored.merge("vt", 1, Integer::sum);
+                textureCoordinate();
             } else {
                 final String keyword = keyword();
-                if (!GROUPING.contains(keyword))
-                    ignored.merge(keyword, 1, Integer::sum);
-                skipStatement();
+                if (keyword.equals("mtllib")) {
+                    pos += keyword.length();
+                    libraries.add(new MaterialUse.Named(restOfStatement(), statementLine));
+                } else if (keyword.equals("usemtl")) {
+                    pos += keyword.length();
+                    useMaterial(restOfStatement());
+                } else {
+                    if (!GROUPING.contains(keyword))
+                        ignored.merge(keyword, 1, Integer::sum);
+                    skipStatement();
+                }
             }
             nextLine();
         }
@@ -244,6 +276,52 @@ public final class ObjParser {
         normals[normalValues++] = z;
     }
 
+    /** A texture coordinate: u, and v (0 if missing); a third number (w) is checked and dropped. */
+    private void textureCoordinate() {
+        final int start = pos;
+        numbers(1, 3, "a texture coordinate needs 1 to 3 numbers");
+        final int end = pos;
+        pos = start;
+        final float u = number();
+        skipBlanks();
+        final float v = atEnd() ? 0 : number();
+        pos = end;
+        if (textureValues + 2 > textures.length)
+            textures = Arrays.copyOf(textures, Math.max(2 * 1024, 2 * textures.length));
+        textures[textureValues++] = u;
+        textures[textureValues++] = v;
+    }
+
+    /** The faces from here on use the named material ({@code usemtl} without a name: none). */
+    private void useMaterial(final String name) {
+        if (name.isEmpty()) {
+            material = -1;
+            return;
+        }
+        final Integer known = materialIndex.get(name);
+        if (known != null) {
+            material = known;
+            return;
+        }
+        material = materialNames.size();
+        materialIndex.put(name, material);
+        materialNames.add(new MaterialUse.Named(name, statementLine));
+    }
+
+    /** The statement's text after its keyword, without the blanks around it or a comment: a name. */
+    private String restOfStatement() {
+        skipBlanks();
+        final int start = pos;
+        int end = pos;
+        while (!atEnd()) {
+            if (!isBlank(pos))
+                end = pos + 1;
+            pos++;
+        }
+        skipRestOfLine();
+        return new String(in, start, end - start, StandardCharsets.UTF_8);
+    }
+
     /** A statement of min to max finite numbers, checked and dropped; problem says what is wrong otherwise. */
     private void numbers(final int min, final int max, final String problem) {
         int count = 0;
@@ -268,8 +346,10 @@ public final class ObjParser {
             if (corners == polygon.length) {
                 polygon = Arrays.copyOf(polygon, 2 * corners);
                 polygonNormals = Arrays.copyOf(polygonNormals, 2 * corners);
+                polygonTextures = Arrays.copyOf(polygonTextures, 2 * corners);
             }
             polygon[corners] = vertexIndex();
+            polygonTextures[corners] = textureIndex;
             polygonNormals[corners++] = normalIndex;
         }
         if (corners < 3)
@@ -289,13 +369,20 @@ public final class ObjParser {
         if (triangleValues + 3 > triangles.length) {
             triangles = Arrays.copyOf(triangles, 2 * triangles.length);
             cornerNormals = Arrays.copyOf(cornerNormals, 2 * cornerNormals.length);
+            cornerTextures = Arrays.copyOf(cornerTextures, 2 * cornerTextures.length);
+            triangleMaterials = Arrays.copyOf(triangleMaterials, 2 * triangleMaterials.length);
         }
+        triangleMaterials[triangleValues / 3] = material;
+        corner(a, i);
+        corner(b, j);
+        corner(c, k);
+    }
+
+    /** The next triangle corner: vertex v, with the normal and texture coordinate of polygon corner i. */
+    private void corner(final int v, final int i) {
         cornerNormals[triangleValues] = polygonNormals[i];
-        triangles[triangleValues++] = a;
-        cornerNormals[triangleValues] = polygonNormals[j];
-        triangles[triangleValues++] = b;
-        cornerNormals[triangleValues] = polygonNormals[k];
-        triangles[triangleValues++] = c;
+        cornerTextures[triangleValues] = polygonTextures[i];
+        triangles[triangleValues++] = v;
     }
 
     /** Exactly: the cross product of float edges is computed in double without rounding to zero. */
@@ -324,6 +411,7 @@ public final class ObjParser {
             pos++;
         if (digits == 0 || digits == 11 || (end < pos && in[end] != '/'))
             throw error("\"" + text(start, pos) + "\" is not a vertex index");
+        textureIndex = -1;
         normalIndex = normalIndexIn(start, end, pos);
         final long index = negative ? -value : value;
         final int count = vertexValues / 3;
@@ -333,12 +421,13 @@ public final class ObjParser {
         return (int) resolved;
     }
 
-    /** The 0-based normal index of the corner just read (−1 for none), set by {@link #vertexIndex}. */
-    private int normalIndex;
+    /** The 0-based normal and texture indices of the corner just read (−1 for none), set by {@link #vertexIndex}. */
+    private int normalIndex, textureIndex;
 
     /**
      * The normal index in the corner text [start, fieldEnd) whose vertex index ends at end ("v/vt/vn"
-     * or "v//vn"; −1 for none), after checking that a texture coordinate index names one defined.
+     * or "v//vn"; −1 for none), after reading the texture coordinate index ("v/vt", "v/vt/vn") into
+     * {@link #textureIndex}.
      */
     private int normalIndexIn(final int start, final int end, final int fieldEnd) {
         if (end >= fieldEnd)
@@ -346,8 +435,10 @@ public final class ObjParser {
         int slash = end + 1;
         while (slash < fieldEnd && in[slash] != '/')
             slash++;
-        if (slash > end + 1)
-            index(start, end + 1, slash, fieldEnd, textureCoordinates, "texture coordinate");
+        if (slash > end + 1) {
+            textureIndex = index(start, end + 1, slash, fieldEnd, textureValues / 2, "texture coordinate");
+            anyCornerTexture = true;
+        }
         if (slash >= fieldEnd - 1)
             return -1;
         anyCornerNormal = true;

@@ -1,6 +1,6 @@
 package raytracer.mesh;
 
-/** An OBJ input that cannot be read, with where (input name and line) and what was found there. */
+/** An OBJ or MTL input that cannot be read, with where (input name and line) and what was found there. */
 public final class ObjSyntaxException extends IllegalArgumentException {
 
     private static final long serialVersionUID = 1L;

@@ -6,7 +6,10 @@ import java.util.Arrays;
  * An indexed triangle mesh in flat arrays: vertex i at {@code vertices[3i..3i+2]}, triangle j with
  * vertex indices {@code triangles[3j..3j+2]} (0-based). It may carry normals for smooth shading:
  * normal k at {@code normals[3k..3k+2]}, corner c of triangle j using normal
- * {@code cornerNormals[3j+c]}; a triangle with a corner of index −1 is shaded flat.
+ * {@code cornerNormals[3j+c]}; a triangle with a corner of index −1 is shaded flat. It may carry
+ * texture coordinates likewise: (u, v) k at {@code textures[2k..2k+1]}, corner c of triangle j
+ * using {@code cornerTextures[3j+c]}; a triangle with a corner of index −1 has the course's
+ * barycentric coordinates instead.
  */
 public final class TriangleMesh {
 
@@ -16,6 +19,8 @@ public final class TriangleMesh {
     private final int[] triangles;
     private final float[] normals;
     private final int[] cornerNormals;
+    private final float[] textures;
+    private final int[] cornerTextures;
 
     public TriangleMesh(final float[] vertices, final int[] triangles) {
         this(vertices, triangles, new float[0], NONE);
@@ -23,6 +28,15 @@ public final class TriangleMesh {
 
     /** A mesh with normals; cornerNormals is empty (no normals at all) or has an index (or −1) per corner. */
     public TriangleMesh(final float[] vertices, final int[] triangles, final float[] normals, final int[] cornerNormals) {
+        this(vertices, triangles, normals, cornerNormals, new float[0], NONE);
+    }
+
+    /**
+     * A mesh with normals and texture coordinates; cornerNormals and cornerTextures are each empty
+     * (none at all) or have an index (or −1) per corner.
+     */
+    public TriangleMesh(final float[] vertices, final int[] triangles, final float[] normals, final int[] cornerNormals,
+            final float[] textures, final int[] cornerTextures) {
         if (vertices.length % 3 != 0 || triangles.length % 3 != 0 || normals.length % 3 != 0)
             throw new IllegalArgumentException("mesh arrays must hold whole triples, got " + vertices.length
                     + " vertex, " + triangles.length + " index and " + normals.length + " normal values");
@@ -37,18 +51,36 @@ public final class TriangleMesh {
             if (index < -1 || index >= normals.length / 3)
                 throw new IllegalArgumentException("normal index " + index + " is outside the mesh's "
                         + normals.length / 3 + " normals");
+        if (textures.length % 2 != 0)
+            throw new IllegalArgumentException("texture coordinates come in pairs, got " + textures.length + " values");
+        if (cornerTextures.length != 0 && cornerTextures.length != triangles.length)
+            throw new IllegalArgumentException(triangles.length + " corners need as many texture indices, got "
+                    + cornerTextures.length);
+        for (final int index : cornerTextures)
+            if (index < -1 || index >= textures.length / 2)
+                throw new IllegalArgumentException("texture coordinate index " + index + " is outside the mesh's "
+                        + textures.length / 2 + " texture coordinates");
         this.vertices = vertices;
         this.triangles = triangles;
         this.normals = normals;
         this.cornerNormals = cornerNormals;
+        this.textures = textures;
+        this.cornerTextures = cornerTextures;
     }
 
-    private TriangleMesh(final float[] vertices, final int[] triangles, final float[] normals, final int[] cornerNormals,
-            final boolean checked) {
+    /** This mesh's triangles and texture coordinates with other vertices and normals, unchecked. */
+    private TriangleMesh with(final float[] vertices, final float[] normals, final int[] cornerNormals) {
+        return new TriangleMesh(this, vertices, normals, cornerNormals);
+    }
+
+    private TriangleMesh(final TriangleMesh mesh, final float[] vertices, final float[] normals,
+            final int[] cornerNormals) {
         this.vertices = vertices;
-        this.triangles = triangles;
+        this.triangles = mesh.triangles;
         this.normals = normals;
         this.cornerNormals = cornerNormals;
+        this.textures = mesh.textures;
+        this.cornerTextures = mesh.cornerTextures;
     }
 
     public int vertexCount() {
@@ -96,6 +128,36 @@ public final class TriangleMesh {
         return b;
     }
 
+    /** The texture coordinate array itself, (u, v) k at 2k: for hits that read it. Must not be changed. */
+    float[] textureArray() {
+        return textures;
+    }
+
+    /** A copy of the texture coordinates, (u, v) k at 2k. */
+    public float[] textureCoordinates() {
+        return textures.clone();
+    }
+
+    /** Whether triangle t has texture coordinates at each corner. */
+    public boolean isTextured(final int t) {
+        return cornerTextures.length != 0 && cornerTextures[3 * t] >= 0 && cornerTextures[3 * t + 1] >= 0
+                && cornerTextures[3 * t + 2] >= 0;
+    }
+
+    /** The texture coordinate index of corner c of triangle t, or −1. */
+    public int cornerTexture(final int t, final int c) {
+        return cornerTextures.length == 0 ? -1 : cornerTextures[3 * t + c];
+    }
+
+    /** How many triangles have texture coordinates at each corner. */
+    public int texturedTriangles() {
+        int n = 0;
+        for (int t = 0; t < triangleCount(); t++)
+            if (isTextured(t))
+                n++;
+        return n;
+    }
+
     /** Whether some triangle has a normal at each of its corners. */
     public boolean hasNormals() {
         for (int t = 0; t < triangleCount(); t++)
@@ -124,7 +186,7 @@ public final class TriangleMesh {
             moved[i + 2] = vertices[i + 2] * scale + tz;
         }
         final float[] turned = scale < 0 ? negated(normals) : normals;
-        return new TriangleMesh(moved, triangles, turned, cornerNormals, true);
+        return with(moved, turned, cornerNormals);
     }
 
     /**
@@ -160,7 +222,7 @@ public final class TriangleMesh {
             turned[i + 1] = (float) (ny / length);
             turned[i + 2] = (float) (nz / length);
         }
-        return new TriangleMesh(moved, triangles, turned, cornerNormals, true);
+        return with(moved, turned, cornerNormals);
     }
 
     private static float[] negated(final float[] values) {
@@ -172,7 +234,12 @@ public final class TriangleMesh {
 
     /** This mesh shaded flat: without its normals. */
     public TriangleMesh flat() {
-        return new TriangleMesh(vertices, triangles, new float[0], NONE, true);
+        return with(vertices, new float[0], NONE);
+    }
+
+    /** This mesh without its texture coordinates: every triangle's are the barycentric ones. */
+    public TriangleMesh untextured() {
+        return new TriangleMesh(vertices, triangles, normals, cornerNormals, new float[0], NONE);
     }
 
     /**
@@ -209,7 +276,7 @@ public final class TriangleMesh {
         for (int i = 0; i < corners.length; i++)
             if (computed[3 * corners[i]] == 0 && computed[3 * corners[i] + 1] == 0 && computed[3 * corners[i] + 2] == 0)
                 corners[i] = -1;
-        return new TriangleMesh(vertices, triangles, computed, corners, true);
+        return with(vertices, computed, corners);
     }
 
     /**
@@ -267,7 +334,7 @@ public final class TriangleMesh {
             normals[3 * i + 1] = length > 0 ? (float) (y / length) : 0;
             normals[3 * i + 2] = length > 0 ? (float) (z / length) : 0;
         }
-        return new TriangleMesh(vertices, triangles, normals, corners, true);
+        return with(vertices, normals, corners);
     }
 
     private double[] sub(final int p, final int q) {

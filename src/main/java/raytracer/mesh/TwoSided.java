@@ -59,6 +59,14 @@ public final class TwoSided implements FlatPrimitive {
         return facing(ray, inner.hitAt(ray, obj, part, t, u, v));
     }
 
+    /** The hit as the inner primitive reported it, before it was turned to the ray's side. */
+    static Hit unwrapped(final Hit hit) {
+        Hit h = hit;
+        while (h instanceof Flipped)
+            h = ((Flipped) h).hit;
+        return h;
+    }
+
     /** The hit seen from the ray's side: decided by the surface's own normal, not a shading normal. */
     private static Hit facing(final Ray ray, final Hit hit) {
         if (!hit.hits())

@@ -122,18 +122,19 @@ public final class CourseScene {
             t0 = System.nanoTime();
             final ObjParser.Result read = model.mesh(scale, translate);
             final TriangleMesh mesh = shaded(read.mesh(), smooth);
+            final ModelMaterials materials = model.materials(read.materials(), shader);
             t1 = System.nanoTime();
             switch (form) {
                 case MESH: {
                     final MeshPrimitive primitive = new MeshPrimitive(mesh);
-                    accel.add(new StandardObj(new TwoSided(primitive), shader));
+                    accel.add(new StandardObj(new TwoSided(primitive), materials.shader()));
                     t2 = t1;
                     bounds = primitive.bbox();
                     break;
                 }
                 case COURSE_LIST: {
                     final SimpleAccelerator list = new SimpleAccelerator();
-                    CourseTriangles.add(mesh, list, shader, TwoSided::new);
+                    CourseTriangles.add(mesh, list, materials::of, TwoSided::new);
                     t2 = System.nanoTime();
                     bounds = list.getObjects().stream().map(Obj::bbox).reduce(BBox.EMPTY, BBox::surround);
                     list.getObjects().forEach(accel::add);
@@ -141,15 +142,14 @@ public final class CourseScene {
                 }
                 default: {
                     final BVH bvh = new BVH();
-                    CourseTriangles.add(mesh, bvh, shader, TwoSided::new);
+                    CourseTriangles.add(mesh, bvh, materials::of, TwoSided::new);
                     bvh.buildBVH();
                     t2 = System.nanoTime();
                     accel.add(bvh);
                     bounds = bvh.bbox();
                 }
             }
-            stats = new MeshStats(model.name(), mesh.vertexCount(), read.faces(), mesh.triangleCount(),
-                    read.degenerateFaces(), read.describeIgnored());
+            stats = MeshStats.of(model.name(), read, materials);
         }
     }
 
@@ -166,7 +166,9 @@ public final class CourseScene {
         String warning = null;
         try {
             final ObjParser.Result read = model.mesh(MainScene.MODEL_SCALE, MainScene.MODEL_TRANSLATE);
-            stats = MeshStats.of(model.name(), read);
+            stats = MeshStats.of(model.name(), read, null);
+            if (read.materials().any())
+                warning = "the class path's OBJReader shades the model in one colour: its materials are not used";
             final float[] b = read.mesh().bounds();
             bounds = BBox.create(new Point(b[0], b[1], b[2]), new Point(b[3], b[4], b[5]));
         } catch (final IllegalArgumentException e) {

@@ -12,7 +12,9 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import raytracer.core.Shader;
 import raytracer.math.Vec3;
+import raytracer.mesh.MaterialUse;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.ObjWriter;
 import raytracer.mesh.TriangleMesh;
@@ -28,6 +30,14 @@ public abstract class ModelSource {
 
     /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
     public abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
+
+    /**
+     * The materials the model's file asks for ({@code mtllib}, {@code usemtl}), as read, fallback where
+     * it asks for none or for what is missing; a model that is no file of its own has none.
+     */
+    public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+        return ModelMaterials.none(fallback);
+    }
 
     /**
      * The model as an OBJ file on disk, for a reader that takes a file name (a student's OBJReader):
@@ -84,6 +94,11 @@ public abstract class ModelSource {
             @Override
             public OnDisk onDisk() {
                 return new OnDisk(Path.of(path), false);
+            }
+
+            @Override
+            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+                return ModelMaterials.read(Path.of(path), name(), use, fallback);
             }
         };
     }
@@ -153,9 +168,13 @@ public abstract class ModelSource {
                 // A model of no extent (one point) keeps its size.
                 final float s = side > 0 ? scale * BUNNY_SIDE / side : scale;
                 final Vec3 centre = BUNNY_CENTRE.scale(scale).add(translate);
-                return new ObjParser.Result(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
-                        centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2), read.faces(),
-                        read.degenerateFaces(), read.ignored());
+                return read.placed(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
+                        centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2));
+            }
+
+            @Override
+            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+                return model.materials(use, fallback);
             }
 
             /** The fitted mesh in the bunny's file units, so that a reader's 25 and (−3, 0, 0) place it. */

@@ -1,6 +1,9 @@
 package raytracer.shade;
 
+import java.util.List;
+
 import raytracer.core.Shader;
+import raytracer.image.TextureImage;
 import raytracer.math.Color;
 import raytracer.provenance.Own;
 
@@ -21,5 +24,14 @@ public interface CompilableShader extends Shader, Own {
         T checkerBoard(Shader a, Shader b, float scale);
 
         T phong(Shader inner, Color ambient, float diffuse, float specular, float shininess);
+
+        /** An image's colour at the hit's texture coordinates, times the tint ({@link Texture}). */
+        T texture(TextureImage image, Color tint);
+
+        /**
+         * One shader per triangle of a mesh: triangle t (its number in the mesh) shaded by
+         * shaders.get(ofTriangle[t]) (see {@code raytracer.mesh.FaceMaterials}).
+         */
+        T byTriangle(List<Shader> shaders, int[] ofTriangle);
     }
 }

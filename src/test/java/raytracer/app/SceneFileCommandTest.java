@@ -127,7 +127,7 @@ class SceneFileCommandTest {
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
         assertTrue(cli.errors().contains("scene.yaml:3:59: 'objects.material': a material needs exactly one of color,"
-                + " checkerboard, phong; found color, phong"), cli.errors());
+                + " checkerboard, phong, texture; found color, phong"), cli.errors());
     }
 
     @Test
@@ -138,7 +138,7 @@ class SceneFileCommandTest {
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
         assertTrue(cli.errors().contains("'materials.empty': a material needs exactly one of color, checkerboard,"
-                + " phong; found none"), cli.errors());
+                + " phong, texture; found none"), cli.errors());
     }
 
     @Test

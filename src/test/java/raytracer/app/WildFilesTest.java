@@ -96,14 +96,27 @@ class WildFilesTest {
     }
 
     @Test
-    void render_courseEngine_reportsFacesWithoutArea() throws IOException {
+    void render_courseEngine_warnsOfFacesWithoutAreaNamingTheModel() throws IOException {
         final Path model = file("flat.obj", (TETRAHEDRON + "f 1 1 2\n").getBytes(StandardCharsets.US_ASCII));
 
         assertEquals(RenderCommand.OK, cli.run("--model", model.toString(), "--width", "16", "--height", "12", "--engine",
-                "course", "-o", dir.resolve("flat.png").toString()));
+                "course", "-o", dir.resolve("flat.png").toString(), "--quiet"));
 
-        assertTrue(cli.out().contains("skipped 1 face that has no area, in the model"),
-                cli.out());
+        assertEquals("raytracer: warning: " + model + ": skipped 1 face that has no area\n", cli.errors());
+    }
+
+    @Test
+    void render_sceneWithTwoMeshesSkippingFaces_warnsOfEachByName() throws IOException {
+        final Path a = file("a.obj", (TETRAHEDRON + "f 1 1 2\n").getBytes(StandardCharsets.US_ASCII));
+        final Path b = file("b.obj", (TETRAHEDRON + "f 1 1 2\nf 2 2 3\n").getBytes(StandardCharsets.US_ASCII));
+        final Path scene = file("two.yaml", ("image: { width: 8, height: 6 }\n" + SceneFiles.CAMERA + "objects:\n"
+                + "  - { mesh: { file: a.obj }, material: white }\n  - { mesh: { file: b.obj }, material: white }\n")
+                .getBytes(StandardCharsets.US_ASCII));
+
+        assertEquals(RenderCommand.OK, cli.run(scene.toString(), "-o", dir.resolve("two.png").toString(), "--quiet"));
+
+        assertEquals("raytracer: warning: " + a + ": skipped 1 face that has no area\nraytracer: warning: " + b
+                + ": skipped 2 faces that have no area\n", cli.errors());
     }
 
     @Test

@@ -27,18 +27,22 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.image.TextureImage;
+import raytracer.mesh.FaceMaterials;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 import raytracer.shade.ShaderFactory;
+import raytracer.shade.Texture;
 import raytracer.shade.SingleColor;
 
 /**
  * Seeded random course scenes for comparing the engines: spheres, triangles, planes and meshes in
  * lists and BVHs in random orders, in one scene of five also an object of a user's own class (so
  * that scene is not compiled, and the engine's fallback is compared), shaded by nested colours,
- * checkerboards and Phong materials and by shaders of a user's own, under one to three lights.
+ * checkerboards, Phong materials, textures (on meshes with texture coordinates too), materials per
+ * face of a mesh and by shaders of a user's own, under one to three lights.
  * Triangles and meshes are one- or two-sided, meshes flat or smooth. Ties are made on purpose: triangles lying in the floor, coincident spheres, triangles sharing an
  * edge in the plane x = 0 that the camera's centre column of samples runs along.
  */
@@ -137,10 +141,13 @@ final class RandomScenes {
                 default: {
                     final Point c = point(r, 3);
                     final float size = (float) r.nextDouble(0.5, 2);
-                    final TriangleMesh ball = SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
+                    final TriangleMesh plain = SubdividedOctahedron.generate(r.nextInt(3), d -> 1)
                             .transformed(size, c.x(), c.y(), c.z());
+                    final TriangleMesh ball = r.nextBoolean() ? textured(plain, r) : plain;
                     final MeshPrimitive mesh = new MeshPrimitive(r.nextBoolean() ? ball.smooth() : ball);
-                    objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(mesh) : mesh, shader));
+                    // Sometimes a material per face, as an MTL file's usemtl groups give.
+                    final Shader faces = r.nextInt(3) == 0 ? faceMaterials(ball.triangleCount(), shaders, r) : shader;
+                    objects.add(new StandardObj(r.nextBoolean() ? new TwoSided(mesh) : mesh, faces));
                 }
             }
         }
@@ -157,6 +164,39 @@ final class RandomScenes {
         final PerspectiveCamera camera = new PerspectiveCamera(
                 new Point(0, (float) r.nextDouble(1, 6), (float) r.nextDouble(-12, -6)), Point.ORIGIN, Vec3.Y, 3, 4, 3);
         return new StandardScene(camera, lights, nest(objects, r));
+    }
+
+    /** The mesh with random texture coordinates at its vertices, some beyond [0, 1], where textures repeat. */
+    private static TriangleMesh textured(final TriangleMesh mesh, final SplittableRandom r) {
+        final float[] vertices = new float[3 * mesh.vertexCount()], textures = new float[2 * mesh.vertexCount()];
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            for (int k = 0; k < 3; k++)
+                vertices[3 * v + k] = mesh.coordinate(v, k);
+            textures[2 * v] = (float) r.nextDouble(-1.5, 2.5);
+            textures[2 * v + 1] = (float) r.nextDouble(-1.5, 2.5);
+        }
+        final int[] triangles = new int[3 * mesh.triangleCount()];
+        for (int t = 0; t < mesh.triangleCount(); t++)
+            for (int c = 0; c < 3; c++)
+                triangles[3 * t + c] = mesh.corner(t, c);
+        return new TriangleMesh(vertices, triangles, new float[0], new int[0], textures, triangles);
+    }
+
+    /** A shader per triangle, picked from the scene's. */
+    private static Shader faceMaterials(final int triangles, final List<Shader> shaders, final SplittableRandom r) {
+        final int[] of = new int[triangles];
+        for (int t = 0; t < triangles; t++)
+            of[t] = r.nextInt(shaders.size());
+        return new FaceMaterials(shaders, of);
+    }
+
+    /** A small image of random texels. */
+    private static TextureImage image(final SplittableRandom r) {
+        final int w = 1 + r.nextInt(4), h = 1 + r.nextInt(4);
+        final int[] texels = new int[w * h];
+        for (int i = 0; i < texels.length; i++)
+            texels[i] = r.nextInt(1 << 24);
+        return new TextureImage("random", w, h, texels);
     }
 
     /** The objects spread over a list, a BVH and a nested list, or all in one container. */
@@ -188,6 +228,8 @@ final class RandomScenes {
         s.add(ShaderFactory.createCheckerBoard(s.get(4), s.get(5), (float) r.nextDouble(0.2, 2)));
         s.add(ShaderFactory.createPhong(s.get(6), Color.BLACK, 0, 0, 5)); // no light terms: ambient only
         s.add(ShaderFactory.createPhong(s.get(4), new Color(0.02f, 0.03f, 0.01f), 0.5f, 0.4f, 12)); // Phong of a Phong
+        s.add(new Texture(image(r), new Color((float) r.nextDouble(0.5, 1.2), 1, (float) r.nextDouble())));
+        s.add(ShaderFactory.createPhong(s.get(s.size() - 1), new Color(0.05f, 0.05f, 0.05f), 0.9f, 0.3f, 8));
         if (r.nextInt(3) == 0)
             s.add(new NormalShader());
         if (r.nextInt(3) == 0)

@@ -40,4 +40,27 @@ class MaterialsTest {
 
         assertThrows(IllegalArgumentException.class, () -> m.checkerBoard(red, red + 1, 1));
     }
+
+    @Test
+    void byTriangle_overAForeignMaterial_isForeign() {
+        final Materials m = new Materials();
+        final int red = m.color(1, 0, 0), user = m.foreign();
+
+        assertFalse(m.isForeign(m.byTriangle(new int[] { red, red })));
+        assertTrue(m.isForeign(m.byTriangle(new int[] { red, user })));
+    }
+
+    @Test
+    void byTriangle_ofAnUndefinedMaterial_throws() {
+        final Materials m = new Materials();
+
+        assertThrows(IllegalArgumentException.class, () -> m.byTriangle(new int[] { 0 }));
+    }
+
+    @Test
+    void texture_ofTooFewTexels_throws() {
+        final Materials m = new Materials();
+
+        assertThrows(IllegalArgumentException.class, () -> m.texture(new int[3], 2, 2, 1, 1, 1));
+    }
 }

@@ -50,4 +50,19 @@ class SurfaceKernelTest {
 
         assertEquals(1f, out[SurfaceKernel.NORMAL]);
     }
+
+    @Test
+    void triangleUV_atTheCorners_isTheCornersCoordinates_andMixesBetween() {
+        final float[] t = { 9, 9, 0.25f, 0.5f, 1, 0, 0.5f, 2 };
+        final float[] out = new float[SurfaceKernel.SIZE];
+
+        SurfaceKernel.triangleUV(t, 2, 4, 6, 0, 0, out);
+        assertEquals(0.25f, out[SurfaceKernel.UV]);
+        assertEquals(0.5f, out[SurfaceKernel.UV + 1]);
+        SurfaceKernel.triangleUV(t, 2, 4, 6, 1, 0, out);
+        assertEquals(1, out[SurfaceKernel.UV]);
+        SurfaceKernel.triangleUV(t, 2, 4, 6, 0.5f, 0.5f, out);
+        assertEquals(0.75f, out[SurfaceKernel.UV]);
+        assertEquals(1, out[SurfaceKernel.UV + 1]);
+    }
 }

@@ -12,6 +12,7 @@ import raytracer.core.Hit;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardObj;
 import raytracer.geom.GeomFactory;
+import raytracer.geom.TriangleHit;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
@@ -61,5 +62,37 @@ class MeshPrimitiveTest {
         assertEquals(new Point(-3, -3, -3), m.bbox().getMin());
         assertEquals(new Point(3, 3, 3), m.bbox().getMax());
         assertTrue(m.bbox().hit(new Ray(new Point(0, 0, -10), Vec3.Z), 0, Float.POSITIVE_INFINITY).hits());
+    }
+
+    /** Two triangles in the plane z = 0: the first with texture coordinates, the second without. */
+    private static final TriangleMesh HALF_TEXTURED = new TriangleMesh(new float[] { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 },
+            new int[] { 0, 1, 2, 1, 3, 2 }, new float[0], new int[0], new float[] { 0.5f, 0.5f, 1.5f, 0.5f, 0.5f, 2 },
+            new int[] { 0, 1, 2, -1, -1, -1 });
+
+    private static Hit hitAt(final float x, final float y) {
+        return new MeshPrimitive(HALF_TEXTURED).hit(new Ray(new Point(x, y, -1), Vec3.Z), null, 0, Float.POSITIVE_INFINITY);
+    }
+
+    @Test
+    void hit_onATexturedTriangle_reportsItsInterpolatedTextureCoordinates() {
+        final Hit h = hitAt(0.25f, 0.5f);
+
+        assertEquals(0.75f, h.getUV().x(), 1e-6f);
+        assertEquals(1.25f, h.getUV().y(), 1e-6f);
+    }
+
+    @Test
+    void hit_onATriangleWithoutTextureCoordinates_reportsTheBarycentricOnes() {
+        final Hit h = hitAt(0.75f, 0.75f);
+
+        // (0.75, 0.75) = a + s·(b − a) + r·(c − a) for the corners a = (1, 0), b = (1, 1), c = (0, 1).
+        assertEquals(0.5f, h.getUV().x(), 1e-6f);
+        assertEquals(0.25f, h.getUV().y(), 1e-6f);
+    }
+
+    @Test
+    void hit_reportsTheTrianglesNumberInTheMesh() {
+        assertEquals(0, ((TriangleHit) hitAt(0.25f, 0.25f)).part());
+        assertEquals(1, ((TriangleHit) hitAt(0.75f, 0.75f)).part());
     }
 }

@@ -1,5 +1,6 @@
 package raytracer.mesh;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -7,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayInputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
 
 import org.junit.jupiter.api.Test;
 
@@ -212,6 +214,48 @@ class ObjParserTest {
         final ObjParser.Result r = ObjParser.read(
                 new java.io.ByteArrayInputStream(obj.getBytes(java.nio.charset.StandardCharsets.US_ASCII)), "t", 1, 0, 0, 0);
 
-        assertEquals("1 l, 1 mtllib, 2 usemtl, 1 vt", r.describeIgnored());
+        assertEquals("1 l", r.describeIgnored());
+    }
+
+    @Test
+    void read_textureCoordinates_areKeptPerCorner() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.25 0.5\nvt 1 0 0\nvt 0.75\nf 1/1 2/2 3/3\n").mesh();
+
+        assertArrayEquals(new float[] { 0.25f, 0.5f, 1, 0, 0.75f, 0 }, m.textureCoordinates());
+        assertTrue(m.isTextured(0));
+        assertEquals(2, m.cornerTexture(0, 2));
+    }
+
+    @Test
+    void read_polygonWithTextureCoordinates_givesEachFanTriangleItsCorners() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                + "f 1/1/ 2/2 3/3 4/4\n").mesh();
+
+        assertEquals(List.of(0, 2, 3), List.of(m.cornerTexture(1, 0), m.cornerTexture(1, 1), m.cornerTexture(1, 2)));
+    }
+
+    @Test
+    void read_cornersWithoutTextureCoordinates_areNotTextured() {
+        final TriangleMesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2 3//\n").mesh();
+
+        assertFalse(m.isTextured(0));
+    }
+
+    @Test
+    void read_usemtl_givesEachTriangleItsMaterial() {
+        final MaterialUse use = read("mtllib  my materials.mtl # the library\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                + "f 1 2 3\nusemtl red\nf 2 4 3\nusemtl blue\nf 1 2 4\nusemtl red\nf 1 4 3\nusemtl\nf 1 2 3\n").materials();
+
+        assertEquals(List.of(new MaterialUse.Named("my materials.mtl", 1)), use.libraries());
+        assertEquals(List.of(new MaterialUse.Named("red", 7), new MaterialUse.Named("blue", 9)), use.names());
+        assertArrayEquals(new int[] { -1, 0, 1, 0, -1 }, use.ofTriangle());
+    }
+
+    @Test
+    void read_faceWithoutArea_takesNoMaterialSlot() {
+        final MaterialUse use = read("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 1 2 4\n")
+                .materials();
+
+        assertArrayEquals(new int[] { 1 }, use.ofTriangle());
     }
 }

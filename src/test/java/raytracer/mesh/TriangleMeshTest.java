@@ -1,7 +1,9 @@
 package raytracer.mesh;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
@@ -60,5 +62,32 @@ class TriangleMeshTest {
     void transformed_singularMatrix_isRejected() {
         assertThrows(IllegalArgumentException.class,
                 () -> cube().transformed(new double[] { 1, 0, 0, 0, 0, 0, 0, 0, 1 }, 0, 0, 0));
+    }
+
+    /** A triangle with texture coordinates at its corners. */
+    private static TriangleMesh textured() {
+        return new TriangleMesh(new float[] { 0, 0, 0, 1, 0, 0, 0, 1, 0 }, new int[] { 0, 1, 2 }, new float[0],
+                new int[0], new float[] { 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f }, new int[] { 2, 1, 0 });
+    }
+
+    @Test
+    void textureCoordinates_keptThroughPlacingAndShading() {
+        final TriangleMesh placed = textured().transformed(2, 1, 0, 0).transformed(new double[] { 0, -1, 0, 1, 0, 0, 0,
+                0, 1 }, 0, 0, 0).smooth().flat().smooth(30);
+
+        assertTrue(placed.isTextured(0));
+        assertEquals(2, placed.cornerTexture(0, 0));
+        assertEquals(0.5f, placed.textureCoordinates()[4]);
+    }
+
+    @Test
+    void untextured_dropsTheTextureCoordinates() {
+        assertFalse(textured().untextured().isTextured(0));
+    }
+
+    @Test
+    void new_textureIndexBeyondTheCoordinates_throws() {
+        assertThrows(IllegalArgumentException.class, () -> new TriangleMesh(new float[] { 0, 0, 0, 1, 0, 0, 0, 1, 0 },
+                new int[] { 0, 1, 2 }, new float[0], new int[0], new float[] { 0, 0 }, new int[] { 0, 0, 1 }));
     }
 }

@@ -33,6 +33,7 @@ final class MeshShape implements ShapeKind {
 
     @Override
     public Primitive read(final Section o, final SceneMeshes meshes) {
-        return meshes.mesh(o.section("mesh", KEYS));
+        // Without a material of the scene's, a mesh takes its file's own (mtllib, usemtl).
+        return meshes.mesh(o.section("mesh", KEYS), !o.has("material"));
     }
 }

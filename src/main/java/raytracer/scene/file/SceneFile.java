@@ -66,7 +66,7 @@ public final class SceneFile {
     private SceneFile(final Path file, final Path modelOverride, final Image image) {
         this.name = file.toString();
         this.image = image;
-        this.materials = new SceneMaterials(name);
+        this.materials = new SceneMaterials(name, file.toAbsolutePath().getParent());
         this.meshes = new SceneMeshes(file.toAbsolutePath().getParent(), modelOverride, image.smooth());
     }
 
@@ -226,7 +226,8 @@ public final class SceneFile {
                 throw e;
             throw o.error(o.get(kind.key()), kind.key(), e.getMessage(), e);
         }
-        final Shader shader = materials.material(o, "material");
+        final Shader own = meshes.ownMaterials(primitive);
+        final Shader shader = own != null ? own : materials.material(o, "material");
         o.done();
         to.add(new StandardObj(primitive, shader));
         objects++;

@@ -12,7 +12,7 @@ final class SceneKinds {
     }
 
     static final List<MaterialKind> MATERIALS = List.of(new ColorMaterial(), new CheckerboardMaterial(),
-            new PhongMaterial());
+            new PhongMaterial(), new TextureMaterial());
 
     // Before SHAPES: the mesh shape's keys are read from it while SHAPES is made.
     static final List<MeshGenerator> GENERATORS = List.of(new BumpyBallGenerator(), new PebbleGenerator(),

@@ -1,5 +1,9 @@
 package raytracer.scene.file;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
@@ -9,6 +13,7 @@ import java.util.Set;
 import java.util.TreeSet;
 
 import raytracer.core.Shader;
+import raytracer.image.TextureImage;
 import raytracer.math.Color;
 import raytracer.shade.SingleColor;
 
@@ -19,12 +24,40 @@ import raytracer.shade.SingleColor;
 final class SceneMaterials {
 
     private final String file;
+    private final Path dir;
+    private final Map<Path, TextureImage> images = new HashMap<>();
     private final Map<String, YamlNode> nodes = new HashMap<>();
     private final Map<String, Shader> made = new HashMap<>();
     private final Set<String> resolving = new HashSet<>();
 
-    SceneMaterials(final String file) {
+    /** The materials of the scene file named file, whose relative paths start at dir. */
+    SceneMaterials(final String file, final Path dir) {
         this.file = file;
+        this.dir = dir;
+    }
+
+    /** The image the key names (relative to the scene file), each file read once. */
+    TextureImage image(final Section s, final String key) {
+        final String name = s.string(key);
+        final Path path = dir.resolve(name).normalize();
+        final TextureImage known = images.get(path);
+        if (known != null)
+            return known;
+        final String shown = Path.of(file).resolveSibling(name).normalize().toString();
+        try {
+            if (Files.isDirectory(path))
+                throw s.error(key, "the image file " + shown + " is a directory, not a file");
+            final TextureImage image = TextureImage.read(path, path.getFileName().toString());
+            images.put(path, image);
+            return image;
+        } catch (final NoSuchFileException e) {
+            throw s.error(key, "the image file " + shown + " does not exist");
+        } catch (final IOException | RuntimeException e) {
+            if (e instanceof SceneFileException)
+                throw (SceneFileException) e;
+            throw s.error(key, "the image file " + shown + " " + (e instanceof IOException && e.getMessage() != null
+                    && e.getMessage().startsWith("is ") ? e.getMessage() : "cannot be read: " + e));
+        }
     }
 
     /** The named materials of the file, not yet resolved. */

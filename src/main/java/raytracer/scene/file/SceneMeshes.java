@@ -5,8 +5,12 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Map;
 
+import raytracer.core.Shader;
+import raytracer.course.MainScene;
 import raytracer.geom.Primitive;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
@@ -15,12 +19,14 @@ import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
+import raytracer.scene.ModelMaterials;
 import raytracer.scene.ModelSource;
 
 /**
  * A scene file's meshes: read from OBJ files (relative to the scene; the one marked
  * {@code model: true} replaced by the command line's model, if it gives one) or generated, each a
- * {@link MeshPrimitive}, two-sided and shaded smooth or flat as the file (or the command line) says.
+ * {@link MeshPrimitive}, two-sided and shaded smooth or flat as the file (or the command line) says,
+ * with its OBJ file's own materials where the scene gives it none.
  */
 final class SceneMeshes {
 
@@ -28,6 +34,7 @@ final class SceneMeshes {
     private final Path modelOverride;
     private final Boolean smoothOverride;
     private final List<MeshStats> stats = new ArrayList<>();
+    private final Map<Primitive, Shader> own = new IdentityHashMap<>();
     private int triangles;
     private boolean modelReplaced;
 
@@ -42,7 +49,11 @@ final class SceneMeshes {
         this.smoothOverride = smoothOverride;
     }
 
-    Primitive mesh(final Section m) {
+    /**
+     * The mesh the section describes; with ownMaterials, its file's materials are read too
+     * ({@link #ownMaterials}).
+     */
+    Primitive mesh(final Section m, final boolean ownMaterials) {
         // scale: a number, or one per axis; rotate: degrees about x, then y, then z; fit: the largest side.
         final float[] scale = m.has("scale") && m.get("scale").kind == YamlNode.Kind.LIST ? m.triple(m.get("scale"), "scale")
                 : new float[] { m.number("scale", 1), Float.NaN, Float.NaN };
@@ -64,6 +75,7 @@ final class SceneMeshes {
         // --smooth and --no-smooth speak for every mesh, whatever the file says.
         final Boolean smooth = smoothOverride != null ? smoothOverride : fileSmooth;
         final TriangleMesh mesh;
+        ModelMaterials materials = null;
         if (m.has("file") && m.has("generate"))
             throw m.error("generate", "a mesh is read from a file or generated, not both");
         if (model && modelOverride != null)
@@ -81,8 +93,9 @@ final class SceneMeshes {
             if (Files.isDirectory(file))
                 throw m.error("file", "the model file " + shown + " is a directory, not a file");
             final ObjParser.Result read;
+            final ModelSource source = ModelSource.file(file.toString());
             try {
-                read = ModelSource.file(file.toString()).mesh(placed ? 1 : scale[0], placed ? Vec3.ZERO : translate);
+                read = source.mesh(placed ? 1 : scale[0], placed ? Vec3.ZERO : translate);
             } catch (final FileNotFoundException e) {
                 throw m.error("file", "the model file " + shown + (Files.exists(file) ? " cannot be read: " + e.getMessage()
                         : " does not exist"));
@@ -90,7 +103,9 @@ final class SceneMeshes {
                 throw m.error("file", "the model file " + shown + " " + e.getCause().getMessage());
             }
             mesh = placed ? place(read.mesh(), scale, rotate, fit, translate, m) : read.mesh();
-            stats.add(MeshStats.of(shown, read));
+            materials = ownMaterials && read.materials().any()
+                    ? source.materials(read.materials(), MainScene.modelShader()) : null;
+            stats.add(MeshStats.of(shown, read, materials));
         } else {
             final String generator = m.string("generate");
             final TriangleMesh generated = SceneKinds.GENERATORS.stream().filter(g -> g.name().equals(generator))
@@ -108,7 +123,18 @@ final class SceneMeshes {
         final TriangleMesh shaded = creased && !Boolean.FALSE.equals(smoothOverride) ? mesh.smooth(crease)
                 : CourseScene.shaded(mesh, smooth);
         final MeshPrimitive primitive = new MeshPrimitive(shaded);
-        return twoSided ? new TwoSided(primitive) : primitive;
+        final Primitive made = twoSided ? new TwoSided(primitive) : primitive;
+        if (materials != null)
+            own.put(made, materials.shader());
+        return made;
+    }
+
+    /**
+     * The materials of the mesh primitive's own file (its MTL libraries'), where it was read with
+     * them and its file names any; null otherwise.
+     */
+    Shader ownMaterials(final Primitive mesh) {
+        return own.get(mesh);
     }
 
     /**

@@ -20,6 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
+import raytracer.image.Png;
 
 /** Every registered kind of material, shape and generated mesh: documented, and rendered alike by both engines. */
 class SceneKindsTest {
@@ -70,6 +71,9 @@ class SceneKindsTest {
 
     /** Renders one object with both engines and compares every channel's bits. */
     private void bothEngines(final String name, final String shape, final String material) throws Exception {
+        // The image the texture material's example names.
+        Png.writeAtomically(new int[] { 0xFF0000, 0x00FF00, 0x0000FF, 0xFFFFFF, 0x808080, 0x102030 }, 3, 2,
+                dir.resolve("texture.png"));
         final Path file = dir.resolve(name + ".yaml");
         Files.writeString(file, "image: { width: " + W + ", height: " + H + ", supersample: 2 }\n"
                 + "camera: { position: [0, 4, -10], lookAt: [0, 1, 0], up: [0, 1, 0], fov: 30 }\n"
