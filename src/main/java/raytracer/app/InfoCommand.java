@@ -21,6 +21,7 @@ import raytracer.engine.EngineScene;
 import raytracer.engine.Shapes;
 import raytracer.math.Vec3;
 import raytracer.mesh.ObjParser;
+import raytracer.mesh.Orientation;
 import raytracer.mesh.TriangleMesh;
 import raytracer.scene.CourseScene;
 import raytracer.scene.MeshStats;
@@ -54,7 +55,7 @@ final class InfoCommand implements Callable<Integer> {
         if (obj)
             return describeModel(sceneFile);
         // info describes; the warnings are render's, where they change what is rendered.
-        final SceneLoading.Loaded loaded = SceneLoading.load(sceneFile, model, false, SceneFile.Image.AS_WRITTEN,
+        final SceneLoading.Loaded loaded = SceneLoading.load(sceneFile, model, false, null, SceneFile.Image.AS_WRITTEN,
                 CourseScene.ModelForm.MESH, new PrintStream(OutputStream.nullOutputStream()));
         final Scene scene = loaded.scene();
         final List<MeshStats> meshes = loaded.meshes();
@@ -124,6 +125,9 @@ final class InfoCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "bounds: (%s, %s, %s) .. (%s, %s, %s), size %s × %s × %s%n", shown(b[0]), shown(b[1]),
                 shown(b[2]), shown(b[3]), shown(b[4]), shown(b[5]), shown(b[3] - b[0]), shown(b[4] - b[1]),
                 shown(b[5] - b[2]));
+        final Orientation.Guess up = Orientation.guessUp(mesh);
+        out.println("up: " + up.axis() + ", probably (a guess: " + up.reason() + ")" + (up.axis().equals("y") ? ""
+                : "; stand it upright with --up " + up.axis()));
         out.println("as --model it is scaled by 25 and moved by (-3, 0, 0), as the course's bunny is; render it with "
                 + "--model " + file + " (and --fit to give it the bunny's place and size, whatever its units)");
         return RenderCommand.OK;

@@ -15,6 +15,7 @@ import picocli.CommandLine.Spec;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
+import raytracer.mesh.Orientation;
 import raytracer.pixels.Sampling;
 import raytracer.pixels.StopRule;
 import raytracer.render.RenderException;
@@ -40,6 +41,14 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--fit", description = "scale and move the model so that its box has the bunny's centre and "
             + "largest side (without: scale 25 and (-3, 0, 0), as the course places the bunny)")
     boolean fit;
+    @Option(names = "--up", paramLabel = "AXIS", description = "the model's up axis, x, y, z, -x, -y or -z, turned to"
+            + " the scene's (y) before --rotate and --fit; 'info MODEL.obj' guesses it (default: y)")
+    String up;
+    @Option(names = "--rotate", paramLabel = "X,Y,Z", description = "turn the model by X, then Y, then Z degrees about"
+            + " the axes, after --up and before --fit (180 about y: it faces the other way)")
+    String rotate;
+    /** The model's turn that --up and --rotate ask for, row by row; null for none. */
+    private double[] turn;
     @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write, .png or .pfm, or - for standard output (default: render.png)")
     Path outputFile = Path.of("render.png");
     @Option(names = "--format", paramLabel = "F",
@@ -261,7 +270,41 @@ public final class RenderCommand implements Callable<Integer> {
         if (fit && sceneFile != null)
             throw new UsageException("option '--fit' frames --model in the course scene; in a scene file give the mesh "
                     + "'fit: SIZE'");
+        turn = turn();
         return chosenEngine.equals("course");
+    }
+
+    /** The turn --up and --rotate ask for (up first), or null; checked. */
+    private double[] turn() throws UsageException {
+        if (up == null && rotate == null)
+            return null;
+        if (sceneFile != null)
+            throw new UsageException("options '--up' and '--rotate' turn --model in the course scene; in a scene file give"
+                    + " the mesh 'up: AXIS' and 'rotate: [X, Y, Z]'");
+        double[] t = Orientation.NONE;
+        if (up != null)
+            try {
+                t = Orientation.up(up);
+            } catch (final IllegalArgumentException e) {
+                throw new UsageException("option '--up' takes " + Orientation.AXIS_NAMES + ", got '" + up + "'");
+            }
+        if (rotate == null)
+            return t;
+        final String[] angles = rotate.split(",", -1);
+        final double[] degrees = new double[3];
+        try {
+            if (angles.length != 3)
+                throw new NumberFormatException();
+            for (int i = 0; i < 3; i++) {
+                degrees[i] = Double.parseDouble(angles[i].strip());
+                if (!Double.isFinite(degrees[i]) || !angles[i].strip().matches("[+-]?[0-9.eE+-]+"))
+                    throw new NumberFormatException();
+            }
+        } catch (final NumberFormatException e) {
+            throw new UsageException("option '--rotate' takes three angles in degrees, X,Y,Z (as 0,180,0), got '"
+                    + rotate + "'");
+        }
+        return Orientation.times(Orientation.rotation(degrees[0], degrees[1], degrees[2]), t);
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {
@@ -283,7 +326,7 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** The scene, with the command line's sampling in place of the scene's where it gives one. */
     private Job load(final boolean courseEngine) throws UsageException {
-        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit,
+        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit, turn,
                 new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
                 courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
         return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(), sampling(s.sampling()),

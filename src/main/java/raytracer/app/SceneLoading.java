@@ -32,12 +32,14 @@ final class SceneLoading {
     }
 
     /**
-     * The scene file, or the course scene (sceneFile null) with model (null: the bundled one), fitted
-     * to the bunny's place with fit, for the image asked for (its meshes shaded smooth, flat or as
-     * their files say: {@link SceneFile.Image#smooth()}); the course scene's model held in the given form.
+     * The scene file, or the course scene (sceneFile null) with model (null: the bundled one), turned
+     * by turn (a matrix row by row, null for none) and fitted to the bunny's place with fit, for the
+     * image asked for (its meshes shaded smooth, flat or as their files say:
+     * {@link SceneFile.Image#smooth()}); the course scene's model held in the given form.
      */
-    static Loaded load(final Path sceneFile, final Path model, final boolean fit, final SceneFile.Image image,
-            final CourseScene.ModelForm form, final PrintStream err) throws UsageException {
+    static Loaded load(final Path sceneFile, final Path model, final boolean fit, final double[] turn,
+            final SceneFile.Image image, final CourseScene.ModelForm form, final PrintStream err)
+            throws UsageException {
         final Boolean smooth = image.smooth();
         final long t0 = System.nanoTime();
         if (sceneFile != null) {
@@ -56,7 +58,8 @@ final class SceneLoading {
         final int w = image.width() != null ? image.width() : CourseScene.WIDTH;
         final int h = image.height() != null ? image.height() : CourseScene.HEIGHT;
         try {
-            final ModelSource source = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
+            final ModelSource file = model == null ? ModelSource.bundled() : ModelSource.file(model.toString());
+            final ModelSource source = turn == null ? file : ModelSource.turned(file, turn);
             final CourseScene scene = CourseScene.build(fit ? ModelSource.fittedToBunny(source) : source, w, h, Vec3.ZERO,
                     form, smooth);
             warn(scene.modelStats(), err);

@@ -132,11 +132,7 @@ public abstract class ModelSource {
 
             @Override
             public OnDisk onDisk() throws IOException {
-                return OnDisk.written(out -> {
-                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
-                    ObjWriter.write(mesh, name, w);
-                    w.flush();
-                });
+                return written(mesh, name);
             }
 
         };
@@ -180,14 +176,49 @@ public abstract class ModelSource {
             /** The fitted mesh in the bunny's file units, so that a reader's 25 and (−3, 0, 0) place it. */
             @Override
             public OnDisk onDisk() throws IOException {
-                final TriangleMesh placed = mesh(1, Vec3.ZERO).mesh();
-                return OnDisk.written(out -> {
-                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
-                    ObjWriter.write(placed, name(), w);
-                    w.flush();
-                });
+                return written(mesh(1, Vec3.ZERO).mesh(), name());
             }
         };
+    }
+
+    /**
+     * The model turned by the matrix (row by row, about its own origin: {@link raytracer.mesh.Orientation})
+     * before anything else places it, as the command line's --up and --rotate turn it.
+     */
+    public static ModelSource turned(final ModelSource model, final double[] turn) {
+        return new ModelSource() {
+            @Override
+            public String name() {
+                return model.name();
+            }
+
+            @Override
+            public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
+                final ObjParser.Result read = model.mesh(1, Vec3.ZERO);
+                return read.placed(read.mesh().transformed(turn, 0, 0, 0).transformed(scale, translate.x(), translate.y(),
+                        translate.z()));
+            }
+
+            @Override
+            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+                return model.materials(use, fallback);
+            }
+
+            /** The turned mesh in the model's own units, for a reader that places it as the course does. */
+            @Override
+            public OnDisk onDisk() throws IOException {
+                return written(mesh(1, Vec3.ZERO).mesh(), name());
+            }
+        };
+    }
+
+    /** A temporary OBJ file of the mesh. */
+    private static OnDisk written(final TriangleMesh mesh, final String name) throws IOException {
+        return OnDisk.written(out -> {
+            final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+            ObjWriter.write(mesh, name, w);
+            w.flush();
+        });
     }
 
     /** An OBJ input, read by the flat parser, its errors naming the input. */

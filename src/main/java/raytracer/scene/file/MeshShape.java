@@ -12,13 +12,13 @@ import raytracer.geom.Primitive;
 final class MeshShape implements ShapeKind {
 
     /** The mesh section's keys: its own and every generator's. */
-    private static final String[] KEYS = keys();
+    private static final String[] KEYS = keys().toArray(String[]::new);
 
-    private static String[] keys() {
-        final List<String> keys = new ArrayList<>(List.of("file", "generate", "scale", "rotate", "fit", "translate",
+    static List<String> keys() {
+        final List<String> keys = new ArrayList<>(List.of("file", "generate", "scale", "up", "rotate", "fit", "translate",
                 "model", "two-sided", "smooth"));
         keys.addAll(SceneKinds.generatorKeys());
-        return keys.toArray(String[]::new);
+        return keys;
     }
 
     @Override

@@ -15,6 +15,7 @@ import raytracer.geom.Primitive;
 import raytracer.math.Vec3;
 import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.ObjParser;
+import raytracer.mesh.Orientation;
 import raytracer.mesh.TriangleMesh;
 import raytracer.mesh.TwoSided;
 import raytracer.scene.CourseScene;
@@ -54,14 +55,17 @@ final class SceneMeshes {
      * ({@link #ownMaterials}).
      */
     Primitive mesh(final Section m, final boolean ownMaterials) {
-        // scale: a number, or one per axis; rotate: degrees about x, then y, then z; fit: the largest side.
+        // scale: a number, or one per axis; up: the axis turned to +y; rotate: degrees about x, then y,
+        // then z; fit: the largest side.
         final float[] scale = m.has("scale") && m.get("scale").kind == YamlNode.Kind.LIST ? m.triple(m.get("scale"), "scale")
                 : new float[] { m.number("scale", 1), Float.NaN, Float.NaN };
         final Vec3 rotate = m.has("rotate") ? m.vector("rotate") : Vec3.ZERO;
+        final double[] rotation = Orientation.rotation(rotate.x(), rotate.y(), rotate.z());
+        final double[] turn = m.has("up") ? Orientation.times(rotation, up(m)) : rotation;
         final float fit = m.has("fit") ? m.number("fit") : Float.NaN;
         if (m.has("fit") && !(fit > 0))
             throw m.error("fit", "should be the size of the mesh's largest side, above 0, found " + fit);
-        final boolean placed = !Float.isNaN(scale[1]) || !rotate.equals(Vec3.ZERO) || m.has("fit");
+        final boolean placed = !Float.isNaN(scale[1]) || !rotate.equals(Vec3.ZERO) || m.has("up") || m.has("fit");
         final Vec3 translate = m.has("translate") ? m.vector("translate") : Vec3.ZERO;
         final boolean model = m.flag("model", false);
         final boolean twoSided = m.flag("two-sided", true);
@@ -102,7 +106,7 @@ final class SceneMeshes {
             } catch (final UncheckedIOException e) {
                 throw m.error("file", "the model file " + shown + " " + e.getCause().getMessage());
             }
-            mesh = placed ? place(read.mesh(), scale, rotate, fit, translate, m) : read.mesh();
+            mesh = placed ? place(read.mesh(), scale, turn, fit, translate, m) : read.mesh();
             materials = ownMaterials && read.materials().any()
                     ? source.materials(read.materials(), MainScene.modelShader()) : null;
             stats.add(MeshStats.of(shown, read, materials));
@@ -113,7 +117,7 @@ final class SceneMeshes {
                             + ", found '" + generator + "'" + Nearest.suggestion(generator,
                                     SceneKinds.GENERATORS.stream().map(MeshGenerator::name).toList())))
                     .generate(m);
-            mesh = placed ? place(generated, scale, rotate, fit, translate, m)
+            mesh = placed ? place(generated, scale, turn, fit, translate, m)
                     : generated.transformed(scale[0], translate.x(), translate.y(), translate.z());
             stats.add(new MeshStats("generated " + generator, mesh.vertexCount(), mesh.triangleCount(),
                     mesh.triangleCount(), 0));
@@ -137,15 +141,25 @@ final class SceneMeshes {
         return own.get(mesh);
     }
 
+    /** The rotation that makes the axis the up key names +y. */
+    private static double[] up(final Section m) {
+        final String axis = m.string("up");
+        try {
+            return Orientation.up(axis);
+        } catch (final IllegalArgumentException e) {
+            throw m.error("up", "should be " + Orientation.AXIS_NAMES + ", found '" + axis + "'");
+        }
+    }
+
     /**
-     * The mesh scaled (per axis), rotated (about x, then y, then z) and moved; with fit, then scaled
-     * uniformly to that largest side and moved so that the bottom centre of its box is at translate.
+     * The mesh scaled (per axis), turned (its up axis to +y, then rotated about x, then y, then z: the
+     * matrix r) and moved; with fit, then scaled uniformly to that largest side and moved so that the
+     * bottom centre of its box is at translate.
      */
-    private static TriangleMesh place(final TriangleMesh mesh, final float[] scale, final Vec3 rotate, final float fit,
+    private static TriangleMesh place(final TriangleMesh mesh, final float[] scale, final double[] r, final float fit,
             final Vec3 translate, final Section m) {
         final double sx = scale[0], sy = Float.isNaN(scale[1]) ? scale[0] : scale[1],
                 sz = Float.isNaN(scale[2]) ? scale[0] : scale[2];
-        final double[] r = rotation(rotate);
         final double[] matrix = { r[0] * sx, r[1] * sy, r[2] * sz, r[3] * sx, r[4] * sy, r[5] * sz, r[6] * sx, r[7] * sy,
                 r[8] * sz };
         final TriangleMesh turned;
@@ -162,15 +176,6 @@ final class SceneMeshes {
         final float s = side > 0 ? fit / side : 1;
         return turned.transformed(s, translate.x() - s * (b[0] + b[3]) / 2, translate.y() - s * b[1],
                 translate.z() - s * (b[2] + b[5]) / 2);
-    }
-
-    /** The rotation about x, then y, then z by the angles in degrees, row by row (Rz · Ry · Rx). */
-    private static double[] rotation(final Vec3 degrees) {
-        final double a = Math.toRadians(degrees.x()), b = Math.toRadians(degrees.y()), c = Math.toRadians(degrees.z());
-        final double ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b), cc = Math.cos(c),
-                sc = Math.sin(c);
-        return new double[] { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa, sc * cb, sc * sb * sa + cc * ca,
-                sc * sb * ca - cc * sa, -sb, cb * sa, cb * ca };
     }
 
     /** What each mesh read so far is made of. */

@@ -53,6 +53,14 @@ class SceneKindsTest {
     }
 
     @Test
+    void meshKeys_areInTheSceneFileReference() throws IOException {
+        final String reference = Files.readString(Path.of("docs", "scenes.md"));
+
+        assertEquals(List.of(), MeshShape.keys().stream().filter(k -> !reference.contains("`" + k + "`")
+                && !reference.contains(k + ":")).toList());
+    }
+
+    @Test
     void generators_areInTheSceneFileReference() throws IOException {
         final String reference = Files.readString(Path.of("docs", "scenes.md"));
 
