@@ -22,7 +22,7 @@ import javax.imageio.stream.ImageInputStream;
  */
 public record TextureImage(String name, int width, int height, int[] texels) {
 
-    /** The most texels an image may have (a 8192 × 8192 image), so that a texture cannot exhaust memory. */
+    /** The most texels an image may have (those of an 8192 × 8192 image), so that a texture cannot exhaust memory. */
     public static final long MAX_TEXELS = 1L << 26;
 
     public TextureImage {
@@ -50,8 +50,8 @@ public record TextureImage(String name, int width, int height, int[] texels) {
                 // The size first, from the header: a huge image is refused before it is decoded.
                 final long texels = (long) reader.getWidth(0) * reader.getHeight(0);
                 if (texels > MAX_TEXELS)
-                    throw new IOException("is " + reader.getWidth(0) + "x" + reader.getHeight(0) + ", more than the "
-                            + MAX_TEXELS + " texels a texture may have");
+                    throw new IOException("is " + reader.getWidth(0) + "x" + reader.getHeight(0) + ", more texels than a "
+                            + "texture may have (8192x8192)");
                 return of(name, reader.read(0));
             } finally {
                 reader.dispose();

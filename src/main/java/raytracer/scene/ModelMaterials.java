@@ -217,6 +217,10 @@ public final class ModelMaterials {
                     file = candidate.toAbsolutePath().normalize();
             final String shown = d.library() + ":" + texture.line() + ": the texture " + texture.name() + " of material '"
                     + d.material().name() + "'";
+            if (file == null && Files.isDirectory(resolve(d.dir(), written))) {
+                warnings.add(shown + " is a directory, not an image; the material renders in the default colour");
+                return null;
+            }
             if (file == null) {
                 missingImages.add(shown);
                 return null;

@@ -150,7 +150,7 @@ public abstract class ModelSource {
      * and largest side wherever the bunny's placement (scale, translate) would put the bunny.
      */
     public static ModelSource fittedToBunny(final ModelSource model) {
-        return new ModelSource() {
+        return new Reworked(model) {
             @Override
             public String name() {
                 return model.name() + " (fitted)";
@@ -167,17 +167,6 @@ public abstract class ModelSource {
                 return read.placed(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
                         centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2));
             }
-
-            @Override
-            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
-                return model.materials(use, fallback);
-            }
-
-            /** The fitted mesh in the bunny's file units, so that a reader's 25 and (−3, 0, 0) place it. */
-            @Override
-            public OnDisk onDisk() throws IOException {
-                return written(mesh(1, Vec3.ZERO).mesh(), name());
-            }
         };
     }
 
@@ -186,7 +175,7 @@ public abstract class ModelSource {
      * before anything else places it, as the command line's --up and --rotate turn it.
      */
     public static ModelSource turned(final ModelSource model, final double[] turn) {
-        return new ModelSource() {
+        return new Reworked(model) {
             @Override
             public String name() {
                 return model.name();
@@ -198,18 +187,30 @@ public abstract class ModelSource {
                 return read.placed(read.mesh().transformed(turn, 0, 0, 0).transformed(scale, translate.x(), translate.y(),
                         translate.z()));
             }
-
-            @Override
-            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
-                return model.materials(use, fallback);
-            }
-
-            /** The turned mesh in the model's own units, for a reader that places it as the course does. */
-            @Override
-            public OnDisk onDisk() throws IOException {
-                return written(mesh(1, Vec3.ZERO).mesh(), name());
-            }
         };
+    }
+
+    /**
+     * A model made from another's mesh: its materials are the other's, and a reader that takes a file
+     * gets the mesh as it is here, in its own units (mesh(1, 0)), for the course's scale 25 and
+     * translation (−3, 0, 0) to place it.
+     */
+    private abstract static class Reworked extends ModelSource {
+        private final ModelSource model;
+
+        Reworked(final ModelSource model) {
+            this.model = model;
+        }
+
+        @Override
+        public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+            return model.materials(use, fallback);
+        }
+
+        @Override
+        public OnDisk onDisk() throws IOException {
+            return written(mesh(1, Vec3.ZERO).mesh(), name());
+        }
     }
 
     /** A temporary OBJ file of the mesh. */

@@ -8,9 +8,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.FileNotFoundException;
 import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.zip.CRC32;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -135,5 +138,32 @@ class ModelMaterialsTest {
         final Path obj = TexturedQuad.model(dir);
 
         assertSame(DEFAULT, read(obj).shader());
+    }
+
+    @Test
+    void read_textureThatIsADirectory_warnsSo() throws IOException {
+        final Path obj = TexturedQuad.withMaterials(dir);
+        Files.delete(dir.resolve("quad.png"));
+        Files.createDirectory(dir.resolve("quad.png"));
+
+        assertEquals(List.of(dir.resolve("quad.mtl") + ":3: the texture quad.png of material 'textured' is a directory, "
+                + "not an image; the material renders in the default colour"), read(obj).warnings());
+    }
+
+    @Test
+    void read_textureTooLarge_warnsWithItsSize() throws IOException {
+        final Path obj = TexturedQuad.withMaterials(dir);
+        // A PNG header of 10000 × 10000 pixels: refused before its pixels are read.
+        final ByteBuffer header = ByteBuffer.allocate(33).put(new byte[] { (byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
+                '\n' }).putInt(13).put("IHDR".getBytes(StandardCharsets.US_ASCII)).putInt(10000).putInt(10000)
+                .put(new byte[] { 8, 2, 0, 0, 0 });
+        final CRC32 crc = new CRC32();
+        crc.update(header.array(), 12, 17);
+        Files.write(dir.resolve("quad.png"), ByteBuffer.allocate(37).put(header.array()).putInt((int) crc.getValue())
+                .array());
+
+        assertEquals(List.of(dir.resolve("quad.mtl") + ":3: the texture quad.png of material 'textured' is 10000x10000, "
+                + "more texels than a texture may have (8192x8192); the material renders in the default colour"),
+                read(obj).warnings());
     }
 }
