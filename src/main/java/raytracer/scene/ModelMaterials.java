@@ -130,9 +130,9 @@ public final class ModelMaterials {
                         + n.name() + "'").toList()) + ") but the file names no material library (mtllib); the model "
                         + "renders in the default colour");
             warn(missingNames, "names no material of " + String.join(", ", libraries) + "; its faces render in the "
-                    + "default colour", "are not defined either");
-            warn(missingImages, "does not exist; the material renders in the default colour", "are missing too");
-            warn(transparent, "is transparent, which is not rendered: it renders opaque", "are transparent too");
+                    + "default colour", "materials it uses are not defined either");
+            warn(missingImages, "does not exist; the material renders in the default colour", "textures are missing too");
+            warn(transparent, "", "materials are transparent too");
             // One shader for every face (one material, or all of them missing) needs no choice by face.
             Shader only = null;
             boolean one = true;
@@ -197,8 +197,9 @@ public final class ModelMaterials {
             }
             final MtlParser.Material m = d.material();
             if (m.dissolve() < 1)
-                transparent.add(d.library() + ":" + m.line() + ": material '" + m.name() + "' (d " + number(m.dissolve())
-                        + ")");
+                transparent.add(d.library() + ":" + m.line() + ": material '" + m.name() + "' " + (m.dissolve() == 0
+                        ? "has d 0 (or Tr 1), wholly transparent, which some exporters write for opaque: it renders opaque"
+                        : "is transparent (d " + number(m.dissolve()) + "), which is not rendered: it renders opaque"));
             if (m.texture() == null)
                 return MtlShaders.of(m, null);
             final TextureImage image = image(m.texture(), d);
@@ -268,9 +269,9 @@ public final class ModelMaterials {
 
         private void warn(final List<String> each, final String problem, final String more) {
             for (int i = 0; i < Math.min(each.size(), LISTED); i++)
-                warnings.add(each.get(i) + " " + problem);
+                warnings.add(problem.isEmpty() ? each.get(i) : each.get(i) + " " + problem);
             if (each.size() > LISTED)
-                warnings.add((each.size() - LISTED) + " more " + more);
+                warnings.add(objName + ": " + (each.size() - LISTED) + " more " + more);
         }
 
         /** A name as the user would write it: beside the OBJ file's name as they gave it. */

@@ -119,7 +119,7 @@ class ModelMaterialsTest {
         Files.writeString(dir.resolve("quad.mtl"), "newmtl textured\nKd 1 0 0\nd 0.5\nNi 1.5\nnewmtl blue\n");
 
         assertEquals(List.of(dir.resolve("quad.mtl") + ": ignored 1 Ni (only Kd, Ka, Ks, Ns, d, illum and map_Kd's image "
-                + "are rendered)", dir.resolve("quad.mtl") + ":1: material 'textured' (d 0.5) is transparent, which is "
+                + "are rendered)", dir.resolve("quad.mtl") + ":1: material 'textured' is transparent (d 0.5), which is "
                 + "not rendered: it renders opaque"), read(obj).warnings());
     }
 
@@ -165,5 +165,21 @@ class ModelMaterialsTest {
         assertEquals(List.of(dir.resolve("quad.mtl") + ":3: the texture quad.png of material 'textured' is 10000x10000, "
                 + "more texels than a texture may have (8192x8192); the material renders in the default colour"),
                 read(obj).warnings());
+    }
+
+    @Test
+    void read_manyTexturesMissing_listsThreeAndCountsTheRest() throws IOException {
+        final StringBuilder mtl = new StringBuilder(), obj = new StringBuilder("mtllib many.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+        for (int i = 0; i < 5; i++) {
+            mtl.append("newmtl m").append(i).append("\nmap_Kd gone").append(i).append(".png\n");
+            obj.append("usemtl m").append(i).append("\nf 1 2 3\n");
+        }
+        Files.writeString(dir.resolve("many.mtl"), mtl);
+        final Path file = Files.writeString(dir.resolve("many.obj"), obj);
+
+        final List<String> warnings = read(file).warnings();
+
+        assertEquals(4, warnings.size(), warnings.toString());
+        assertEquals(file + ": 2 more textures are missing too", warnings.get(3));
     }
 }

@@ -74,6 +74,12 @@ class MtlShadersTest {
     }
 
     @Test
+    void of_shininess0_hasNoHighlight() {
+        assertEquals("phong(color " + Color.WHITE + ", ambient " + new Color(0.01f, 0.01f, 0.01f) + ", 1.0, 0.0, 0.0)",
+                described(material(null, new float[] { 0.2f, 0.2f, 0.2f }, new float[] { 1, 1, 1 }, 0, 2), null));
+    }
+
+    @Test
     void of_illum0_isTheColourAloneUnlit() {
         assertEquals("color " + Color.BLUE, described(material(new float[] { 0, 0, 1 }, null, null, 10, 0), null));
     }
