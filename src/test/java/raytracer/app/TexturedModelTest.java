@@ -115,4 +115,16 @@ class TexturedModelTest {
 
         assertTrue(cli.errors().contains("'objects.material': is missing"), cli.errors());
     }
+
+    @Test
+    void render_modelWithItsMtlInTheCourseScene_sameBitsOnBothEngines() throws IOException {
+        // The course engine holds the model as the course does, an object per triangle in a course BVH.
+        final Path obj = TexturedQuad.withMaterials(dir);
+        for (final String engine : new String[] { "compiled", "course" })
+            assertEquals(RenderCommand.OK, cli.run("--model", obj.toString(), "--fit", "--rotate", "-60,20,0", "--width",
+                    "48", "--height", "36", "--engine", engine, "-o", dir.resolve(engine + ".pfm").toString(), "--quiet"),
+                    cli.errors());
+
+        assertArrayEquals(Files.readAllBytes(dir.resolve("compiled.pfm")), Files.readAllBytes(dir.resolve("course.pfm")));
+    }
 }
