@@ -14,9 +14,10 @@ import raytracer.math.Ray;
  * triangle of the same vertices (same test, normal, point and texture coordinates; [tmin, tmax]
  * bounds the distance, as {@link FlatPrimitive#hitWithin} does), without an
  * object per triangle; a triangle with corner normals is shaded smooth (its hit's normal is their
- * interpolation). Of triangles hit at the same distance, the one the course's BVH of the mesh tries
- * first wins, as it would there. A triangle with texture coordinates reports them as its hit's
- * {@code getUV()}. Put it in a {@code StandardObj} with a shader. Its own {@link #hit}
+ * interpolation), and one with corner texture coordinates (an OBJ file's vt) reports their
+ * interpolation as its hit's {@code getUV()} instead of the barycentric ones. Of triangles hit at
+ * the same distance, the one the course's BVH of the mesh tries first wins, as it would there. Put
+ * it in a {@code StandardObj} with a shader. Its own {@link #hit}
  * searches a tree built on first use; a compiled scene copies its triangles instead.
  */
 public final class MeshPrimitive implements FlatPrimitive {
