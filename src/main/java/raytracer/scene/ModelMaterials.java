@@ -129,8 +129,8 @@ public final class ModelMaterials {
                 warnings.add(objName + ": usemtl names materials (" + listed(use.names().stream().map(n -> "'"
                         + n.name() + "'").toList()) + ") but the file names no material library (mtllib); the model "
                         + "renders in the default colour");
-            warn(missingNames, "names no material of " + String.join(", ", libraries) + "; its faces render in the "
-                    + "default colour", "materials it uses are not defined either");
+            warn(missingNames, "names no material of " + (libraries.isEmpty() ? "a library" : String.join(", ", libraries))
+                    + "; its faces render in the default colour", "materials it uses are not defined either");
             warn(missingImages, "does not exist; the material renders in the default colour", "textures are missing too");
             warn(transparent, "", "materials are transparent too");
             // One shader for every face (one material, or all of them missing) needs no choice by face.
@@ -141,7 +141,7 @@ public final class ModelMaterials {
                     one &= only == null || only == shaders.get(i);
                     only = shaders.get(i);
                 }
-            final Shader shader = one ? only : new FaceMaterials(shaders, ofTriangle);
+            final Shader shader = !one ? new FaceMaterials(shaders, ofTriangle) : only != null ? only : fallback;
             return new ModelMaterials(shader, shaders, ofTriangle, warnings, description);
         }
 
@@ -150,7 +150,9 @@ public final class ModelMaterials {
          * blanks), else its words (several libraries).
          */
         private List<String> libraryNames(final String written) {
-            if (written.isEmpty() || Files.isRegularFile(resolve(objDir, written)))
+            if (written.isEmpty())
+                return List.of();
+            if (Files.isRegularFile(resolve(objDir, written)))
                 return List.of(written);
             return List.of(written.split("\\s+"));
         }

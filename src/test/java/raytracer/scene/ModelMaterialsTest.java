@@ -182,4 +182,17 @@ class ModelMaterialsTest {
         assertEquals(4, warnings.size(), warnings.toString());
         assertEquals(file + ": 2 more textures are missing too", warnings.get(3));
     }
+
+    @Test
+    void read_mtllibWithoutAName_readsNoLibrary() throws IOException {
+        final Path obj = TexturedQuad.withMaterials(dir);
+        Files.writeString(obj, Files.readString(obj).replace("mtllib quad.mtl", "mtllib"));
+
+        final ModelMaterials m = read(obj);
+
+        assertEquals(List.of(obj + ":8: usemtl 'textured' names no material of a library; its faces render in the "
+                + "default colour", obj + ":10: usemtl 'blue' names no material of a library; its faces render in the "
+                + "default colour"), m.warnings());
+        assertSame(DEFAULT, m.shader());
+    }
 }
