@@ -15,6 +15,7 @@ import picocli.CommandLine.Spec;
 import raytracer.compile.CompiledScene;
 import raytracer.core.Renderer;
 import raytracer.core.Scene;
+import raytracer.mesh.Orientation;
 import raytracer.pixels.Sampling;
 import raytracer.pixels.StopRule;
 import raytracer.render.RenderException;
@@ -22,7 +23,6 @@ import raytracer.render.RenderLimits;
 import raytracer.render.TileRenderer;
 import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
-import raytracer.scene.MeshStats;
 import raytracer.scene.file.SceneFile;
 
 /** {@code render [SCENE]}: renders a scene file, or the course scene, to an image file. */
@@ -41,6 +41,14 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--fit", description = "scale and move the model so that its box has the bunny's centre and "
             + "largest side (without: scale 25 and (-3, 0, 0), as the course places the bunny)")
     boolean fit;
+    @Option(names = "--up", paramLabel = "AXIS", description = "the model's up axis, x, y, z, -x, -y or -z, turned to"
+            + " the scene's (y) before --rotate and --fit; 'info MODEL.obj' guesses it (default: y)")
+    String up;
+    @Option(names = "--rotate", paramLabel = "X,Y,Z", description = "turn the model by X, then Y, then Z degrees about"
+            + " the axes, after --up and before --fit (180 about y: it faces the other way)")
+    String rotate;
+    /** The model's turn that --up and --rotate ask for, row by row; null for none. */
+    private double[] turn;
     @Option(names = { "-o", "--output" }, paramLabel = "FILE", description = "image to write, .png or .pfm, or - for standard output (default: render.png)")
     Path outputFile = Path.of("render.png");
     @Option(names = "--format", paramLabel = "F",
@@ -110,7 +118,7 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** What is rendered, ready, with how it was made. */
     private record Job(Scene scene, String what, int width, int height, int superSample, Sampling sampling,
-            long loadNanos, long buildNanos, int skippedFaces, int meshesSkipping) {
+            long loadNanos, long buildNanos) {
     }
 
     @Override
@@ -120,6 +128,12 @@ public final class RenderCommand implements Callable<Integer> {
         if (impl != null)
             return ImplRun.render(impl, spec.commandLine().getParseResult().originalArgs(), model != null, timeout, quiet,
                     out, err);
+        try (Interruption interruption = new Interruption(err)) {
+            return render(interruption);
+        }
+    }
+
+    private int render(final Interruption interruption) throws UsageException, IOException {
         final boolean courseEngine = check();
         final Job job = load(courseEngine);
         if (jit != null)
@@ -133,6 +147,7 @@ public final class RenderCommand implements Callable<Integer> {
         final Renderer renderer = renderer(job, compiled != null ? compiled : job.scene, courseEngine);
         final ProgressBar bar = ProgressBar.create(!quiet, progress, err,
                 () -> renderer.primaryRays() + renderer.shadowRays(), t1);
+        interruption.showing(bar);
         try {
             if (output.linear())
                 output.writePfm(TileRenderer.renderLinear(renderer, job.width, job.height, threadCount, bar), job.width,
@@ -215,10 +230,6 @@ public final class RenderCommand implements Callable<Integer> {
         report.printf(Locale.ROOT, "rendered %s: %s, %dx%d, supersample %d%s, %d thread%s, %s%n",
                 output.describe(), job.what, job.width, job.height, job.superSample,
                 samplingReport(job, renderer), threadCount, threadCount == 1 ? "" : "s", engineName);
-        if (job.skippedFaces > 0)
-            report.printf(Locale.ROOT, "skipped %s that %s no area, in %s%n",
-                    MeshStats.count(job.skippedFaces, "face", "faces"), job.skippedFaces == 1 ? "has" : "have",
-                    sceneFile == null ? "the model" : MeshStats.count(job.meshesSkipping, "mesh", "meshes"));
         final long rays = renderer.primaryRays() + renderer.shadowRays();
         final double millionsPerSecond = rays / (renderNanos / 1e3);
         // A slow implementation of the user's own traces thousands, not millions, of rays a second.
@@ -265,7 +276,41 @@ public final class RenderCommand implements Callable<Integer> {
         if (fit && sceneFile != null)
             throw new UsageException("option '--fit' frames --model in the course scene; in a scene file give the mesh "
                     + "'fit: SIZE'");
+        turn = turn();
         return chosenEngine.equals("course");
+    }
+
+    /** The turn --up and --rotate ask for (up first), or null; checked. */
+    private double[] turn() throws UsageException {
+        if (up == null && rotate == null)
+            return null;
+        if (sceneFile != null)
+            throw new UsageException("options '--up' and '--rotate' turn --model in the course scene; in a scene file give"
+                    + " the mesh 'up: AXIS' and 'rotate: [X, Y, Z]'");
+        double[] t = Orientation.NONE;
+        if (up != null)
+            try {
+                t = Orientation.up(up);
+            } catch (final IllegalArgumentException e) {
+                throw new UsageException("option '--up' takes " + Orientation.AXIS_NAMES + ", got '" + up + "'");
+            }
+        if (rotate == null)
+            return t;
+        final String[] angles = rotate.split(",", -1);
+        final double[] degrees = new double[3];
+        try {
+            if (angles.length != 3)
+                throw new NumberFormatException();
+            for (int i = 0; i < 3; i++) {
+                degrees[i] = Double.parseDouble(angles[i].strip());
+                if (!Double.isFinite(degrees[i]) || !angles[i].strip().matches("[+-]?[0-9.eE+-]+"))
+                    throw new NumberFormatException();
+            }
+        } catch (final NumberFormatException e) {
+            throw new UsageException("option '--rotate' takes three angles in degrees, X,Y,Z (as 0,180,0), got '"
+                    + rotate + "'");
+        }
+        return Orientation.times(Orientation.rotation(degrees[0], degrees[1], degrees[2]), t);
     }
 
     private static void range(final String option, final Integer value, final int max) throws UsageException {
@@ -287,11 +332,11 @@ public final class RenderCommand implements Callable<Integer> {
 
     /** The scene, with the command line's sampling in place of the scene's where it gives one. */
     private Job load(final boolean courseEngine) throws UsageException {
-        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit,
+        final SceneLoading.Loaded s = SceneLoading.load(sceneFile, model, fit, turn,
                 new SceneFile.Image(width, height, superSample, output.bytesPerPixel(), smooth),
                 courseEngine ? CourseScene.ModelForm.COURSE_BVH : CourseScene.ModelForm.MESH, err);
         return new Job(s.scene(), s.description(), s.width(), s.height(), s.superSample(), sampling(s.sampling()),
-                s.loadNanos(), s.buildNanos(), s.skippedFaces(), s.meshesSkipping());
+                s.loadNanos(), s.buildNanos());
     }
 
 }

@@ -1,7 +1,6 @@
 package raytracer.check;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -58,11 +57,11 @@ final class ChildJvm {
      * @param deadline  System.nanoTime() at which every check still to run is out of time (Long.MAX_VALUE: never)
      */
     ChildJvm(final Target target, final double timeoutSeconds, final List<String> setup, final Path directory,
-            final long deadline) throws IOException {
+            final long deadline) {
         this.target = target;
         this.timeoutNanos = (long) (timeoutSeconds * 1e9);
         this.setup = List.copyOf(setup);
-        this.directory = Files.createDirectories(directory);
+        this.directory = directory;
         this.deadline = deadline;
     }
 

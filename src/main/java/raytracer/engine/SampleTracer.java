@@ -20,7 +20,7 @@ public final class SampleTracer {
     private final Materials materials;
     private final Query primary, shadow;
     private final float[] surface = new float[SurfaceKernel.SIZE], shading = new float[SurfaceKernel.SIZE];
-    private final float[] local = new float[3], origin = new float[3], colour = new float[3];
+    private final float[] local = new float[3], origin = new float[3], colour = new float[3], texel = new float[3];
     private boolean haveSurface, haveUV;
     /** The source of the primary ray's hit. */
     private int source;
@@ -122,6 +122,23 @@ public final class SampleTracer {
             case Materials.PHONG:
                 phong(m);
                 return;
+            case Materials.TEXTURE:
+                uv();
+                ShadingKernel.texture(materials.table(m), materials.first(m), materials.second(m),
+                        surface[SurfaceKernel.UV], surface[SurfaceKernel.UV + 1], materials.param(m, 0),
+                        materials.param(m, 1), materials.param(m, 2), texel);
+                r = texel[0];
+                g = texel[1];
+                b = texel[2];
+                return;
+            case Materials.BY_TRIANGLE: {
+                final Query q = primary;
+                if (q.kind != Kind.TRIANGLE)
+                    throw new IllegalStateException("material " + m + " chooses by triangle, and a shape of kind "
+                            + q.kind + " was hit");
+                evaluate(materials.table(m)[shapes.part(q.kind, q.index)]);
+                return;
+            }
             default:
                 throw new IllegalStateException("material " + m + " is of no kind the tracer shades: " + materials.kind(m));
         }
@@ -258,9 +275,20 @@ public final class SampleTracer {
         if (haveUV)
             return;
         haveUV = true;
-        final Kind kind = primary.kind;
+        final Query q = primary;
+        // A textured triangle's coordinates are its corners' texture coordinates, interpolated.
+        final CornerTextures t = q.kind == Kind.TRIANGLE ? scene.textures[source] : null;
+        if (t != null) {
+            final int part = shapes.part(q.kind, q.index);
+            if (t.textured(part)) {
+                SurfaceKernel.triangleUV(t.textures, 2 * t.corners[3 * part], 2 * t.corners[3 * part + 1],
+                        2 * t.corners[3 * part + 2], q.u, q.v, surface);
+                return;
+            }
+        }
+        final Kind kind = q.kind;
         if (kind.uvFromNormal)
             surface();
-        kind.uv(shapes, primary, local, surface);
+        kind.uv(shapes, q, local, surface);
     }
 }

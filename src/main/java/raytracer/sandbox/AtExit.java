@@ -13,9 +13,16 @@ final class AtExit {
 
     static final Set<SandboxProcess> SANDBOXES = ConcurrentHashMap.newKeySet();
     static final Set<Path> FOLDERS = ConcurrentHashMap.newKeySet();
+    /** Held while a folder or a sandbox is made and registered, so that the end sees every one. */
+    static final Object LOCK = new Object();
+    /** Set when this JVM ends: from then on nothing new is made. */
+    private static boolean ending;
 
     static {
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+            synchronized (LOCK) {
+                ending = true;
+            }
             for (final SandboxProcess p : SANDBOXES)
                 try {
                     p.close();
@@ -28,5 +35,15 @@ final class AtExit {
     }
 
     private AtExit() {
+    }
+
+    /**
+     * Refuses to make anything once the JVM ends (the caller holds {@link #LOCK}).
+     *
+     * @throws IllegalStateException when it ends
+     */
+    static void notEnding() {
+        if (ending)
+            throw new IllegalStateException("this run is ending");
     }
 }

@@ -93,8 +93,7 @@ public final class SandboxProcess implements AutoCloseable {
             command.add(Confinement.ALLOW);
         if (spec.main() == null)
             // Confined code may write only in its folder: its temporary files go there too. No task opens a window.
-            command.addAll(List.of("-Djava.io.tmpdir=" + Files.createDirectories(spec.working().resolve("tmp")),
-                    "-Djava.awt.headless=true"));
+            command.addAll(List.of("-Djava.io.tmpdir=" + spec.working().resolve("tmp"), "-Djava.awt.headless=true"));
         command.addAll(List.of("-cp", ownClassPath(),
                 SandboxMain.class.getName(), "--working", spec.working().toAbsolutePath().toString()));
         if (spec.submission() != null)
@@ -113,9 +112,16 @@ public final class SandboxProcess implements AutoCloseable {
                 command.addAll(List.of("--arg", a));
             command.addAll(spec.tasks());
         }
-        final Process process = new ProcessBuilder(command).directory(spec.working().toFile()).start();
-        final SandboxProcess p = new SandboxProcess(process);
-        AtExit.SANDBOXES.add(p);
+        final SandboxProcess p;
+        synchronized (AtExit.LOCK) {
+            // Made and registered at once, so that a JVM's end sees it, and makes no folder it has deleted.
+            AtExit.notEnding();
+            if (spec.main() == null)
+                Files.createDirectories(spec.working().resolve("tmp"));
+            p = new SandboxProcess(new ProcessBuilder(command).directory(spec.working().toFile()).start());
+            AtExit.SANDBOXES.add(p);
+        }
+        final Process process = p.process;
         final SignedLines lines = new SignedLines(secret(p));
         if (spec.main() == null) {
             p.copiers.add(daemon(() -> p.readProtocol(process.getInputStream(), lines), "sandbox-protocol"));

@@ -18,9 +18,12 @@ public final class Scratch {
 
     /** A new empty folder in the system's temporary folder, named prefix-…. */
     public static Path folder(final String prefix) throws IOException {
-        final Path p = Files.createTempDirectory(prefix + "-");
-        AtExit.FOLDERS.add(p);
-        return p;
+        synchronized (AtExit.LOCK) {
+            AtExit.notEnding();
+            final Path p = Files.createTempDirectory(prefix + "-");
+            AtExit.FOLDERS.add(p);
+            return p;
+        }
     }
 
     /** Deletes the folder and everything in it. */

@@ -12,7 +12,9 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import raytracer.core.Shader;
 import raytracer.math.Vec3;
+import raytracer.mesh.MaterialUse;
 import raytracer.mesh.ObjParser;
 import raytracer.mesh.ObjWriter;
 import raytracer.mesh.TriangleMesh;
@@ -28,6 +30,14 @@ public abstract class ModelSource {
 
     /** The model as a flat mesh, each vertex v placed at v·scale + translate, and the faces skipped. */
     public abstract ObjParser.Result mesh(float scale, Vec3 translate) throws FileNotFoundException;
+
+    /**
+     * The materials the model's file asks for ({@code mtllib}, {@code usemtl}), as read, fallback where
+     * it asks for none or for what is missing; a model that is no file of its own has none.
+     */
+    public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+        return ModelMaterials.none(fallback);
+    }
 
     /**
      * The model as an OBJ file on disk, for a reader that takes a file name (a student's OBJReader):
@@ -85,6 +95,11 @@ public abstract class ModelSource {
             public OnDisk onDisk() {
                 return new OnDisk(Path.of(path), false);
             }
+
+            @Override
+            public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+                return ModelMaterials.read(Path.of(path), name(), use, fallback);
+            }
         };
     }
 
@@ -117,11 +132,7 @@ public abstract class ModelSource {
 
             @Override
             public OnDisk onDisk() throws IOException {
-                return OnDisk.written(out -> {
-                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
-                    ObjWriter.write(mesh, name, w);
-                    w.flush();
-                });
+                return written(mesh, name);
             }
 
         };
@@ -139,7 +150,7 @@ public abstract class ModelSource {
      * and largest side wherever the bunny's placement (scale, translate) would put the bunny.
      */
     public static ModelSource fittedToBunny(final ModelSource model) {
-        return new ModelSource() {
+        return new Reworked(model) {
             @Override
             public String name() {
                 return model.name() + " (fitted)";
@@ -153,22 +164,62 @@ public abstract class ModelSource {
                 // A model of no extent (one point) keeps its size.
                 final float s = side > 0 ? scale * BUNNY_SIDE / side : scale;
                 final Vec3 centre = BUNNY_CENTRE.scale(scale).add(translate);
-                return new ObjParser.Result(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
-                        centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2), read.faces(),
-                        read.degenerateFaces(), read.ignored());
-            }
-
-            /** The fitted mesh in the bunny's file units, so that a reader's 25 and (−3, 0, 0) place it. */
-            @Override
-            public OnDisk onDisk() throws IOException {
-                final TriangleMesh placed = mesh(1, Vec3.ZERO).mesh();
-                return OnDisk.written(out -> {
-                    final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
-                    ObjWriter.write(placed, name(), w);
-                    w.flush();
-                });
+                return read.placed(read.mesh().transformed(s, centre.x() - s * (b[0] + b[3]) / 2,
+                        centre.y() - s * (b[1] + b[4]) / 2, centre.z() - s * (b[2] + b[5]) / 2));
             }
         };
+    }
+
+    /**
+     * The model turned by the matrix (row by row, about its own origin: {@link raytracer.mesh.Orientation})
+     * before anything else places it, as the command line's --up and --rotate turn it.
+     */
+    public static ModelSource turned(final ModelSource model, final double[] turn) {
+        return new Reworked(model) {
+            @Override
+            public String name() {
+                return model.name();
+            }
+
+            @Override
+            public ObjParser.Result mesh(final float scale, final Vec3 translate) throws FileNotFoundException {
+                final ObjParser.Result read = model.mesh(1, Vec3.ZERO);
+                return read.placed(read.mesh().transformed(turn, 0, 0, 0).transformed(scale, translate.x(), translate.y(),
+                        translate.z()));
+            }
+        };
+    }
+
+    /**
+     * A model made from another's mesh: its materials are the other's, and a reader that takes a file
+     * gets the mesh as it is here, in its own units (mesh(1, 0)), for the course's scale 25 and
+     * translation (−3, 0, 0) to place it.
+     */
+    private abstract static class Reworked extends ModelSource {
+        private final ModelSource model;
+
+        Reworked(final ModelSource model) {
+            this.model = model;
+        }
+
+        @Override
+        public ModelMaterials materials(final MaterialUse use, final Shader fallback) {
+            return model.materials(use, fallback);
+        }
+
+        @Override
+        public OnDisk onDisk() throws IOException {
+            return written(mesh(1, Vec3.ZERO).mesh(), name());
+        }
+    }
+
+    /** A temporary OBJ file of the mesh. */
+    private static OnDisk written(final TriangleMesh mesh, final String name) throws IOException {
+        return OnDisk.written(out -> {
+            final Writer w = new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+            ObjWriter.write(mesh, name, w);
+            w.flush();
+        });
     }
 
     /** An OBJ input, read by the flat parser, its errors naming the input. */

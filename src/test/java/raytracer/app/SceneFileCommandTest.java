@@ -107,7 +107,7 @@ class SceneFileCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(cli.errors().contains("scene.yaml:1: 'camra': is not a known key"), cli.errors());
+        assertTrue(cli.errors().contains("scene.yaml:1:1: 'camra': is not a known key (did you mean camera?)"), cli.errors());
     }
 
     @Test
@@ -126,8 +126,8 @@ class SceneFileCommandTest {
 
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
-        assertTrue(cli.errors().contains("scene.yaml:3: 'objects.material': a material needs exactly one of color,"
-                + " checkerboard, phong; found color, phong"), cli.errors());
+        assertTrue(cli.errors().contains("scene.yaml:3:59: 'objects.material': a material needs exactly one of color,"
+                + " checkerboard, phong, texture; found color, phong"), cli.errors());
     }
 
     @Test
@@ -138,7 +138,7 @@ class SceneFileCommandTest {
         assertEquals(RenderCommand.USAGE, cli.run(s.toString(), "-o", dir.resolve("x.png").toString()));
 
         assertTrue(cli.errors().contains("'materials.empty': a material needs exactly one of color, checkerboard,"
-                + " phong; found none"), cli.errors());
+                + " phong, texture; found none"), cli.errors());
     }
 
     @Test
