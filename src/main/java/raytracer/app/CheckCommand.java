@@ -98,9 +98,9 @@ final class CheckCommand implements Callable<Integer> {
             + "results.json (with --submissions: a folder, NAME.json each); points from --points, else 1 per check of "
             + "the course")
     Path gradescope;
-    @Option(names = "--unconfined", description = "on a Java without a security manager (24 and later), run "
-            + "submitted code anyway, with your rights: it can then write files, open connections and start "
-            + "processes (use a container without network)")
+    @Option(names = "--unconfined", description = "run submitted code without the security manager, with your "
+            + "rights: it can then write files, open connections and start processes (use a container without "
+            + "network); on Java 24 and later, which has none, check runs submissions only with it")
     boolean unconfined;
 
     private final PrintStream out;
@@ -156,12 +156,13 @@ final class CheckCommand implements Callable<Integer> {
     private int run(final Map<String, Double> weights, final List<String> chosen, final boolean submitted,
             final boolean jsonOut, final Path kept) throws UsageException, IOException, InterruptedException {
         final Grading.Settings settings = new Grading.Settings(model, reference, timeout,
-                totalTimeout == null ? Double.POSITIVE_INFINITY : totalTimeout, chosen, kept, Confinement.available());
+                totalTimeout == null ? Double.POSITIVE_INFINITY : totalTimeout, chosen, kept,
+                Confinement.available() && !unconfined);
         // '-' puts the JSON on standard output alone.
         final PrintStream table = jsonOut ? new PrintStream(OutputStream.nullOutputStream()) : out;
-        if (submitted && !Confinement.available())
-            table.println("warning: Java " + Runtime.version().feature() + " has no security manager: submitted code "
-                    + "runs with your rights (--unconfined)");
+        if (submitted && !settings.confined())
+            table.println("warning: submitted code runs unconfined, with your rights (--unconfined" + (Confinement.available()
+                    ? ")" : "; Java " + Runtime.version().feature() + " has no security manager)"));
         if (submissions != null)
             return batch(settings, weights, table, jsonOut);
         final Path given = project != null ? project : impl;
@@ -193,7 +194,8 @@ final class CheckCommand implements Callable<Integer> {
                     + "--timeout SECONDS (now " + seconds(timeout) + ")");
         if (pictures != null)
             table.println(picturesLine(report.pictures(), pictures));
-        final CheckReport.Run run = new CheckReport.Run(given == null ? null : given.toString(), timeout, strict, weights);
+        final CheckReport.Run run = new CheckReport.Run(given == null ? null : given.toString(), timeout, strict, weights,
+                settings.confined());
         if (html != null)
             HtmlReport.write(html, "check of " + (given == null ? "this project" : given), List.of(report), run);
         if (feedback != null)
@@ -263,7 +265,7 @@ final class CheckCommand implements Callable<Integer> {
         table.println("check of " + entries.size() + " entries in " + submissions + " (time limit " + seconds(timeout)
                 + " s per check" + (totalTimeout == null ? "" : ", " + seconds(totalTimeout) + " s per submission") + ")");
         final List<SubmissionReport> rows = new ArrayList<>();
-        final CheckReport.Run run = new CheckReport.Run(null, timeout, strict, weights);
+        final CheckReport.Run run = new CheckReport.Run(null, timeout, strict, weights, settings.confined());
         int worst = 0;
         for (int i = 0; i < entries.size(); i++) {
             final Path entry = entries.get(i);
@@ -274,7 +276,8 @@ final class CheckCommand implements Callable<Integer> {
             else if (!Files.isDirectory(entry) && !Submission.isArchiveName(entry))
                 row = SubmissionReport.notGraded(name, SubmissionReport.Outcome.SKIPPED, "not a folder, jar or zip");
             else
-                row = Grading.grade(name, entry, settings.picturesIn(pictures == null ? null : pictures.resolve(name)));
+                row = Grading.grade(name, entry, settings.picturesIn(settings.pictures() == null ? null
+                        : settings.pictures().resolve(Feedback.safeName(name))));
             rows.add(row);
             worst = Math.max(worst, row.exitCode(strict));
             table.printf(Locale.ROOT, "[%d/%d] %s: %s%n", i + 1, entries.size(), name, line(row));

@@ -57,8 +57,11 @@ final class ImplRun {
                 throw new UsageException("cannot compile " + impl + ": " + submission.compileErrors().size()
                         + (submission.compileErrors().size() == 1 ? " error" : " errors") + " (above)");
             }
-            if (!quiet)
+            if (!quiet) {
                 notes(submission, err);
+                err.println("raytracer: rendering with your " + String.join(", ", submission.implClasses())
+                        + " in a JVM of their own, for at most " + seconds(timeout) + " (--timeout)");
+            }
             final List<String> args = withoutImpl(original);
             if (!modelGiven && submission.model() != null)
                 args.addAll(List.of("--model", submission.model().toString()));

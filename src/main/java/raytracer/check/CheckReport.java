@@ -128,8 +128,15 @@ public final class CheckReport {
     /** The version of the JSON's layout, described in docs/check-json.md. */
     public static final String SCHEMA = "raytracer-check/4";
 
-    /** What the JSON of one run holds besides its results. */
-    public record Run(String implementation, double timeoutSeconds, boolean strict, Map<String, Double> points) {
+    /** What the JSON of one run holds besides its results; confined: whether submitted code ran under the security manager. */
+    public record Run(String implementation, double timeoutSeconds, boolean strict, Map<String, Double> points,
+            boolean confined) {
+
+        /** A confined run. */
+        public Run(final String implementation, final double timeoutSeconds, final boolean strict,
+                final Map<String, Double> points) {
+            this(implementation, timeoutSeconds, strict, points, true);
+        }
     }
 
     /** The same as the table, whole, as JSON; the file is replaced only by a complete one. */
@@ -164,6 +171,7 @@ public final class CheckReport {
     public static Map<String, Object> json(final Run run, final List<Result> results) {
         final Map<String, Object> json = new LinkedHashMap<>();
         json.put("implementation", run.implementation());
+        json.put("confined", run.confined());
         json.put("timeoutSeconds", run.timeoutSeconds());
         json.put("strict", run.strict());
         final Map<String, Object> summary = new LinkedHashMap<>();

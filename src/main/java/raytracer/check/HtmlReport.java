@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.Base64;
+import java.util.Comparator;
 import java.util.HashMap;
 import java.util.HexFormat;
 import java.util.List;
@@ -38,6 +39,7 @@ public final class HtmlReport {
             .meta, .basis { color: #666; font-size: 0.9em; } pre { background: #f7f7f7; padding: 0.7em; overflow-x: auto; }
             figure { display: inline-block; margin: 0 1em 1em 0; } figcaption { color: #555; font-size: 0.9em; }
             img { border: 1px solid #ccc; max-width: 100%; } .notes { color: #7a4b00; }
+            table.class td:nth-child(-n+6), table.checks td:nth-child(-n+2) { white-space: nowrap; }
             """;
 
     private HtmlReport() {
@@ -57,7 +59,9 @@ public final class HtmlReport {
                 .append("</head>\n<body>\n<h1>").append(esc(title)).append("</h1>\n<p class=\"meta\">")
                 .append(esc(Release.version())).append(" · time limit ").append(number(run.timeoutSeconds()))
                 .append(" s per check · ").append(run.strict() ? "the checks beyond the course count (--strict)"
-                        : "only what the course asks counts").append("</p>\n");
+                        : "only what the course asks counts").append(run.confined() ? ""
+                                : " · <strong>submitted code ran unconfined, with the grader's rights</strong>")
+                .append("</p>\n");
         classTable(b, rows, run);
         final Map<String, String> pictures = new HashMap<>();
         for (int i = 0; i < rows.size(); i++)
@@ -122,7 +126,9 @@ public final class HtmlReport {
                 b.append(esc(e.shown()));
             b.append("</pre>\n");
         }
-        final List<Result> bad = r.results().stream().filter(x -> x.status() != Status.PASS).toList();
+        // What the course asks first: it is what counts.
+        final List<Result> bad = r.results().stream().filter(x -> x.status() != Status.PASS)
+                .sorted(Comparator.comparing((Result x) -> !x.course())).toList();
         if (!bad.isEmpty()) {
             b.append("<h3>what did not pass</h3>\n<table class=\"checks\"><thead><tr><th>check</th><th>result</th>"
                     + "<th>what it found</th><th>what it rests on</th></tr></thead>\n<tbody>\n");
