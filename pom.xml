@@ -318,7 +318,9 @@
                 <exclude>raytracer/kernel/**</exclude>
                 <exclude>raytracer/math/**</exclude>
                 <exclude>raytracer/mesh/**</exclude>
+                <exclude>raytracer/obj/**</exclude>
                 <exclude>raytracer/pixels/**</exclude>
+                <exclude>raytracer/primitive/**</exclude>
                 <exclude>raytracer/provenance/**</exclude>
                 <exclude>raytracer/render/**</exclude>
                 <exclude>raytracer/sampling/**</exclude>

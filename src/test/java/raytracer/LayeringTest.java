@@ -26,8 +26,9 @@ import org.junit.jupiter.api.Test;
 /**
  * The layers as the compiled classes have them (read by jdeps). The engine's packages know nothing
  * of the course's, and the course's packages reach the engine only through the adapters,
- * {@code raytracer.compile} and {@code raytracer.mesh}. The kernels (plain-number ray tests) and {@code raytracer.math}
- * (immutable values) are shared by both sides. The checks of {@code check} see nothing but the
+ * {@code raytracer.compile} and {@code raytracer.primitive}. The kernels (plain-number ray tests) and {@code raytracer.math}
+ * (immutable values) are shared by both sides, the mesh and its file formats ({@code raytracer.mesh},
+ * {@code raytracer.obj}) know neither. The checks of {@code check} see nothing but the
  * course's packages. No packages depend on each other in a circle, except the course's own
  * {@code core}, {@code core.def} and {@code geom}, whose API refers both ways; the course classes
  * that are facades over the project (its Renderer, OBJReader and Main) count as layers of their own,
@@ -161,6 +162,18 @@ class LayeringTest {
     void accelerationStructures_knowNothingOfTheProjectButThemselves() {
         // The tree and the bins take items as numbers with boxes; what an item is, the engine knows.
         assertEquals(List.of(), violations(List.of("raytracer.accel"), List.of("raytracer.accel")));
+    }
+
+    @Test
+    void meshPackage_knowsNothingOfTheProjectButItself() {
+        // A mesh is a value; what the course, the engine or a file format makes of it lives elsewhere.
+        assertEquals(List.of(), violations(List.of("raytracer.mesh"), List.of("raytracer.mesh")));
+    }
+
+    @Test
+    void objPackage_knowsNothingOfTheProjectButTheMesh() {
+        // Reading and writing OBJ and MTL files changes with the formats, never with the course or the engine.
+        assertEquals(List.of(), violations(List.of("raytracer.obj"), List.of("raytracer.obj", "raytracer.mesh")));
     }
 
     @Test

@@ -7,10 +7,10 @@ import java.io.InputStream;
 
 import raytracer.core.def.Accelerator;
 import raytracer.math.Vec3;
-import raytracer.mesh.CourseTriangles;
-import raytracer.mesh.ObjParser;
-import raytracer.mesh.ObjSyntaxException;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.ObjParser;
+import raytracer.obj.ObjSyntaxException;
+import raytracer.primitive.CourseTriangles;
 import raytracer.provenance.Own;
 
 /**

@@ -9,9 +9,9 @@ import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.Locale;
 
-import raytracer.mesh.ObjParser;
-import raytracer.mesh.ObjWriter;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.ObjParser;
+import raytracer.obj.ObjWriter;
 import raytracer.scene.Models;
 
 /** How fast the OBJ parser reads the big mesh from a file, and how much it keeps. */

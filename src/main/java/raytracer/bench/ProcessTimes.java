@@ -10,7 +10,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 
-import raytracer.mesh.ObjWriter;
+import raytracer.obj.ObjWriter;
 import raytracer.provenance.Release;
 import raytracer.scene.Models;
 

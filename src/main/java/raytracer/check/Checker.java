@@ -24,7 +24,7 @@ import raytracer.core.Scene;
 import raytracer.course.MainScene;
 import raytracer.image.ImageDiff;
 import raytracer.image.Png;
-import raytracer.mesh.ObjSyntaxException;
+import raytracer.obj.ObjSyntaxException;
 import raytracer.render.TileRenderer;
 import raytracer.sandbox.Scratch;
 import raytracer.scene.CourseScene;

@@ -28,10 +28,10 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
-import raytracer.mesh.CourseBvhOrder;
-import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.TriangleMesh;
-import raytracer.mesh.TwoSided;
+import raytracer.primitive.CourseBvhOrder;
+import raytracer.primitive.MeshPrimitive;
+import raytracer.primitive.TwoSided;
 import raytracer.provenance.Own;
 
 /**

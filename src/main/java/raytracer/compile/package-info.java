@@ -1,5 +1,5 @@
 /**
- * The seam between the course's API and the engine (with {@link raytracer.mesh} for meshes). It
+ * The seam between the course's API and the engine (with {@link raytracer.primitive} for meshes). It
  * translates a course scene (its containers, shapes, shaders, lights and camera) into the engine's
  * description ({@link raytracer.compile.SceneCompiler}), keeps the result usable as a course
  * {@code Scene} ({@link raytracer.compile.CompiledScene}), and gives the renderer per-thread

@@ -92,12 +92,12 @@ public final class TriangleMesh {
     }
 
     /** The vertex array itself, vertex v at 3v: for hits that read it. Must not be changed. */
-    float[] vertexArray() {
+    public float[] vertexArray() {
         return vertices;
     }
 
     /** The normal array itself, normal k at 3k: for hits that read it. Must not be changed. */
-    float[] normalArray() {
+    public float[] normalArray() {
         return normals;
     }
 
@@ -135,7 +135,7 @@ public final class TriangleMesh {
     }
 
     /** The texture coordinate array itself, (u, v) k at 2k: for hits that read it. Must not be changed. */
-    float[] textureArray() {
+    public float[] textureArray() {
         return textures;
     }
 

@@ -1,8 +1,6 @@
 /**
- * Triangle meshes: OBJ files read and written (with texture coordinates and the materials the
- * faces ask for), MTL material libraries read, a mesh's shaders face by face
- * ({@link raytracer.mesh.FaceMaterials}), a mesh as one primitive
- * ({@link raytracer.mesh.MeshPrimitive}) with its own search, and the order in which the course's
- * BVH of the same triangles would break ties ({@link raytracer.mesh.CourseBvhOrder}).
+ * The triangle mesh as a value: {@link raytracer.mesh.TriangleMesh} (flat arrays, with normals and
+ * texture coordinates, and its transforms), the rotations that turn a model upright
+ * ({@link raytracer.mesh.Orientation}) and generated meshes ({@link raytracer.mesh.SubdividedOctahedron}).
  */
 package raytracer.mesh;

@@ -16,11 +16,11 @@ import raytracer.course.MainScene;
 import raytracer.geom.BBox;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
-import raytracer.mesh.CourseTriangles;
-import raytracer.mesh.MeshPrimitive;
-import raytracer.mesh.ObjParser;
 import raytracer.mesh.TriangleMesh;
-import raytracer.mesh.TwoSided;
+import raytracer.obj.ObjParser;
+import raytracer.primitive.CourseTriangles;
+import raytracer.primitive.MeshPrimitive;
+import raytracer.primitive.TwoSided;
 
 /**
  * The course's reference scene: a checkerboard floor, a yellow triangle, a blue and a red Phong

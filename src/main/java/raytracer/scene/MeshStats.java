@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
-import raytracer.mesh.ObjParser;
+import raytracer.obj.ObjParser;
 
 /**
  * What a mesh of a scene is made of: as its file has it (vertices, faces) and as it is rendered,

@@ -13,9 +13,9 @@ import java.util.Map;
 
 import raytracer.core.Shader;
 import raytracer.image.TextureImage;
-import raytracer.mesh.FaceMaterials;
-import raytracer.mesh.MaterialUse;
-import raytracer.mesh.MtlParser;
+import raytracer.obj.MaterialUse;
+import raytracer.obj.MtlParser;
+import raytracer.primitive.FaceMaterials;
 
 /**
  * A model's own materials: the MTL libraries its OBJ file names ({@code mtllib}, relative to the
@@ -53,7 +53,7 @@ public final class ModelMaterials {
      * The materials the OBJ file at objFile (named objName in messages) asks for, the default shader
      * where it asks for none or for what is missing.
      *
-     * @throws raytracer.mesh.ObjSyntaxException if a library cannot be parsed
+     * @throws raytracer.obj.ObjSyntaxException if a library cannot be parsed
      */
     public static ModelMaterials read(final Path objFile, final String objName, final MaterialUse use,
             final Shader fallback) {

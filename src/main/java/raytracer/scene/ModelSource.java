@@ -14,10 +14,10 @@ import java.nio.file.Path;
 
 import raytracer.core.Shader;
 import raytracer.math.Vec3;
-import raytracer.mesh.MaterialUse;
-import raytracer.mesh.ObjParser;
-import raytracer.mesh.ObjWriter;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.MaterialUse;
+import raytracer.obj.ObjParser;
+import raytracer.obj.ObjWriter;
 
 /** Where the model in the bunny's place comes from: an OBJ file, the bundled model, or a mesh in memory. */
 public abstract class ModelSource {

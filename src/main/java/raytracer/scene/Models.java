@@ -6,9 +6,9 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import raytracer.mesh.ObjWriter;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.ObjWriter;
 
 /**
  * The project's own models, generated in code. {@code main} rewrites them under {@code scenes/}:

@@ -3,7 +3,7 @@ package raytracer.scene;
 import raytracer.core.Shader;
 import raytracer.image.TextureImage;
 import raytracer.math.Color;
-import raytracer.mesh.MtlParser;
+import raytracer.obj.MtlParser;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 import raytracer.shade.Texture;

@@ -30,7 +30,7 @@ public interface CompilableShader extends Shader, Own {
 
         /**
          * One shader per triangle of a mesh: triangle t (its number in the mesh) shaded by
-         * shaders.get(ofTriangle[t]) (see {@code raytracer.mesh.FaceMaterials}).
+         * shaders.get(ofTriangle[t]) (see {@code raytracer.primitive.FaceMaterials}).
          */
         T byTriangle(List<Shader> shaders, int[] ofTriangle);
     }

@@ -18,9 +18,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
-import raytracer.mesh.ObjWriter;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.ObjWriter;
 
 /** Meshes shaded smooth: from the file's normals, computed ones, or flat, through scene files and the command line. */
 class SmoothShadingTest {

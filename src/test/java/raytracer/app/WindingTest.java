@@ -16,9 +16,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
-import raytracer.mesh.ObjWriter;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
+import raytracer.obj.ObjWriter;
 
 /**
  * A model renders lit whichever way its faces are wound, because meshes read by the command line

@@ -27,8 +27,8 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
-import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
+import raytracer.primitive.MeshPrimitive;
 import raytracer.shade.SingleColor;
 
 /**

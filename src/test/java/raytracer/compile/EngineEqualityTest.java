@@ -31,9 +31,9 @@ import raytracer.geom.Primitive;
 import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Vec3;
-import raytracer.mesh.MeshPrimitive;
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
+import raytracer.primitive.MeshPrimitive;
 import raytracer.shade.ShaderFactory;
 import raytracer.shade.SingleColor;
 

@@ -25,7 +25,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
-import raytracer.mesh.ObjSyntaxException;
+import raytracer.obj.ObjSyntaxException;
 import raytracer.shade.SingleColor;
 
 class OBJReaderTest {

@@ -90,7 +90,7 @@ class CourseSceneTest {
         final Path shipped = Path.of(CourseScene.BUNDLED_MODEL);
         final java.io.StringWriter generated = new java.io.StringWriter();
 
-        raytracer.mesh.ObjWriter.write(Models.pebble(), Models.PEBBLE_HEADER, generated);
+        raytracer.obj.ObjWriter.write(Models.pebble(), Models.PEBBLE_HEADER, generated);
 
         assertEquals(Files.readString(shipped), generated.toString(),
                 "scenes/pebble.obj is stale: regenerate it with raytracer.scene.Models");

@@ -21,8 +21,8 @@ import org.junit.jupiter.api.io.TempDir;
 import raytracer.core.Shader;
 import raytracer.math.Color;
 import raytracer.math.Vec3;
-import raytracer.mesh.FaceMaterials;
-import raytracer.mesh.ObjSyntaxException;
+import raytracer.obj.ObjSyntaxException;
+import raytracer.primitive.FaceMaterials;
 import raytracer.shade.SingleColor;
 import raytracer.shade.Texture;
 

@@ -9,8 +9,8 @@ import org.junit.jupiter.api.Test;
 import raytracer.core.Shader;
 import raytracer.image.TextureImage;
 import raytracer.math.Color;
-import raytracer.mesh.MaterialUse;
-import raytracer.mesh.MtlParser;
+import raytracer.obj.MaterialUse;
+import raytracer.obj.MtlParser;
 import raytracer.shade.CompilableShader;
 
 class MtlShadersTest {

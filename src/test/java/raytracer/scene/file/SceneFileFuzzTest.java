@@ -11,7 +11,7 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import raytracer.mesh.ObjSyntaxException;
+import raytracer.obj.ObjSyntaxException;
 
 /**
  * Seeded mutations of a valid scene file: each loads or is rejected with a {@link SceneFileException}

@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -11,6 +11,8 @@ import java.nio.charset.StandardCharsets;
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
+
+import raytracer.mesh.TriangleMesh;
 
 class ObjParserTest {
 

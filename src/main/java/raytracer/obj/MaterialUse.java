@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import java.util.Arrays;
 import java.util.List;

@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
@@ -17,6 +17,8 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.mesh.SubdividedOctahedron;
+import raytracer.mesh.TriangleMesh;
 import raytracer.shade.SingleColor;
 
 class MeshPrimitiveTest {

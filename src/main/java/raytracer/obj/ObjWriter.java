@@ -1,9 +1,11 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.Writer;
 import java.math.BigDecimal;
+
+import raytracer.mesh.TriangleMesh;
 
 /**
  * Writes a mesh as OBJ text: a header comment, then v and f lines (1-based). Numbers are plain

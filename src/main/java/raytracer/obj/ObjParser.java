@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import java.io.FileNotFoundException;
 import java.io.IOException;
@@ -15,6 +15,8 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
+
+import raytracer.mesh.TriangleMesh;
 
 /**
  * Reads a Wavefront OBJ file as exporters write it: {@code v x y z} vertices and {@code f} faces,

@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -11,6 +11,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
+
+import raytracer.mesh.SubdividedOctahedron;
+import raytracer.mesh.TriangleMesh;
 
 class ObjWriterTest {
 

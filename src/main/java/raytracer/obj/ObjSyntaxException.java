@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 /** An OBJ or MTL input that cannot be read, with where (input name and line) and what was found there. */
 public final class ObjSyntaxException extends IllegalArgumentException {

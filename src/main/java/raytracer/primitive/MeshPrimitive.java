@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
@@ -9,6 +9,7 @@ import raytracer.geom.TriangleHit;
 import raytracer.kernel.ShapeBounds;
 import raytracer.math.Point;
 import raytracer.math.Ray;
+import raytracer.mesh.TriangleMesh;
 
 /**
  * A whole triangle mesh as one primitive: each flat triangle behaves exactly like the course's

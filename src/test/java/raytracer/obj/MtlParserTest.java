@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

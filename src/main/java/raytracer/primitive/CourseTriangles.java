@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import java.util.function.Function;
 import java.util.function.IntFunction;
@@ -10,6 +10,7 @@ import raytracer.geom.FlatPrimitive;
 import raytracer.geom.GeomFactory;
 import raytracer.geom.Primitive;
 import raytracer.math.Point;
+import raytracer.mesh.TriangleMesh;
 
 /**
  * A mesh the course's way: a {@code StandardObj} per triangle, in the mesh's order, made by

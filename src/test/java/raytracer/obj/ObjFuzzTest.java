@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assertions.fail;
@@ -10,6 +10,8 @@ import java.time.Duration;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
+
+import raytracer.mesh.SubdividedOctahedron;
 
 /**
  * Seeded mutations of valid OBJ files: the parser either reads them or rejects them with an

@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.obj;
 
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;

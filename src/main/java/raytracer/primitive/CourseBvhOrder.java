@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import java.util.ArrayDeque;
 import java.util.Deque;
@@ -6,6 +6,7 @@ import java.util.Deque;
 import raytracer.engine.PartOrder;
 import raytracer.geom.FlatPrimitive;
 import raytracer.kernel.ShapeBounds;
+import raytracer.mesh.TriangleMesh;
 
 /**
  * How a whole mesh's triangles win ties: in the order the course's BVH of them tries them, the BVH

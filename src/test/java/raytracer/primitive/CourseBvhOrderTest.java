@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 

@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -16,6 +16,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
+import raytracer.mesh.TriangleMesh;
 import raytracer.shade.SingleColor;
 
 class FaceMaterialsTest {

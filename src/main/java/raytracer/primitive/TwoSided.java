@@ -1,4 +1,4 @@
-package raytracer.mesh;
+package raytracer.primitive;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
