@@ -54,6 +54,12 @@
       <artifactId>junit-vintage-engine</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- CourseProfileTest asks the platform which tests the course profile would run. -->
+    <dependency>
+      <groupId>org.junit.platform</groupId>
+      <artifactId>junit-platform-launcher</artifactId>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
@@ -303,31 +309,10 @@
             <groupId>org.apache.maven.plugins</groupId>
             <artifactId>maven-surefire-plugin</artifactId>
             <configuration>
-              <excludes>
-                <!-- Every package of the project's tests but raytracer.course (CourseProfileTest holds this list to them). -->
-                <exclude>raytracer/*</exclude>
-                <exclude>raytracer/accel/**</exclude>
-                <exclude>raytracer/app/**</exclude>
-                <exclude>raytracer/bench/**</exclude>
-                <exclude>raytracer/check/**</exclude>
-                <exclude>raytracer/compile/**</exclude>
-                <exclude>raytracer/engine/**</exclude>
-                <exclude>raytracer/core/**</exclude>
-                <exclude>raytracer/geom/**</exclude>
-                <exclude>raytracer/image/**</exclude>
-                <exclude>raytracer/kernel/**</exclude>
-                <exclude>raytracer/math/**</exclude>
-                <exclude>raytracer/mesh/**</exclude>
-                <exclude>raytracer/obj/**</exclude>
-                <exclude>raytracer/pixels/**</exclude>
-                <exclude>raytracer/primitive/**</exclude>
-                <exclude>raytracer/provenance/**</exclude>
-                <exclude>raytracer/render/**</exclude>
-                <exclude>raytracer/sampling/**</exclude>
-                <exclude>raytracer/sandbox/**</exclude>
-                <exclude>raytracer/scene/**</exclude>
-                <exclude>raytracer/shade/**</exclude>
-              </excludes>
+              <!-- The project's own tests carry the tag "project" (JUnit 4: the category raytracer.ProjectTests;
+                   CourseProfileTest holds every test class to it), so that a student's tests run whatever
+                   their package or name, a file that replaces one of the project's included. -->
+              <excludedGroups>project, raytracer.ProjectTests</excludedGroups>
             </configuration>
           </plugin>
         </plugins>

@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.check.course.ApiSignatures;
@@ -18,6 +19,7 @@ import raytracer.check.course.ApiSignatures;
  * Every class and member of the course API (the list {@code check} ships, a copy of
  * {@code ../shared/api-signatures.txt}) exists here with the same modifiers, types and exceptions.
  */
+@Tag("project")
 class ApiSignaturesTest {
 
     private static final Path SIGNATURES = Path.of("../shared/api-signatures.txt");

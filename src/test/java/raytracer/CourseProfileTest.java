@@ -1,43 +1,58 @@
 package raytracer;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.platform.engine.discovery.DiscoverySelectors.selectPackage;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
-import java.util.stream.Stream;
+import java.util.Set;
+import java.util.TreeSet;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.junit.platform.engine.support.descriptor.ClassSource;
+import org.junit.platform.launcher.Launcher;
+import org.junit.platform.launcher.LauncherDiscoveryRequest;
+import org.junit.platform.launcher.TagFilter;
+import org.junit.platform.launcher.TestIdentifier;
+import org.junit.platform.launcher.TestPlan;
+import org.junit.platform.launcher.core.LauncherDiscoveryRequestBuilder;
+import org.junit.platform.launcher.core.LauncherFactory;
 
 /**
- * The pom's course profile ({@code mvn -Pcourse test}) leaves out every package of the project's
- * tests but {@code raytracer.course}, so that a new package of tests cannot slip into a student's
- * report of their own code.
+ * The pom's course profile ({@code mvn -Pcourse test}) runs every test a student wrote, whatever its
+ * package or name, and none of the project's: the project's tests carry the tag {@code project} (JUnit
+ * 4: the category {@link ProjectTests}), which the profile leaves out; only the course's checks as
+ * tests ({@code raytracer.course}) go without it.
  */
+@Tag("project")
 class CourseProfileTest {
 
-    private static final Pattern EXCLUDE = Pattern.compile("<exclude>raytracer/([a-z]+)/\\*\\*</exclude>");
+    @Test
+    void courseProfile_leavesOutTheProjectsTagsAndNoPackage() throws IOException {
+        final String pom = Files.readString(Path.of("pom.xml"));
+        final int at = pom.indexOf("<id>course</id>");
+        final String profile = pom.substring(at, pom.indexOf("</profile>", at));
+
+        assertTrue(profile.contains("<excludedGroups>project, raytracer.ProjectTests</excludedGroups>"), profile);
+        assertFalse(profile.contains("<exclude>"), "a package left out would leave out a student's tests in it");
+    }
 
     @Test
-    void courseProfile_excludesEveryTestPackageButTheCourses() throws IOException {
-        final String pom = Files.readString(Path.of("pom.xml"));
-        final String profile = pom.substring(pom.indexOf("<id>course</id>"), pom.indexOf("</profile>", pom.indexOf("<id>course</id>")));
-        final List<String> excluded = new ArrayList<>();
-        final Matcher m = EXCLUDE.matcher(profile);
-        while (m.find())
-            excluded.add(m.group(1));
-        final List<String> packages;
-        try (Stream<Path> dirs = Files.list(Path.of("src", "test", "java", "raytracer"))) {
-            packages = dirs.filter(Files::isDirectory).map(p -> p.getFileName().toString())
-                    .filter(n -> !n.equals("course")).sorted().toList();
-        }
+    void testsWithoutTheProjectsTags_areTheCoursesChecksAlone() {
+        final LauncherDiscoveryRequest request = LauncherDiscoveryRequestBuilder.request().selectors(selectPackage("raytracer"))
+                .filters(TagFilter.excludeTags("project", ProjectTests.class.getName())).build();
+        final Launcher launcher = LauncherFactory.create();
+        final TestPlan plan = launcher.discover(request);
+        final Set<String> classes = new TreeSet<>();
+        for (final TestIdentifier root : plan.getRoots())
+            for (final TestIdentifier t : plan.getDescendants(root))
+                t.getSource().filter(ClassSource.class::isInstance).map(s -> ((ClassSource) s).getClassName())
+                        .ifPresent(classes::add);
 
-        assertEquals(packages, excluded.stream().sorted().toList());
-        assertTrue(profile.contains("<exclude>raytracer/*</exclude>"), "the top-level tests are not excluded");
+        assertEquals(Set.of("raytracer.course.CourseChecksTest"), classes);
     }
 }

@@ -4,6 +4,7 @@ import static org.junit.Assert.assertEquals;
 import static org.junit.Assert.assertTrue;
 
 import org.junit.Test;
+import org.junit.experimental.categories.Category;
 
 import raytracer.core.Hit;
 import raytracer.core.Obj;
@@ -19,6 +20,7 @@ import raytracer.math.Vec3;
  * A JUnit 4 test written the way the course's public tests are (org.junit.Test with a timeout, the
  * course API only), so that the build proves such tests run under mvn test through the vintage engine.
  */
+@Category(ProjectTests.class)
 public class CourseStyleJUnit4Test {
 
     @Test(timeout = 5000)

@@ -21,6 +21,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -34,6 +35,7 @@ import org.junit.jupiter.api.Test;
  * that are facades over the project (its Renderer, OBJReader and Main) count as layers of their own,
  * above what they delegate to.
  */
+@Tag("project")
 class LayeringTest {
 
     private static final Pattern EDGE = Pattern.compile("^\\s+(raytracer\\.\\S+)\\s+->\\s+(raytracer\\.\\S+)\\s");
@@ -168,6 +170,12 @@ class LayeringTest {
     void meshPackage_knowsNothingOfTheProjectButItself() {
         // A mesh is a value; what the course, the engine or a file format makes of it lives elsewhere.
         assertEquals(List.of(), violations(List.of("raytracer.mesh"), List.of("raytracer.mesh")));
+    }
+
+    @Test
+    void sandboxPackage_knowsNothingOfTheProjectButItself() {
+        // The sandbox loads the tool's classes afresh for each task: what it uses itself must not be among them.
+        assertEquals(List.of(), violations(List.of("raytracer.sandbox"), List.of("raytracer.sandbox")));
     }
 
     @Test

@@ -9,9 +9,11 @@ import java.util.List;
 import java.util.TreeSet;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /** Every package says what it holds, in a package-info of the main source root. */
+@Tag("project")
 class PackageInfoTest {
 
     @Test

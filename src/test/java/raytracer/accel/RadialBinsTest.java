@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.kernel.ShapeBounds;
@@ -15,6 +16,7 @@ import raytracer.kernel.ShapeBounds;
  * How the bins are laid out: where a shape is listed, and when there are none. That searches
  * through them find what the tree finds is {@code raytracer.engine.BinnedSearchTest}'s.
  */
+@Tag("project")
 class RadialBinsTest {
 
     /** Items numbered 0, 1, …, with their boxes and (for triangles) corners, as a search gives them. */

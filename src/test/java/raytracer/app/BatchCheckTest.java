@@ -17,12 +17,14 @@ import java.util.stream.Stream;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipOutputStream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.check.Fixtures;
 
 /** check --submissions on a folder as teachers find them: every entry a row, whatever it holds, and nothing lost. */
+@Tag("project")
 class BatchCheckTest {
 
     @TempDir

@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -16,6 +17,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import raytracer.check.Fixtures;
 
 /** {@code check} from the command line: the project passes, a broken implementation fails by name, slips are usage errors. */
+@Tag("project")
 class CheckCommandTest {
 
     @TempDir

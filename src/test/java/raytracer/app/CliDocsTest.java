@@ -17,6 +17,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import picocli.CommandLine;
@@ -27,6 +28,7 @@ import picocli.CommandLine.Model.OptionSpec;
  * command, and its table, a row per option of render. Help and version, which every command takes,
  * the page says once.
  */
+@Tag("project")
 class CliDocsTest {
 
     private static final Path PAGE = Path.of("docs", "cli.md");

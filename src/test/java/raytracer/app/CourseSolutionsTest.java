@@ -15,6 +15,7 @@ import java.util.concurrent.TimeUnit;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -29,6 +30,7 @@ import raytracer.image.Png;
  * class path, as a student runs it: its classes, not the project's, must render the course scene, and
  * its picture must be the course's.
  */
+@Tag("project")
 class CourseSolutionsTest {
 
     private static final int W = 160, H = 120;

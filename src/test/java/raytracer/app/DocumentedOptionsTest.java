@@ -7,12 +7,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Model.OptionSpec;
 
 /** Every option of render and info is described in docs/cli.md. */
+@Tag("project")
 class DocumentedOptionsTest {
 
     private static List<String> undocumented(final Object command) throws IOException {

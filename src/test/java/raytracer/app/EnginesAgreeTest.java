@@ -14,6 +14,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
@@ -25,6 +26,7 @@ import raytracer.image.Png;
  * pixels in PNG and equal float bits in PFM, for every scene the project ships, the course scene
  * with the bundled model and, when the course's data is beside the project, with the bunny.
  */
+@Tag("project")
 class EnginesAgreeTest {
 
     private static final Path BUNNY = Path.of("../shared/data/bunny.obj");

@@ -7,12 +7,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.check.Fixtures;
 
 /** render --impl as a student runs it: the tool's Main on their classes, refused when there are none, bounded in time. */
+@Tag("project")
 class ImplRunTest {
 
     @TempDir

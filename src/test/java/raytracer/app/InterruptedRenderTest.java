@@ -11,10 +11,12 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /** A render stopped from outside (as by Ctrl-C or kill) leaves the previous picture and no debris. */
+@Tag("project")
 class InterruptedRenderTest {
 
     /** A render of the course scene into png, stopped from outside once its progress bar shows; what it printed after that. */

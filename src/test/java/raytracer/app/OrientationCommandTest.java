@@ -10,10 +10,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /** --up and --rotate turn a model, and info guesses its up. */
+@Tag("project")
 class OrientationCommandTest {
 
     /** A square pyramid of height 2 standing on y = 0, and the same written z-up (y → z, z → −y), as CAD files are. */

@@ -7,12 +7,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
 
 /** Scene files given to {@code render}: mistakes named by file, line and key; the command line's options over the file's. */
+@Tag("project")
 class SceneFileCommandTest {
 
     private static final String CAMERA = SceneFiles.CAMERA;

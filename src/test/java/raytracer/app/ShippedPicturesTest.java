@@ -13,6 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
@@ -26,6 +27,7 @@ import raytracer.image.Png;
  * exception, docs/gallery/terminator-before.png, shows a render with the terminator offset turned
  * off, which no command does.)
  */
+@Tag("project")
 class ShippedPicturesTest {
 
     @TempDir

@@ -17,12 +17,14 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.image.Png;
 import raytracer.provenance.Release;
 
+@Tag("project")
 class ShortRunJitTest {
 
     @TempDir

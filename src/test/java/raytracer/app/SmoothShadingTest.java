@@ -14,6 +14,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -23,6 +24,7 @@ import raytracer.mesh.TriangleMesh;
 import raytracer.obj.ObjWriter;
 
 /** Meshes shaded smooth: from the file's normals, computed ones, or flat, through scene files and the command line. */
+@Tag("project")
 class SmoothShadingTest {
 
     @TempDir

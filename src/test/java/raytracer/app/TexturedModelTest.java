@@ -8,6 +8,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -15,6 +16,7 @@ import raytracer.image.Png;
 import raytracer.scene.TexturedQuad;
 
 /** A model's own colours from its MTL file and textures, in pictures whose pixels are known beforehand. */
+@Tag("project")
 class TexturedModelTest {
 
     private static final int SIDE = 8;

@@ -12,6 +12,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -25,6 +26,7 @@ import raytracer.obj.ObjWriter;
  * and scene files are seen from both sides; {@code two-sided: false} gives the course's one-sided
  * look, where faces wound the other way show only ambient light.
  */
+@Tag("project")
 class WindingTest {
 
     @TempDir

@@ -13,12 +13,14 @@ import java.util.EnumSet;
 import java.util.List;
 import java.util.concurrent.Callable;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.compile.SearchTests;
 
 /** The benchmark's quick mode, on one scene, so that the benchmark cannot rot unnoticed. */
+@Tag("project")
 class BenchTest {
 
     /** Runs the action with the benchmark's progress and report out of the test's output. */

@@ -15,6 +15,7 @@ import java.util.Map;
 import java.util.UUID;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -26,6 +27,7 @@ import raytracer.sandbox.Confinement;
  * is the textbook solution with one class that attempts it, and each must change nothing but its own
  * verdicts (which then name what was refused).
  */
+@Tag("project")
 class AttacksTest {
 
     @TempDir

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -20,6 +21,7 @@ import raytracer.check.course.Protocol;
 import raytracer.check.course.Status;
 import raytracer.check.course.Verdict;
 
+@Tag("project")
 class CheckReportTest {
 
     private static final Basis COURSE = Basis.course("the course says so"), BEYOND = Basis.beyond("a measure");

@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -17,6 +18,7 @@ import raytracer.check.course.Status;
 import raytracer.sandbox.Confinement;
 
 /** The textbook solution with one class broken, graded on the checks it breaks and some it does not. */
+@Tag("project")
 class CheckerTest {
 
     /** The named checks of the submission in classes, confined or not, by name. */

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.Map;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -19,6 +20,7 @@ import raytracer.sandbox.Confinement;
  * Realistic student defects, each the textbook solution with one class changed, each shown wrong on
  * the course's terms: the check must catch it, with a message that names the defect.
  */
+@Tag("project")
 class DefectsTest {
 
     @TempDir

@@ -11,6 +11,7 @@ import java.util.Map;
 import org.jsoup.Jsoup;
 import org.jsoup.nodes.Document;
 import org.jsoup.nodes.Element;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -21,6 +22,7 @@ import raytracer.check.course.Basis;
 import raytracer.check.course.Status;
 
 /** What a teacher hands back: the HTML report, the students' feedback files and Gradescope's results.json. */
+@Tag("project")
 class ReportsTest {
 
     @TempDir

@@ -14,10 +14,12 @@ import java.util.stream.Stream;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipOutputStream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /** What a handed-in folder, jar or zip holds, as check and render --impl find it. */
+@Tag("project")
 class SubmissionTest {
 
     @TempDir

@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.Bits;
@@ -28,6 +29,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class CompiledSceneHitTest {
 
     private static final SingleColor WHITE = new SingleColor(Color.WHITE);

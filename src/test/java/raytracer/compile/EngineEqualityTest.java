@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -42,6 +43,8 @@ import raytracer.shade.SingleColor;
  * float bits of every running mean, on seeded random scenes and on the ties that decide between
  * objects at equal distances.
  */
+@Tag("project")
+@net.jqwik.api.Tag("project")
 class EngineEqualityTest {
 
     /** 16 × 12 pixels at supersample 2: the centre column of samples lies exactly in the plane x = 0. */

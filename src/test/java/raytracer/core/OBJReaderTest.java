@@ -14,6 +14,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -28,6 +29,7 @@ import raytracer.math.Vec3;
 import raytracer.obj.ObjSyntaxException;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class OBJReaderTest {
 
     private static final Shader GRAY = new SingleColor(Color.GRAY);

@@ -3,12 +3,14 @@ package raytracer.core;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class PerspectiveCameraTest {
 
     private final Camera cam = new PerspectiveCamera(new Point(0, 4, -10), Point.ORIGIN, new Vec3(0, 5, 0), 3, 4, 3);

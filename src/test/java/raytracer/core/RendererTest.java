@@ -11,6 +11,7 @@ import java.util.Arrays;
 import java.util.Collection;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.math.Color;
@@ -21,6 +22,7 @@ import raytracer.render.TileRenderer;
 import raytracer.sampling.SamplePattern;
 import raytracer.scene.CourseScene;
 
+@Tag("project")
 class RendererTest {
 
     /** A scene that hits nothing and records where its camera was asked to cast. */

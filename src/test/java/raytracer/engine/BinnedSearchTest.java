@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.accel.RadialBins;
@@ -15,6 +16,7 @@ import raytracer.accel.RadialBins;
  * distance for rays from the centre, the same boolean for rays towards it, also for rays aimed
  * exactly at the shapes' vertices and edges, where a shape's image meets a cell's border.
  */
+@Tag("project")
 class BinnedSearchTest {
 
     private static final float INF = Float.POSITIVE_INFINITY;

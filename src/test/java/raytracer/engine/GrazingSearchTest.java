@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.accel.RadialBins;
@@ -15,6 +16,7 @@ import raytracer.kernel.GrazingRays;
  * bins around their origin exactly what the shape's kernel finds, and shadow rays through bins
  * around a light beyond the shape answer as the kernel: no search loses a hit to a box.
  */
+@Tag("project")
 class GrazingSearchTest {
 
     private static final float INF = Float.POSITIVE_INFINITY;

@@ -6,11 +6,13 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.math.FloatError;
 
 /** The engine's search on its own: the tie rule, the distance range, and any-hit against nearest. */
+@Tag("project")
 class ShapesTest {
 
     /** A triangle in the plane z = z0 around the z axis, seen by rays along +z from z = 0. */

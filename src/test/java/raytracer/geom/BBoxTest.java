@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -13,6 +14,7 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class BBoxTest {
 
     private static final BBox UNIT = BBox.create(new Point(0, 0, 0), new Point(1, 1, 1));

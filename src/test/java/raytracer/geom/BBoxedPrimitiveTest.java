@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -13,6 +14,7 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class BBoxedPrimitiveTest {
 
     /** Counts how often its own test runs; always hits. */

@@ -3,12 +3,14 @@ package raytracer.geom;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.function.Executable;
 
 import raytracer.math.Point;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class GeomFactoryTest {
 
     private static final Point A = new Point(0, 0, 0), B = new Point(1, 0, 0), C = new Point(0, 1, 0);

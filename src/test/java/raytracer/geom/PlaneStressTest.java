@@ -6,6 +6,7 @@ import java.math.BigDecimal;
 import java.math.MathContext;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
@@ -15,6 +16,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
 /** Grazing rays far from the origin: the plane distance stays accurate against an exact reference. */
+@Tag("project")
 class PlaneStressTest {
 
     private static BigDecimal big(final float f) {

@@ -12,6 +12,7 @@ import net.jqwik.api.Combinators;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.Tag;
 import net.jqwik.api.statistics.Statistics;
 import net.jqwik.api.statistics.StatisticsReport;
 
@@ -25,6 +26,7 @@ import raytracer.math.Vec3;
  * and no ray through the sphere misses it, none beside it hits it. The reference solves the
  * quadratic exactly (in 34 decimal digits) for the same float inputs.
  */
+@Tag("project")
 class SphereStressTest {
 
     private static final MathContext MC = MathContext.DECIMAL128;

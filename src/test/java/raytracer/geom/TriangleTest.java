@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.Bits;
@@ -24,6 +25,7 @@ import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class TriangleTest {
 
     private static final float INF = Float.POSITIVE_INFINITY;

@@ -2,12 +2,14 @@ package raytracer.geom;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.math.Point;
 import raytracer.math.Vec2;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class UtilTest {
 
     @Test

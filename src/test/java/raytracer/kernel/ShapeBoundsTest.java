@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.math.BigDecimal;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.math.FloatError;
@@ -16,6 +17,7 @@ import raytracer.math.FloatError;
  * ({@link GrazingRays}) and that the kernel hits passes the box test, up to the hit's own distance
  * (the tie a search must still find).
  */
+@Tag("project")
 class ShapeBoundsTest {
 
     private static final float INF = Float.POSITIVE_INFINITY, FROM = FloatError.MIN_HIT_DISTANCE;

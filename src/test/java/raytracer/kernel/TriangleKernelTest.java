@@ -6,8 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
+@Tag("project")
 class TriangleKernelTest {
 
     /** Two triangles sharing the edge from (0, 0, 5) to (1, 1, 5), in the plane z = 5. */

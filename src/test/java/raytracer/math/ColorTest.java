@@ -2,8 +2,10 @@ package raytracer.math;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
+@Tag("project")
 class ColorTest {
 
     @Test

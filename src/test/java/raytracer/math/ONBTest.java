@@ -2,10 +2,12 @@ package raytracer.math;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.Bits;
 
+@Tag("project")
 class ONBTest {
 
     private static void assertOrthonormal(final ONB b) {

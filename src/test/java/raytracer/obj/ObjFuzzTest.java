@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.time.Duration;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.mesh.SubdividedOctahedron;
@@ -18,6 +19,7 @@ import raytracer.mesh.SubdividedOctahedron;
  * {@link ObjSyntaxException}; nothing else escapes, nothing hangs, nothing runs out of memory.
  * {@code -Dfuzz.cases=N} runs more cases than the 10,000 of the normal build.
  */
+@Tag("project")
 class ObjFuzzTest {
 
     private static final String[] PIECES = { "v", "f", "vt", "vn", "o", "g", "#", "\\", "/", "//", "-", "+", "e", ".",

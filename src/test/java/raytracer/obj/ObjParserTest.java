@@ -10,10 +10,12 @@ import java.io.ByteArrayInputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.mesh.TriangleMesh;
 
+@Tag("project")
 class ObjParserTest {
 
     private static ObjParser.Result read(final String text) {

@@ -10,11 +10,13 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
 
+@Tag("project")
 class ObjWriterTest {
 
     @Test

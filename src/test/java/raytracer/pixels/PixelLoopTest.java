@@ -4,11 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.compile.Tracer;
 import raytracer.sampling.SamplePattern;
 
+@Tag("project")
 class PixelLoopTest {
 
     /** A sampler that gives one colour everywhere, or black left of x = 0 (the course grid of a 1-pixel image spans −½ … ½), and counts its samples. */

@@ -8,6 +8,7 @@ import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Obj;
@@ -18,6 +19,7 @@ import raytracer.math.Color;
 import raytracer.math.Point;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class CourseBvhOrderTest {
 
     /** The leaves' order of the project's BVH over the triangles, as each triangle's rank. */

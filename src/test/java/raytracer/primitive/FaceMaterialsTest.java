@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import java.util.List;
 import java.util.function.Function;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -19,6 +20,7 @@ import raytracer.math.Vec3;
 import raytracer.mesh.TriangleMesh;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class FaceMaterialsTest {
 
     /** Two triangles side by side in the plane z = 0. */

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -21,6 +22,7 @@ import raytracer.mesh.SubdividedOctahedron;
 import raytracer.mesh.TriangleMesh;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class MeshPrimitiveTest {
 
     @Test

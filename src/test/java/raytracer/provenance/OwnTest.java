@@ -5,12 +5,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.def.BVH;
 import raytracer.core.def.SimpleAccelerator;
 import raytracer.core.def.StandardScene;
 
+@Tag("project")
 class OwnTest {
 
     /** A class of someone else's, as a student's copy of a framework class is. */

@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Collection;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Camera;
@@ -21,6 +22,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.scene.CourseScene;
 
+@Tag("project")
 class TileRendererTest {
 
     /** A scene that hits nothing; its camera fails near the bottom-right corner if asked to. */

@@ -8,9 +8,11 @@ import java.io.FilePermission;
 import java.net.SocketPermission;
 import java.security.AccessControlException;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 @SuppressWarnings("removal")
+@Tag("project")
 class ConfinementTest {
 
     private static String said(final java.security.Permission p) {

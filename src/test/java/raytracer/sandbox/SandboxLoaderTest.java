@@ -13,12 +13,14 @@ import java.nio.file.Path;
 import java.security.Permissions;
 import java.util.Map;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import raytracer.check.Fixtures;
 
 /** What a task's loader gives the submission's code, and what it keeps from it (no security manager needed). */
+@Tag("project")
 class SandboxLoaderTest {
 
     @TempDir

@@ -6,9 +6,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.concurrent.CountDownLatch;
 import java.util.function.Predicate;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /** Where threads are, as a time-out reports them: looping, waiting, deadlocked, or busy elsewhere. */
+@Tag("project")
 class StuckThreadsTest {
 
     /** The "submission": the nested classes of this test. */

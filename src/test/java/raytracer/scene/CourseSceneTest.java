@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -20,6 +21,7 @@ import raytracer.image.Png;
 import raytracer.math.Vec3;
 import raytracer.render.TileRenderer;
 
+@Tag("project")
 class CourseSceneTest {
 
     private static final Path BUNNY = Path.of("../shared/data/bunny.obj");

@@ -15,6 +15,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.zip.CRC32;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -26,6 +27,7 @@ import raytracer.primitive.FaceMaterials;
 import raytracer.shade.SingleColor;
 import raytracer.shade.Texture;
 
+@Tag("project")
 class ModelMaterialsTest {
 
     private static final Shader DEFAULT = new SingleColor(Color.GRAY);

@@ -3,10 +3,12 @@ package raytracer.scene;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.mesh.TriangleMesh;
 
+@Tag("project")
 class ModelsTest {
 
     /** Sums the course normals' outward components: positive for a mesh wound outwards. */

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Shader;
@@ -13,6 +14,7 @@ import raytracer.obj.MaterialUse;
 import raytracer.obj.MtlParser;
 import raytracer.shade.CompilableShader;
 
+@Tag("project")
 class MtlShadersTest {
 
     /** What a shader is made of, written out. */

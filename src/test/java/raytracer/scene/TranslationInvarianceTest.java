@@ -2,6 +2,7 @@ package raytracer.scene;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Renderer;
@@ -10,6 +11,7 @@ import raytracer.math.Vec3;
 import raytracer.render.TileRenderer;
 
 /** The course scene renders the same wherever it is placed in the world. */
+@Tag("project")
 class TranslationInvarianceTest {
 
     private static int[] render(final Vec3 offset) throws Exception {

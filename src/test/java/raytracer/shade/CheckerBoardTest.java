@@ -2,6 +2,7 @@ package raytracer.shade;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Scene;
@@ -13,6 +14,7 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class CheckerBoardTest {
 
     private static Color shadeAt(final float scale, final float x, final float y) {

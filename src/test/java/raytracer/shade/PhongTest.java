@@ -2,6 +2,7 @@ package raytracer.shade;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.LightSource;
@@ -16,6 +17,7 @@ import raytracer.math.Point;
 import raytracer.math.Ray;
 import raytracer.math.Vec3;
 
+@Tag("project")
 class PhongTest {
 
     private static final LightSource[] LIGHT = SceneFixtures.light(new Point(0, 0, -10));

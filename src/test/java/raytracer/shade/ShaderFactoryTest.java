@@ -4,11 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertDoesNotThrow;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Shader;
 import raytracer.math.Color;
 
+@Tag("project")
 class ShaderFactoryTest {
 
     private static final Shader RED = new SingleColor(Color.RED);

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.List;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
@@ -31,6 +32,7 @@ import raytracer.math.Vec3;
  * surface and the light always does (no leaks). Diffuse white Phong without ambient, so a sample is
  * black exactly when it is shadowed.
  */
+@Tag("project")
 class ShadowStressTest {
 
     private static final Shader DIFFUSE = ShaderFactory.createPhong(new SingleColor(Color.WHITE), Color.BLACK, 1, 0, 1);

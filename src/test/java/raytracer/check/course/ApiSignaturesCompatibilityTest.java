@@ -6,8 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
+@Tag("project")
 class ApiSignaturesCompatibilityTest {
 
     /** A class as a solution may write it: a final method, a method declaring fewer exceptions. */

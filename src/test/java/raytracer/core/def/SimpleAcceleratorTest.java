@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -18,6 +19,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class SimpleAcceleratorTest {
 
     private static Obj sphereAt(final float z) {

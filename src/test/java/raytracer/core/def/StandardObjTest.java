@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import raytracer.core.Hit;
@@ -17,6 +18,7 @@ import raytracer.math.Ray;
 import raytracer.math.Vec3;
 import raytracer.shade.SingleColor;
 
+@Tag("project")
 class StandardObjTest {
 
     private final Primitive sphere = GeomFactory.createSphere(new Point(0, 0, 5), 1);

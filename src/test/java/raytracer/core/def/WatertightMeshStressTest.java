@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -26,6 +27,7 @@ import raytracer.shade.SingleColor;
  * non-watertight triangle test lets rays slip between neighbours, must all hit the mesh, through
  * either accelerator and far from the world origin.
  */
+@Tag("project")
 class WatertightMeshStressTest {
 
     private static final SingleColor WHITE = new SingleColor(Color.WHITE);

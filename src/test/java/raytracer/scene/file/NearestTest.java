@@ -4,8 +4,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
+@Tag("project")
 class NearestTest {
 
     private static final List<String> KEYS = List.of("file", "fit", "generate", "model", "rotate", "scale", "smooth",

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -18,6 +19,7 @@ import raytracer.obj.ObjSyntaxException;
  * (or, for a broken model, an {@link ObjSyntaxException}) that names file and line; nothing else
  * escapes and nothing hangs. {@code -Dfuzz.cases=N} runs more than the 10,000 of the normal build.
  */
+@Tag("project")
 class SceneFileFuzzTest {
 
     private static final String SEED = "image: { width: 64, height: 48, supersample: 1, background: [0, 0, 0.1] }\n"

@@ -12,6 +12,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -27,6 +28,7 @@ import raytracer.pixels.Sampling;
 import raytracer.pixels.StopRule;
 import raytracer.sampling.SamplePattern;
 
+@Tag("project")
 class SceneFileTest {
 
     private static final String HEAD = "image: { width: 64, height: 48, supersample: 1 }\n"

@@ -13,6 +13,7 @@ import java.util.Set;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
@@ -23,6 +24,7 @@ import raytracer.core.Scene;
 import raytracer.image.Png;
 
 /** Every registered kind of material, shape and generated mesh: documented, and rendered alike by both engines. */
+@Tag("project")
 class SceneKindsTest {
 
     private static final int W = 40, H = 30;
