@@ -36,7 +36,7 @@ public final class HtmlReport {
             table { border-collapse: collapse; margin: 0.5em 0; } td, th { padding: 0.2em 0.7em; text-align: left;
             vertical-align: top; border-bottom: 1px solid #eee; } th { background: #f3f3f3; }
             .pass { color: #176117; } .FAIL, .ERROR, .TIME-OUT { color: #a01010; font-weight: bold; } .skip { color: #777; }
-            .meta, .basis { color: #666; font-size: 0.9em; } pre { background: #f7f7f7; padding: 0.7em; overflow-x: auto; }
+            .meta, .basis { color: #666; font-size: 0.9em; } div.basis { margin-top: 0.3em; } pre { background: #f7f7f7; padding: 0.7em; overflow-x: auto; }
             figure { display: inline-block; margin: 0 1em 1em 0; } figcaption { color: #555; font-size: 0.9em; }
             img { border: 1px solid #ccc; max-width: 100%; } .notes { color: #7a4b00; }
             table.class td:nth-child(-n+6), table.checks td:nth-child(-n+2) { white-space: nowrap; }
@@ -131,13 +131,14 @@ public final class HtmlReport {
                 .sorted(Comparator.comparing((Result x) -> !x.course())).toList();
         if (!bad.isEmpty()) {
             b.append("<h3>what did not pass</h3>\n<table class=\"checks\"><thead><tr><th>check</th><th>result</th>"
-                    + "<th>what it found</th><th>what it rests on</th></tr></thead>\n<tbody>\n");
+                    + "<th>what it found, and what it rests on</th></tr></thead>\n<tbody>\n");
             for (final Result x : bad)
                 b.append("<tr><td>").append(esc(x.name())).append("<br><span class=\"basis\">")
                         .append(x.course() ? "the course" : "beyond the course").append("</span></td><td class=\"")
                         .append(CheckReport.word(x.status())).append("\">").append(CheckReport.word(x.status()))
-                        .append("</td><td>").append(esc(x.figure())).append("</td><td class=\"basis\">")
-                        .append(esc(x.basis().text())).append("</td></tr>\n");
+                        .append("</td><td>").append(esc(x.figure())).append("<div class=\"basis\">")
+                        .append(x.course() ? "The course: " : "It measures: ").append(esc(x.basis().text()))
+                        .append("</div></td></tr>\n");
             b.append("</tbody></table>\n");
         }
         final List<Result> good = r.results().stream().filter(x -> x.status() == Status.PASS).toList();

@@ -17,6 +17,8 @@ import java.util.stream.Stream;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipOutputStream;
 
+import org.jsoup.Jsoup;
+import org.jsoup.nodes.Document;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -103,5 +105,22 @@ class BatchCheckTest {
         try (Stream<Path> left = Files.list(tmp)) {
             assertEquals(List.of(), left.toList(), "temporary folders left behind");
         }
+    }
+
+    @Test
+    void check_htmlWithoutOut_embedsTheCourseScenesPictures() throws Exception {
+        final Path all = Files.createDirectories(dir.resolve("submissions"));
+        Fixtures.solutionSources(all.resolve("alice/impl"), false);
+        final Path html = dir.resolve("report.html");
+
+        final int code = cli.run("check", "--submissions", all.toString(), "--sections", "fidelity", "--html",
+                html.toString());
+
+        assertEquals(RenderCommand.OK, code, cli.out() + cli.errors());
+        final Document doc = Jsoup.parse(html.toFile());
+        assertEquals(List.of("yours", "expected", "where they differ: warm brighter, cool darker than expected, faint up "
+                + "to 8 levels, green boxes around few differences", "the worst places enlarged: yours, expected, the "
+                + "difference"), doc.select("figure figcaption").eachText());
+        assertEquals(4, doc.select("figure img[src^=data:image/]").size());
     }
 }

@@ -74,10 +74,10 @@ class ReportsTest {
         final Element alice = doc.getElementById(HtmlReport.anchor(0, "alice"));
         final List<Element> failing = alice.select("table.checks tbody tr");
         assertEquals(2, failing.size());
-        assertEquals("a ray from below <misses>", failing.get(0).select("td").get(2).text());
-        assertEquals("the course says so", failing.get(0).select("td").get(3).text());
+        assertEquals("a ray from below <misses>", failing.get(0).select("td").get(2).ownText());
+        assertEquals("The course: the course says so", failing.get(0).select("td div.basis").text());
         assertEquals("1 check passed", alice.select("details summary").text());
-        assertEquals("a measure", failing.get(1).select("td").get(3).text());
+        assertEquals("It measures: a measure", failing.get(1).select("td div.basis").text());
     }
 
     @Test

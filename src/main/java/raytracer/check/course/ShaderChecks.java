@@ -182,7 +182,8 @@ final class ShaderChecks {
                 slip = ": it matches " + e.what();
                 break;
             }
-        tally.that(false, "the " + term + " is off (" + what + "): " + got + ", expected " + rgb(expected) + slip);
+        tally.that(false, "the " + term + " is off (" + what + "): " + rgb(new double[] { got.get(0), got.get(1), got.get(2) })
+                + ", expected " + rgb(expected) + slip);
     }
 
     static Verdict phong() {
@@ -217,9 +218,10 @@ final class ShaderChecks {
                         new Slip("ambient alone (the specular term left out)", t.ambient())));
         phongCase(tally, "sum of the terms", "one light in front, all three terms",
                 Terms.sum(t.ambient(), t.diffuse(), t.specular()), Trace.primary(scene, ray).shade(),
-                List.of(new Slip("ambient and diffuse (the specular term left out)", Terms.sum(t.ambient(), t.diffuse())),
-                        new Slip("the reflection turned the wrong way",
-                                Terms.sum(t.ambient(), t.diffuse(), t.specularFlipped()))));
+                // The turned reflection first: where it gives no highlight, it is the likelier slip of the two.
+                List.of(new Slip("the reflection turned the wrong way",
+                        Terms.sum(t.ambient(), t.diffuse(), t.specularFlipped())),
+                        new Slip("ambient and diffuse (the specular term left out)", Terms.sum(t.ambient(), t.diffuse()))));
         final Shader phong = ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, ks, shininess);
         final Obj blocker = new StandardObj(GeomFactory.createSphere(h.getPoint().add(lit.sub(h.getPoint()).scale(0.5f)),
                 1), new SingleColor(Color.RED));
@@ -227,11 +229,13 @@ final class ShaderChecks {
                 Trace.primary(Scenes.of(lit, light, floor(phong), blocker), ray).shade(),
                 List.of(new Slip("the light not blocked (no shadow ray, or one that misses the object)",
                         Terms.sum(t.ambient(), t.diffuse(), t.specular()))));
+        // Specular 0, so that the case tells the shadow apart from the highlight.
         final Obj beyond = new StandardObj(GeomFactory.createSphere(lit.add(lit.sub(h.getPoint()).normalized().scale(3)),
                 1), new SingleColor(Color.RED));
-        phongCase(tally, "shadow", "an object beyond the light, which must not block it",
-                Terms.sum(t.ambient(), t.diffuse(), t.specular()),
-                Trace.primary(Scenes.of(lit, light, floor(phong), beyond), ray).shade(),
+        phongCase(tally, "shadow", "an object beyond the light, which must not block it (specular 0)",
+                Terms.sum(t.ambient(), t.diffuse()), Trace.primary(Scenes.of(lit, light,
+                        floor(ShaderFactory.createPhong(new SingleColor(inner), ambient, kd, 0, shininess)), beyond), ray)
+                        .shade(),
                 List.of(new Slip("ambient alone (the shadow ray does not stop at the light)", t.ambient())));
         // 2015–2021's createPhong asks for positive parts, so only 2023–2024's accepts 0.
         if (Edition.ofBvh() != Edition.EDITION_2015)
