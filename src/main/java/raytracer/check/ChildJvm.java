@@ -150,7 +150,7 @@ final class ChildJvm {
                         // The sandbox ends now, so that those threads touch no other check.
                         final Verdict v = results.get(event.task());
                         if (v != null)
-                            results.put(event.task(), v.withFigure(v.figure() + "; it left " + event.text() + " running"));
+                            results.put(event.task(), v.withFigure(v.figure() + "; it left " + event.text()));
                         return;
                     }
                     default -> {

@@ -198,7 +198,7 @@ public final class SandboxMain {
             sm.threadsStarted().forEach((k, v) -> sites.add(k + " " + StuckThreads.count(v) + (v == 1 ? " time" : " times")));
             started = "; your code started threads at " + String.join(", ", sites);
         }
-        return StuckThreads.count(n) + (n == 1 ? " thread" : " threads") + " (" + String.join(", ", parts) + "; "
+        return StuckThreads.count(n) + (n == 1 ? " thread" : " threads") + " running (" + String.join(", ", parts) + ", "
                 + (n - daemons) + " not daemon" + ")" + started;
     }
 

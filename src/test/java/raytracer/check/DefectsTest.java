@@ -160,4 +160,33 @@ class DefectsTest {
         assertTrue(figure.matches("not done after [0-9.]+ s, more than 15× the [0-9.]+ s the project took for the same "
                 + "check: your code loops or is very slow at OBJReader.read \\(OBJReader.java:[0-9]+\\).*"), figure);
     }
+
+    @Test
+    void bvhStartingAThreadPoolForEveryNode_isStoppedOrNamedNotTimedOut() throws Exception {
+        // Each node's children are built on a pool of its own, which is never shut down.
+        final Map<String, Result> r = run(Fixtures.mutant("raytracer/core/def/BVH.java",
+                "        a.buildBVH();\n        b.buildBVH();\n",
+                "        final java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);\n"
+                        + "        try {\n            pool.submit(a::buildBVH).get();\n            pool.submit(b::buildBVH).get();\n"
+                        + "        } catch (final Exception e) {\n            throw new IllegalStateException(e);\n        }\n"),
+                "bvh-build", "bvh-parts");
+
+        final String figure = r.get("bvh-build").figure();
+        assertFalse(r.get("bvh-build").status() == Status.TIMEOUT && figure.contains("may only be slow"), figure);
+        assertTrue(figure.contains("the check allows the submission at most 256 threads at once")
+                || figure.contains("threads running (") && figure.contains("your code started threads at BVH.buildBVH"),
+                figure);
+        CheckerTest.assertStatus(Status.PASS, r.get("bvh-parts"));
+    }
+
+    @Test
+    void threePointPlaneOfTheOtherOrder_passesPlaneNormalSideUnderStrict() throws Exception {
+        // (c − a) × (b − a): the course fixes no order, so the normal may point either way.
+        final Map<String, Result> r = run(Fixtures.mutant("raytracer/geom/GeomFactory.java",
+                "new Plane(b.sub(a).cross(c.sub(a)), a)", "new Plane(c.sub(a).cross(b.sub(a)), a)"),
+                "plane-normal-side", "plane-hits");
+
+        CheckerTest.assertStatus(Status.PASS, r.get("plane-normal-side"));
+        CheckerTest.assertStatus(Status.PASS, r.get("plane-hits"));
+    }
 }
