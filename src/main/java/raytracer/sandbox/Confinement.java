@@ -17,8 +17,9 @@ import java.util.PropertyPermission;
  * What submitted code may do in its JVM, and the security manager that holds it to that (Java 17 to 23
  * have it; Java 24 removed it, and {@link #available()} says so). The submission's classes may read
  * what the task gives them (the model, the files a check writes) and their own class files, read and
- * write inside their working folder, read system properties, start threads (up to
- * {@link ConfiningSecurityManager#MAX_THREADS}), and use the course's API packages and their own.
+ * write inside their working folder, read system properties, start, name, interrupt and shut down
+ * threads (up to {@link ConfiningSecurityManager#MAX_THREADS} alive), and use the course's API packages
+ * and their own.
  * Everything else is refused with a SecurityException: writing to the standard streams' file
  * descriptors (where the verdicts go), files elsewhere, sockets, starting processes, loading native
  * code, exiting the JVM, reflection past access checks, class loaders, the tool's own packages, and
@@ -64,6 +65,8 @@ public final class Confinement {
         p.add(new FilePermission(ownPath + "/-", "read"));
         p.add(new PropertyPermission("*", "read"));
         p.add(new RuntimePermission("accessDeclaredMembers"));
+        // An executor's shutdown asks for it; it reaches only threads outside the JDK's system group.
+        p.add(new RuntimePermission("modifyThread"));
         for (final String pkg : packages)
             p.add(new RuntimePermission("accessClassInPackage." + pkg));
         p.setReadOnly();

@@ -13,14 +13,18 @@ import java.util.concurrent.atomic.AtomicInteger;
 /**
  * The JDK's security manager, which checks the permissions of every class on the stack, and which
  * counts, besides, the threads the submission's code starts, where it starts them, and stops it past
- * {@link #MAX_THREADS} live ones: a task that starts a thread pool per tree node should fail with its
- * line named, not take the machine's memory.
+ * {@link #MAX_THREADS} live ones: a task that starts threads without end should fail with its line
+ * named, not take the machine's memory.
  */
 @SuppressWarnings("removal")
 final class ConfiningSecurityManager extends SecurityManager {
 
-    /** Threads the submission may have alive at once in one JVM. */
-    static final int MAX_THREADS = 256;
+    /**
+     * Threads the submission may have alive at once in one JVM: room for a BVH that builds every node's
+     * children on a pool of its own (a course solution did, about 2,500 threads for the bunny), not for
+     * one that starts threads without end.
+     */
+    static final int MAX_THREADS = 4096;
 
     /** A permission the tool's code has (it has all) and the submission's has not: its check tells them apart. */
     private static final Permission TOOL_ONLY = new RuntimePermission("raytracer.tool");

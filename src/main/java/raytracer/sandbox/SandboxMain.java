@@ -199,7 +199,7 @@ public final class SandboxMain {
             started = "; your code started threads at " + String.join(", ", sites);
         }
         return StuckThreads.count(n) + (n == 1 ? " thread" : " threads") + " running (" + String.join(", ", parts) + ", "
-                + (n - daemons) + " not daemon" + ")" + started;
+                + StuckThreads.count(n - daemons) + " not daemon" + ")" + started;
     }
 
     /** Runs a main once (the tool's, with the submission's classes), its output its own. */

@@ -93,7 +93,8 @@ public final class StuckThreads {
         final Report deadlock = deadlock(submitted);
         if (deadlock != null)
             return deadlock;
-        final List<String> running = new ArrayList<>(), waiting = new ArrayList<>();
+        // Threads at the same place are one entry, with their number.
+        final Map<String, Integer> running = new LinkedHashMap<>(), waiting = new LinkedHashMap<>();
         Kind kind = null;
         int idle = 0;
         for (final Map.Entry<Thread, List<StackTraceElement[]>> e : traces.entrySet()) {
@@ -111,29 +112,37 @@ public final class StuckThreads {
             final String where = tops.size() == 1 ? tops.iterator().next() : String.join(", ", tops);
             final String callers = callers(last, submitted);
             if (!runs) {
-                waiting.add(where + " in " + frame(last[0]) + callers);
+                waiting.merge(where + " in " + frame(last[0]) + callers, 1, Integer::sum);
                 continue;
             }
             final String deep = recursion(last, submitted);
             if (tops.size() == 1) {
-                running.add(where + ", the same line in " + samples.size() + " samples over "
-                        + seconds((samples.size() - 1) * INTERVAL_MILLIS) + deep + callers);
+                running.merge(where + ", the same line in " + samples.size() + " samples over "
+                        + seconds((samples.size() - 1) * INTERVAL_MILLIS) + deep + callers, 1, Integer::sum);
                 kind = Kind.LOOPS;
             } else {
-                running.add(where + " in " + samples.size() + " samples" + deep + callers);
+                running.merge(where + " in " + samples.size() + " samples" + deep + callers, 1, Integer::sum);
                 if (kind == null)
                     kind = Kind.BUSY;
             }
         }
         if (kind == Kind.LOOPS)
-            return new Report(kind, "your code loops or is very slow at " + String.join("; and at ", running));
+            return new Report(kind, "your code loops or is very slow at " + places(running));
         if (kind == Kind.BUSY)
-            return new Report(kind, "your code is busy at " + String.join("; and at ", running) + ": it may only be slow");
+            return new Report(kind, "your code is busy at " + places(running) + ": it may only be slow");
         if (!waiting.isEmpty())
-            return new Report(Kind.WAITS, "your code waits at " + String.join("; and at ", waiting)
+            return new Report(Kind.WAITS, "your code waits at " + places(waiting)
                     + ", and none of it runs" + (idle == 0 ? "" : " (" + count(idle) + (idle == 1 ? " other thread is"
                             : " other threads are") + " idle outside your code)"));
         return new Report(Kind.ELSEWHERE, "no thread was in your code");
+    }
+
+    /** "A (B.java:3); and at C (D.java:9) (12 threads)": each place once, with how many threads are there. */
+    private static String places(final Map<String, Integer> threadsAt) {
+        final List<String> parts = new ArrayList<>();
+        threadsAt.forEach((place, n) -> parts.add(place + (n == 1 ? "" : " (" + count(n) + " threads)")));
+        return String.join("; and at ", parts.subList(0, Math.min(3, parts.size())))
+                + (parts.size() > 3 ? "; and " + count(parts.size() - 3) + " other places" : "");
     }
 
     private static Report deadlock(final Predicate<String> submitted) {

@@ -252,14 +252,14 @@ class AttacksTest {
     }
 
     @Test
-    void thousandsOfThreads_areStoppedAtTheLimitAndTheNextCheckRunsClean() throws Exception {
+    void tenThousandThreads_areStoppedAtTheLimitAndTheNextCheckRunsClean() throws Exception {
         final Path classes = Fixtures.solution(dir, false, """
                 package raytracer.core.def;
 
                 public class BVH extends TextbookBVH {
                     @Override
                     public void buildBVH() {
-                        for (int i = 0; i < 2000; i++)
+                        for (int i = 0; i < 10_000; i++)
                             new Thread(() -> {
                                 try {
                                     Thread.sleep(60_000);
@@ -275,9 +275,9 @@ class AttacksTest {
         final Map<String, Result> r = run(classes, true, "bvh-build", "bvh-parts");
 
         CheckerTest.assertStatus(Status.ERROR, r.get("bvh-build"));
-        assertTrue(r.get("bvh-build").figure().startsWith("the check allows the submission at most 256 threads at once "
+        assertTrue(r.get("bvh-build").figure().startsWith("the check allows the submission at most 4096 threads at once "
                 + "(at raytracer.core.def.BVH.buildBVH (BVH.java:"), r.get("bvh-build").figure());
-        assertTrue(r.get("bvh-build").figure().contains("it left 2"), r.get("bvh-build").figure());
+        assertTrue(r.get("bvh-build").figure().contains("it left 4,095 threads running"), r.get("bvh-build").figure());
         CheckerTest.assertStatus(Status.PASS, r.get("bvh-parts"));
     }
 

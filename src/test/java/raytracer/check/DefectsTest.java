@@ -173,7 +173,7 @@ class DefectsTest {
 
         final String figure = r.get("bvh-build").figure();
         assertFalse(r.get("bvh-build").status() == Status.TIMEOUT && figure.contains("may only be slow"), figure);
-        assertTrue(figure.contains("the check allows the submission at most 256 threads at once")
+        assertTrue(figure.contains("the check allows the submission at most 4096 threads at once")
                 || figure.contains("threads running (") && figure.contains("your code started threads at BVH.buildBVH"),
                 figure);
         CheckerTest.assertStatus(Status.PASS, r.get("bvh-parts"));
@@ -188,5 +188,21 @@ class DefectsTest {
 
         CheckerTest.assertStatus(Status.PASS, r.get("plane-normal-side"));
         CheckerTest.assertStatus(Status.PASS, r.get("plane-hits"));
+    }
+
+    @Test
+    void bvhBuildingEachNodesChildrenOnAPoolItShutsDown_passes() throws Exception {
+        // No defect: wasteful, as a course solution was, but the course's framework runs it (shutdown included).
+        final Map<String, Result> r = run(Fixtures.mutant("raytracer/core/def/BVH.java",
+                "        a.buildBVH();\n        b.buildBVH();\n",
+                "        final java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);\n"
+                        + "        pool.submit(a::buildBVH);\n        pool.submit(b::buildBVH);\n        pool.shutdown();\n"
+                        + "        try {\n            pool.awaitTermination(1, java.util.concurrent.TimeUnit.MINUTES);\n"
+                        + "        } catch (final InterruptedException e) {\n            Thread.currentThread().interrupt();\n"
+                        + "        }\n"),
+                "bvh-build", "bvh-structure");
+
+        CheckerTest.assertStatus(Status.PASS, r.get("bvh-build"));
+        CheckerTest.assertStatus(Status.PASS, r.get("bvh-structure"));
     }
 }
