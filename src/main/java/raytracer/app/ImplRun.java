@@ -48,8 +48,7 @@ final class ImplRun {
             throw new UsageException("--impl " + impl + ": " + (e.unreadable() ? "" : "nothing to render with: ")
                     + e.getMessage());
         }
-        final Thread cleanUp = new Thread(() -> close(submission), "impl-clean-up");
-        Runtime.getRuntime().addShutdownHook(cleanUp);
+        // Its folders are Scratch's: deleted at the end, and at a Ctrl-C by the JVM's end.
         try {
             if (!submission.compileErrors().isEmpty()) {
                 for (final CompileError e : submission.compileErrors())
@@ -80,7 +79,6 @@ final class ImplRun {
                 return RenderCommand.FAILED;
             }
         } finally {
-            Runtime.getRuntime().removeShutdownHook(cleanUp);
             close(submission);
         }
     }

@@ -4,8 +4,14 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -62,12 +68,14 @@ class ImplRunTest {
     void render_implWhoseBvhNeverEnds_stopsAtTheTimeoutSayingWhere() throws Exception {
         final Path project = dir.resolve("project");
         Fixtures.solutionSources(project.resolve("impl"), false, Fixtures.HANGING_BVH);
+        // A model read at once, so that the time goes to the BVH alone, however busy the machine.
+        final Path model = Files.writeString(dir.resolve("one.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
 
-        final int code = cli.run("render", "--impl", project.toString(), "--timeout", "4", "--width", "32", "--height",
-                "24", "-o", dir.resolve("never.png").toString());
+        final int code = cli.run("render", "--impl", project.toString(), "--model", model.toString(), "--timeout", "6",
+                "--width", "32", "--height", "24", "-o", dir.resolve("never.png").toString());
 
         assertEquals(RenderCommand.FAILED, code, cli.out() + cli.errors());
-        assertTrue(cli.errors().contains("raytracer: time-out after 4 s (--timeout): your code loops or is very slow at "
+        assertTrue(cli.errors().contains("raytracer: time-out after 6 s (--timeout): your code loops or is very slow at "
                 + "BVH.buildBVH (BVH.java:"), cli.errors());
         assertFalse(Files.exists(dir.resolve("never.png")));
     }
@@ -95,5 +103,31 @@ class ImplRunTest {
         assertFalse(Files.exists(pictures.resolve("yours.png")));
         assertTrue(cli.out().contains("pictures of the course scene in " + pictures + ": expected.png; not there: "
                 + "yours.png: the course scene was not rendered (ERROR: exception: "), cli.out());
+    }
+
+    @Test
+    void render_implInterrupted_leavesNoTemporaryFolderAndNoProcess() throws Exception {
+        final Path project = dir.resolve("project");
+        Fixtures.solutionSources(project.resolve("impl"), false, Fixtures.HANGING_BVH);
+        final Path tmp = Files.createDirectories(dir.resolve("tmp"));
+        final String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        final Process p = new ProcessBuilder(java, "-Djava.io.tmpdir=" + tmp, "-cp", System.getProperty("java.class.path"),
+                "raytracer.core.def.Main", "render", "--impl", project.toString(), "--width", "32", "--height", "24", "-o",
+                dir.resolve("never.png").toString()).redirectErrorStream(true).start();
+        try (BufferedReader out = new BufferedReader(new InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8))) {
+            for (String line = out.readLine(); line != null && !line.contains("rendering with your"); line = out.readLine()) {
+                // What comes before the render starts.
+            }
+            Thread.sleep(2000);
+            final List<ProcessHandle> children = p.descendants().toList();
+            p.destroy();
+            assertTrue(p.waitFor(30, TimeUnit.SECONDS), "render did not end");
+            for (final ProcessHandle child : children)
+                assertTrue(child.onExit().get(10, TimeUnit.SECONDS) != null && !child.isAlive(), "its sandbox runs on");
+        }
+
+        try (Stream<Path> left = Files.list(tmp)) {
+            assertEquals(List.of(), left.toList(), "temporary folders left behind");
+        }
     }
 }
