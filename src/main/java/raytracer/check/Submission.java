@@ -39,17 +39,18 @@ public final class Submission implements AutoCloseable {
 
     private final Path classes;
     private final Path model;
-    private final List<String> implClasses, frameworkCopies, toolClashes, testsLeftOut;
+    private final List<String> implClasses, missing, frameworkCopies, toolClashes, testsLeftOut;
     private final Map<String, String> notCompiled;
     private final List<CompileError> compileErrors;
     private final List<Path> temporary;
 
-    private Submission(final Path classes, final Path model, final List<String> implClasses,
+    private Submission(final Path classes, final Path model, final List<String> implClasses, final List<String> missing,
             final List<String> frameworkCopies, final List<String> toolClashes, final List<String> testsLeftOut,
             final Map<String, String> notCompiled, final List<CompileError> compileErrors, final List<Path> temporary) {
         this.classes = classes;
         this.model = model;
         this.implClasses = List.copyOf(implClasses);
+        this.missing = List.copyOf(missing);
         this.frameworkCopies = List.copyOf(frameworkCopies);
         this.toolClashes = List.copyOf(toolClashes);
         this.testsLeftOut = List.copyOf(testsLeftOut);
@@ -205,7 +206,8 @@ public final class Submission implements AutoCloseable {
         if (impl.isEmpty())
             throw new NotGradable("no compiled impl classes of the course ("
                     + String.join(", ", implFiles()).replace(".java", ".class") + ") in it", false);
-        return new Submission(root, model, inCourseOrder(impl), sorted(copies), sorted(clashes), List.of(), Map.of(), List.of(),
+        return new Submission(root, model, inCourseOrder(impl),
+                absent(impl, List.of()).stream().filter(Submission::namedByTheCourse).toList(), sorted(copies), sorted(clashes), List.of(), Map.of(), List.of(),
                 temporary);
     }
 
@@ -260,7 +262,10 @@ public final class Submission implements AutoCloseable {
         failedClasses.forEach((f, name) -> notCompiled.put(name, notCompiledSentence(name,
                 outcome.errors().stream().filter(e -> e.file().isEmpty() || f.endsWith(Path.of(e.file()).normalize()))
                         .findFirst().orElse(null), absent, failedNames)));
-        return new Submission(into, modelNear(folder, root), inCourseOrder(impl), sorted(copies), sorted(clashes), sorted(tests),
+        // A class the course names is missing; a shape or shader of its own naming only where a source asks for it.
+        final List<String> missing = absent.stream().filter(n -> namedByTheCourse(n)
+                || notCompiled.values().stream().anyMatch(why -> why.contains("because " + n + " is missing"))).toList();
+        return new Submission(into, modelNear(folder, root), inCourseOrder(impl), missing, sorted(copies), sorted(clashes), sorted(tests),
                 notCompiled, outcome.errors(), temporary);
     }
 
@@ -286,6 +291,11 @@ public final class Submission implements AutoCloseable {
     /** Whether javac's error is that it cannot find the class. */
     private static boolean usesClass(final CompileError error, final String simpleName) {
         return error.message().matches("(?s).*symbol:\\s+class " + simpleName + "\\b.*");
+    }
+
+    /** Whether the impl class of that simple name is one whose name the course fixes. */
+    private static boolean namedByTheCourse(final String simpleName) {
+        return CourseLayout.REQUIRED.stream().anyMatch(r -> CourseLayout.simpleName(r).equals(simpleName));
     }
 
     /** The simple names of the impl classes neither present nor among those that failed to compile. */
@@ -339,9 +349,13 @@ public final class Submission implements AutoCloseable {
         return implClasses;
     }
 
-    /** The simple names of the impl classes it lacks: neither given nor among those that did not compile. */
+    /**
+     * The simple names of the impl classes it lacks (neither given nor among those that did not compile):
+     * those the course names, and of the shapes and shaders a solution names as it likes, those its
+     * sources ask for.
+     */
     public List<String> missing() {
-        return absent(implClasses, notCompiled.keySet());
+        return missing;
     }
 
     /** The simple names of the framework's classes it held copies of, which were left out. */

@@ -24,6 +24,13 @@ public final class CourseLayout {
             "raytracer.geom.Sphere", "raytracer.shade.ShaderFactory", "raytracer.shade.CheckerBoard",
             "raytracer.shade.Phong", "raytracer.core.OBJReader", "raytracer.core.def.BVH");
 
+    /**
+     * The impl classes whose names the course fixes, the files it hands out to be edited; the shapes and
+     * shaders they make (Plane, Sphere, CheckerBoard, Phong) a solution may name as it likes.
+     */
+    public static final List<String> REQUIRED = List.of("raytracer.geom.GeomFactory", "raytracer.shade.ShaderFactory",
+            "raytracer.core.OBJReader", "raytracer.core.def.BVH");
+
     /** The packages of the course's API, the only ones of the tool a submission may use. */
     public static final List<String> PACKAGES = List.of("raytracer.math", "raytracer.geom", "raytracer.core",
             "raytracer.core.def", "raytracer.shade");

@@ -162,4 +162,22 @@ class SubmissionTest {
 
         assertFalse(Files.exists(classes));
     }
+
+    @Test
+    void open_shaderOfItsOwnName_isNotMissing() throws Exception {
+        // The course names GeomFactory, ShaderFactory, OBJReader and BVH; what they make, a solution names.
+        final Path project = dir.resolve("own-names");
+        Fixtures.solutionSources(project.resolve("src"), false);
+        final Path shade = project.resolve("src/raytracer/shade");
+        Files.writeString(shade.resolve("MyPhong.java"), Files.readString(shade.resolve("Phong.java"))
+                .replaceAll("\\bPhong\\b", "MyPhong"));
+        Files.delete(shade.resolve("Phong.java"));
+        Files.writeString(shade.resolve("ShaderFactory.java"), Files.readString(shade.resolve("ShaderFactory.java"))
+                .replaceAll("\\bPhong\\b", "MyPhong"));
+
+        try (Submission s = Submission.open(project)) {
+            assertEquals(List.of(), s.missing());
+            assertEquals(List.of(), s.compileErrors());
+        }
+    }
 }
