@@ -69,10 +69,6 @@ public final class Checker {
     public record Pictures(Path dir, List<String> written, String missing) {
 
         public static final Pictures NONE = new Pictures(null, List.of(), "");
-
-        public boolean has(final String name) {
-            return written.contains(name);
-        }
     }
 
     /** The pictures that --out keeps: the implementation's, the expected one, where they differ, and the worst places enlarged. */
