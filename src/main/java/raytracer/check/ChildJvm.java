@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 
+import raytracer.check.course.Catalog;
 import raytracer.check.course.CheckProcess;
 import raytracer.check.course.Protocol;
 import raytracer.check.course.Status;
@@ -41,6 +42,7 @@ final class ChildJvm {
 
     private final Target target;
     private final long timeoutNanos;
+    private final boolean scaled;
     private final List<String> setup;
     private final Path directory;
     /** System.nanoTime() after which no check may run on, or Long.MAX_VALUE. */
@@ -58,8 +60,15 @@ final class ChildJvm {
      */
     ChildJvm(final Target target, final double timeoutSeconds, final List<String> setup, final Path directory,
             final long deadline) {
+        this(target, timeoutSeconds, true, setup, directory, deadline);
+    }
+
+    /** @param scaled whether each check's limit is timeoutSeconds times its scale, or timeoutSeconds itself */
+    ChildJvm(final Target target, final double timeoutSeconds, final boolean scaled, final List<String> setup,
+            final Path directory, final long deadline) {
         this.target = target;
         this.timeoutNanos = (long) (timeoutSeconds * 1e9);
+        this.scaled = scaled;
         this.setup = List.copyOf(setup);
         this.directory = directory;
         this.deadline = deadline;
@@ -116,7 +125,7 @@ final class ChildJvm {
             String current = null;
             boolean started = false;
             long startedAt = 0;
-            long limit = System.nanoTime() + STARTUP_NANOS + timeoutNanos;
+            long limit = System.nanoTime() + STARTUP_NANOS + timeout(remaining.peekFirst());
             while (true) {
                 final long until = Math.min(limit, deadline);
                 final SandboxProcess.Event event = child.next(until - System.nanoTime());
@@ -137,6 +146,8 @@ final class ChildJvm {
                         started = true;
                         current = event.task();
                         startedAt = System.nanoTime();
+                        limit = startedAt + timeout(current);
+                        continue;
                     }
                     case "end", "failed" -> {
                         final Verdict v = event.kind().equals("end") ? Protocol.decode(event.text())
@@ -175,13 +186,15 @@ final class ChildJvm {
         if (!inCheck) {
             results.put(name, new Verdict(Status.TIMEOUT, allTime ? "time-out: the time for all checks ran out"
                     : started ? "time-out after " + seconds(timeoutNanos) + " between checks"
-                            : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeoutNanos), Double.NaN));
+                            : "the check JVM did not start within " + seconds(STARTUP_NANOS + timeout(name)), Double.NaN));
             return;
         }
         final StuckThreads.Report where = where(child, name);
-        final String head = allTime ? "time-out: the time for all checks ran out" : "time-out after " + seconds(timeoutNanos);
-        results.put(name, new Verdict(Status.TIMEOUT, where == null ? head + " (the check JVM did not say where it was)"
-                : head + ": " + where.text(), Double.NaN).with("mayOnlyBeSlow", where == null || where.kind().mayOnlyBeSlow() ? 1 : 0));
+        final String head = allTime ? "time-out: the time for all checks ran out" : "time-out after " + seconds(timeout(name));
+        final boolean mayOnlyBeSlow = where == null || where.kind().mayOnlyBeSlow();
+        results.put(name, new Verdict(Status.TIMEOUT, (where == null ? head + " (the check JVM did not say where it was: "
+                + "a busy machine?)" : head + ": " + where.text()) + (mayOnlyBeSlow && !allTime
+                        ? "; more time: --timeout SECONDS" : ""), Double.NaN).with("mayOnlyBeSlow", mayOnlyBeSlow ? 1 : 0));
     }
 
     /** Where the sandbox says the check is, or null when it does not answer in time. */
@@ -221,6 +234,11 @@ final class ChildJvm {
                 results.put(name, died);
             remaining.clear();
         }
+    }
+
+    /** The time limit of the named check: the one for all, times the check's scale. */
+    private long timeout(final String name) {
+        return (long) (timeoutNanos * (name == null || !scaled ? 1 : Catalog.timeScale(name)));
     }
 
     private static String seconds(final long nanos) {

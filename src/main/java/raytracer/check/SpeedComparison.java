@@ -116,7 +116,8 @@ final class SpeedComparison {
 
     private Measured measure(final ChildJvm.Target target, final String name, final double timeout, final long until)
             throws IOException, InterruptedException {
-        final ChildJvm jvm = new ChildJvm(target, timeout, setup,
+        // The limit is the comparison's own, not a check's scaled one.
+        final ChildJvm jvm = new ChildJvm(target, timeout, false, setup,
                 work.resolve(target.submission() == null ? "project-cwd" : "impl-cwd"), until);
         final Verdict v = jvm.run(List.of(name)).get(name);
         forged.addAll(jvm.forged());

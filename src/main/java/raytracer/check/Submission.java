@@ -257,11 +257,13 @@ public final class Submission implements AutoCloseable {
                 add(impl, CourseLayout.simpleName(name));
         }
         final List<String> absent = absent(impl, failedClasses.values());
-        final List<String> failedNames = failedClasses.values().stream().map(CourseLayout::simpleName).toList();
+        // Each class that did not compile, by its simple name, with its own first error.
+        final Map<String, CompileError> firstErrors = new LinkedHashMap<>();
+        failedClasses.forEach((f, name) -> firstErrors.put(CourseLayout.simpleName(name), outcome.errors().stream()
+                .filter(e -> e.file().isEmpty() || f.endsWith(Path.of(e.file()).normalize())).findFirst().orElse(null)));
         final Map<String, String> notCompiled = new LinkedHashMap<>();
-        failedClasses.forEach((f, name) -> notCompiled.put(name, notCompiledSentence(name,
-                outcome.errors().stream().filter(e -> e.file().isEmpty() || f.endsWith(Path.of(e.file()).normalize()))
-                        .findFirst().orElse(null), absent, failedNames)));
+        for (final String name : failedClasses.values())
+            notCompiled.put(name, notCompiledSentence(name, absent, firstErrors));
         // A class the course names is missing; a shape or shader of its own naming only where a source asks for it.
         final List<String> missing = absent.stream().filter(n -> namedByTheCourse(n)
                 || notCompiled.values().stream().anyMatch(why -> why.contains("because " + n + " is missing"))).toList();
@@ -271,20 +273,23 @@ public final class Submission implements AutoCloseable {
 
     /**
      * "ShaderFactory did not compile, because Phong is missing from the submission (…: cannot find symbol
-     * …)", "… because Phong did not", or "ShaderFactory did not compile: …", with the file's first error.
+     * …)", "… because Phong did not (Phong.java:32:39: ';' expected)", with the error that started it, or
+     * "ShaderFactory did not compile: …", with its own first error.
      */
-    private static String notCompiledSentence(final String name, final CompileError first, final List<String> absent,
-            final List<String> failed) {
+    private static String notCompiledSentence(final String name, final List<String> absent,
+            final Map<String, CompileError> firstErrors) {
         final String simple = CourseLayout.simpleName(name);
+        final CompileError first = firstErrors.get(simple);
         if (first == null)
             return simple + " did not compile (see the compile errors)";
         for (final String other : absent)
             if (usesClass(first, other))
                 return simple + " did not compile, because " + other + " is missing from the submission ("
                         + first.oneLine() + ")";
-        for (final String other : failed)
-            if (!other.equals(simple) && usesClass(first, other))
-                return simple + " did not compile, because " + other + " did not (" + first.oneLine() + ")";
+        for (final Map.Entry<String, CompileError> other : firstErrors.entrySet())
+            if (!other.getKey().equals(simple) && usesClass(first, other.getKey()))
+                return simple + " did not compile, because " + other.getKey() + " did not ("
+                        + (other.getValue() == null ? first : other.getValue()).oneLine() + ")";
         return simple + " did not compile: " + first.oneLine();
     }
 

@@ -35,7 +35,9 @@ public final class ClassSource implements Closeable {
      *
      * @throws IOException naming the file when it is neither a folder nor a readable jar
      */
-    public static ClassSource open(final Path location) throws IOException {
+    public static ClassSource open(final Path given) throws IOException {
+        // Normalised, so that "./bin" holds what "bin" holds: a file is looked up below it by prefix.
+        final Path location = given.toAbsolutePath().normalize();
         final Set<String> names = new TreeSet<>();
         if (Files.isDirectory(location)) {
             try (Stream<Path> files = Files.walk(location)) {

@@ -72,8 +72,12 @@ public final class SandboxProcess implements AutoCloseable {
     private final List<String> forged = new ArrayList<>();
     private final List<Thread> copiers = new ArrayList<>();
 
-    private SandboxProcess(final Process process) {
+    /** A folder of the parent's for the JVM's temporary files, deleted with it; null where its working folder holds them. */
+    private final Path tmp;
+
+    private SandboxProcess(final Process process, final Path tmp) {
         this.process = process;
+        this.tmp = tmp;
         this.control = new OutputStreamWriter(process.getOutputStream(), StandardCharsets.UTF_8);
     }
 
@@ -91,9 +95,13 @@ public final class SandboxProcess implements AutoCloseable {
             command.add("-Xmx" + spec.heap());
         if (spec.confined())
             command.add(Confinement.ALLOW);
+        // Its temporary files go where they are deleted with it: a task's into its folder (confined code may
+        // write only there), a main's into a folder of the parent's, even when it is ended before it cleans up.
+        final Path tmp = spec.main() == null ? spec.working().resolve("tmp") : Scratch.folder("raytracer-run");
+        command.add("-Djava.io.tmpdir=" + tmp);
         if (spec.main() == null)
-            // Confined code may write only in its folder: its temporary files go there too. No task opens a window.
-            command.addAll(List.of("-Djava.io.tmpdir=" + spec.working().resolve("tmp"), "-Djava.awt.headless=true"));
+            // No task opens a window.
+            command.add("-Djava.awt.headless=true");
         command.addAll(List.of("-cp", ownClassPath(),
                 SandboxMain.class.getName(), "--working", spec.working().toAbsolutePath().toString()));
         if (spec.submission() != null)
@@ -118,7 +126,8 @@ public final class SandboxProcess implements AutoCloseable {
             AtExit.notEnding();
             if (spec.main() == null)
                 Files.createDirectories(spec.working().resolve("tmp"));
-            p = new SandboxProcess(new ProcessBuilder(command).directory(spec.working().toFile()).start());
+            p = new SandboxProcess(new ProcessBuilder(command).directory(spec.working().toFile()).start(),
+                    spec.main() == null ? null : tmp);
             AtExit.SANDBOXES.add(p);
         }
         final Process process = p.process;
@@ -200,6 +209,8 @@ public final class SandboxProcess implements AutoCloseable {
         ProcessGroup.end(process.pid());
         process.destroyForcibly();
         process.waitFor();
+        if (tmp != null)
+            Scratch.deleteQuietly(tmp);
         try {
             control.close();
         } catch (final IOException e) {

@@ -53,6 +53,21 @@ class ImplRunTest {
     }
 
     @Test
+    void render_implGivenAsAPathWithDots_findsTheClassesBelowIt() throws Exception {
+        // "check ." in a project whose classes are in bin/ found none of them: files were looked up by prefix.
+        final Path bin = Fixtures.solution(dir, false);
+        final Path dotted = Path.of(".").resolve(Path.of("").toAbsolutePath().relativize(bin.getParent()))
+                .resolve(".").resolve(bin.getFileName());
+        final Path out = dir.resolve("dotted.png");
+
+        final int code = cli.run("render", "--impl", dotted.toString(), "--width", "32", "--height", "24", "-o",
+                out.toString());
+
+        assertEquals(RenderCommand.OK, code, cli.out() + cli.errors());
+        assertTrue(Files.isRegularFile(out), "no picture");
+    }
+
+    @Test
     void render_implFolderWithNothingOfTheCourse_isRefused() throws Exception {
         final Path empty = Files.createDirectories(dir.resolve("empty"));
 

@@ -35,6 +35,12 @@ public final class Catalog {
         return all;
     }
 
+    /** The time scale of the named check ({@link Check#timeScale}); one for a name no check has. */
+    public static double timeScale(final String name) {
+        final Check c = byName().get(name);
+        return c == null ? 1 : c.timeScale();
+    }
+
     static Map<String, Check> byName() {
         final Map<String, Check> byName = new LinkedHashMap<>();
         for (final Check c : all())

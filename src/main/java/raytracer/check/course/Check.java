@@ -34,6 +34,15 @@ public record Check(String section, String name, Basis basis, Set<Need> needs, B
         return needs.contains(need);
     }
 
+    /**
+     * How many times the time limit of a check this one gets: three for one that renders the course
+     * scene with the submission's classes (the course's loop, object by object, takes seconds where a
+     * busy machine makes it many), one for the others.
+     */
+    public double timeScale() {
+        return needs(Need.MODEL) ? 3 : 1;
+    }
+
     /** The check's work, in the JVM that holds the implementation. */
     @FunctionalInterface
     public interface Body {
